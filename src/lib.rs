@@ -1,0 +1,7 @@
+//! Tablet Crushing Lab: a virtual tablet crushed between two platens.
+//!
+//! Module map (data flows one way: input → params → model → mesh and series → views):
+//!
+//! - [`units`]: the unit system (mm, N, MPa = N/mm², N·mm) in one place.
+
+pub mod units;
