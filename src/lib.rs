@@ -3,5 +3,8 @@
 //! Module map (data flows one way: input → params → model → mesh and series → views):
 //!
 //! - [`units`]: the unit system (mm, N, MPa = N/mm², N·mm) in one place.
+//! - [`contact`]: the contact laws (Hertz, Antonyuk elastic–plastic, Ahmat cylinder), Table 1
+//!   presets, validity warnings and sampled force–displacement series.
 
+pub mod contact;
 pub mod units;

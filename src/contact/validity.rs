@@ -1,0 +1,101 @@
+//! Regimes and validity warnings shared by the contact laws.
+//!
+//! Thresholds (reference/science.md §6.3 and §4):
+//!
+//! - sphere: ω/d > 0.1 (d = 2 r_s) leaves the small-strain range of Eq. (2) and Eq. (3);
+//! - sphere: ω/d ≥ 1, the predicted displacement exceeds the diameter (not physical);
+//! - cylinder: |stroke|/h > 0.2 leaves the small-strain range of the linear Eq. (1);
+//! - cylinder: h/c ≥ √((1−γ)/(2γ)), where Eq. (1) changes sign and predicts lengthening;
+//! - paper convention at or past yield: the √2 force jump of science.md §3.3.
+
+/// ω/d above which the sphere laws are flagged (science.md §6.3).
+pub const SPHERE_STRAIN_LIMIT: f64 = 0.1;
+/// |stroke|/h above which Eq. (1) is flagged (issue 2).
+pub const CYLINDER_STROKE_LIMIT: f64 = 0.2;
+
+/// Which branch of a contact law produced a state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Regime {
+    /// Hertz, Eq. (2): F ≤ F_y, reversible.
+    Elastic,
+    /// Antonyuk, Eq. (3) (and, in the paper convention, the force jump at ω'): F > F_y.
+    ElasticPlastic,
+    /// Ahmat cylinder, Eq. (1): linear and reversible in F.
+    Linear,
+}
+
+impl Regime {
+    /// Stable id: `"elastic"`, `"elastic-plastic"` or `"linear"`.
+    pub fn id(self) -> &'static str {
+        match self {
+            Regime::Elastic => "elastic",
+            Regime::ElasticPlastic => "elastic-plastic",
+            Regime::Linear => "linear",
+        }
+    }
+}
+
+/// A law used past its validity, or a known artefact of a convention. Informational: the
+/// numbers are still computed and finite.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ValidityWarning {
+    /// ω/d > 0.1: beyond the small-strain range of Eq. (2)/(3) (science.md §6.3). `ratio` = ω/d.
+    SphereLargeStrain { ratio: f64 },
+    /// ω/d ≥ 1: the displacement exceeds the diameter. `ratio` = ω/d.
+    SphereBeyondDiameter { ratio: f64 },
+    /// Paper convention at or past yield: F_ep(ω') = √2·F_e(ω'), a force jump at ω' (science.md §3.3).
+    PaperYieldJump,
+    /// |stroke|/h > 0.2: beyond the small-strain range of Eq. (1). `ratio` = |stroke|/h.
+    CylinderLargeStroke { ratio: f64 },
+    /// h/c ≥ √((1−γ)/(2γ)): Eq. (1) at z = h, r = c changes sign (science.md §4).
+    CylinderSignChange { aspect_ratio: f64, limit: f64 },
+}
+
+impl ValidityWarning {
+    /// Stable kebab-case id for the UI and tests.
+    pub fn id(&self) -> &'static str {
+        match self {
+            ValidityWarning::SphereLargeStrain { .. } => "sphere-large-strain",
+            ValidityWarning::SphereBeyondDiameter { .. } => "sphere-beyond-diameter",
+            ValidityWarning::PaperYieldJump => "paper-yield-jump",
+            ValidityWarning::CylinderLargeStroke { .. } => "cylinder-large-stroke",
+            ValidityWarning::CylinderSignChange { .. } => "cylinder-sign-change",
+        }
+    }
+
+    /// A plain sentence for a student, with the numbers that triggered it.
+    pub fn message(&self) -> String {
+        match self {
+            ValidityWarning::SphereLargeStrain { ratio } => format!(
+                "The sphere is compressed by {:.1} % of its diameter; Hertz's law (Eq. 2) and the \
+                 elastic–plastic law (Eq. 3) assume small strains and are trusted only up to about \
+                 {:.0} %.",
+                ratio * 100.0,
+                SPHERE_STRAIN_LIMIT * 100.0
+            ),
+            ValidityWarning::SphereBeyondDiameter { ratio } => format!(
+                "The predicted displacement is {:.0} % of the diameter: the sphere would be squashed to \
+                 less than zero thickness, so these numbers are no longer physical.",
+                ratio * 100.0
+            ),
+            ValidityWarning::PaperYieldJump => format!(
+                "With Eq. 5 as printed (paper convention) the elastic–plastic law starts at \
+                 √2 ≈ {:.3} times the Hertz yield force, so the force jumps by {:.0} % at the yield \
+                 displacement; the continuous convention removes the jump.",
+                std::f64::consts::SQRT_2,
+                (std::f64::consts::SQRT_2 - 1.0) * 100.0
+            ),
+            ValidityWarning::CylinderLargeStroke { ratio } => format!(
+                "The platen stroke is {:.1} % of the tablet height; the linear cylinder law (Eq. 1) \
+                 is trusted only up to about {:.0} %.",
+                ratio * 100.0,
+                CYLINDER_STROKE_LIMIT * 100.0
+            ),
+            ValidityWarning::CylinderSignChange { aspect_ratio, limit } => format!(
+                "This tablet is tall (height/radius = {aspect_ratio:.3}, limit {limit:.3}): there \
+                 Eq. 1 changes sign and predicts that the tablet gets longer when it is squeezed, \
+                 which is not physical."
+            ),
+        }
+    }
+}
