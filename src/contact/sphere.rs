@@ -261,14 +261,16 @@ impl SphereLaw {
     /// cluster on both sides of ω' so the kink at yield is resolved. Contains the yield point
     /// (ω', F_y) exactly and, in the paper convention, both ends of the vertical jump
     /// (ω', F_y) and (ω', F_ep(ω')). Sorted by force; ω is non-decreasing. Contact radius is
-    /// Eq. (6). About `samples` points (at least 2). Invalid `max_force_n` gives an empty series.
+    /// Eq. (6). About `samples` points (at least 2; up to 3 more for the yield
+    /// points and F_max). Invalid `max_force_n` gives an empty series.
     pub fn loading_curve(&self, max_force_n: f64, samples: usize) -> Series {
         let Ok(w_max) = self.displacement_mm(max_force_n) else {
             return Series::default();
         };
         let n = samples.max(MIN_SAMPLES);
-        let n_near = n / 4;
-        let n_uniform = n - n_near;
+        // A quarter of the points (at most 24) go into the cluster around ω', the rest uniform.
+        let levels = (n / 8).min(12);
+        let n_uniform = n - 2 * levels;
         let w_y = self.yield_displacement_mm;
         let mut pts: Vec<(f64, f64)> = Vec::with_capacity(n + 4);
         let mut add = |w: f64| {
@@ -282,8 +284,8 @@ impl SphereLaw {
             add(w_max * i as f64 / n_uniform as f64);
         }
         // Geometric cluster around ω': offsets 0.3·ω'·2^{-k} on each side (at most 12 levels,
-        // down to ~1e-4 ω', finer than any chart needs).
-        for k in 0..(n_near / 2).min(12) {
+        // down to ~1e-4 ω', finer than any chart needs), so the kink is drawn sharp.
+        for k in 0..levels {
             let dw = 0.3 * w_y * 0.5f64.powi(k as i32);
             add(w_y - dw);
             add(w_y + dw);
