@@ -1,0 +1,191 @@
+//! The parameter table, presets and the URL codec: every bad value gets a notice and a safe value;
+//! the canonical query restores exactly the same params.
+
+use proptest::prelude::*;
+use tablet_crushing_lab::contact::{preset, Shape, YieldConvention, PRESETS};
+use tablet_crushing_lab::params::{force_max_n, parse_query, spec, update, Kind, Params, PARAMS};
+
+fn pairs(list: &[(&str, &str)]) -> Vec<(String, String)> {
+    list.iter()
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect()
+}
+
+#[test]
+fn an_empty_query_gives_the_default_without_notices() {
+    let (p, notices) = parse_query("");
+    assert_eq!(p, Params::default());
+    assert!(notices.is_empty(), "{notices:?}");
+    assert_eq!(p.preset, Some("kostrolith-sphere"));
+    assert_eq!(p.yield_convention, YieldConvention::Continuous);
+    assert_eq!((p.modes, p.resolution), (1, 10));
+    assert!(p.force_n > 0.0 && p.force_n <= force_max_n(&p));
+}
+
+#[test]
+fn the_canonical_query_round_trips_exactly() {
+    let q = "shape=sphere&E=1234.5678901234&nu=0.3123456789&sy=55.55555555&r=0.712345678&F=1.0000000000000002&yield=paper&modes=3&res=17&cut=0&az=-12.5&el=33.25&zoom=1.75";
+    let (p, notices) = parse_query(q);
+    assert!(notices.is_empty(), "{notices:?}");
+    let (back, notices) = parse_query(&p.to_query());
+    assert!(notices.is_empty(), "{notices:?}");
+    assert_eq!(back, p);
+    assert_eq!(back.force_n, 1.0000000000000002);
+    assert_eq!(back.preset, None, "edited material is custom");
+}
+
+#[test]
+fn each_preset_loads_its_table_1_values() {
+    for pr in PRESETS.iter() {
+        let (p, notices) = parse_query(&format!("preset={}", pr.id));
+        assert!(notices.is_empty(), "{}: {notices:?}", pr.id);
+        assert_eq!(p.preset, Some(pr.id));
+        assert_eq!(p.shape, pr.shape);
+        assert_eq!(p.youngs_modulus_mpa, pr.youngs_modulus_mpa);
+        assert_eq!(p.poisson_ratio, pr.poisson_ratio);
+        assert_eq!(p.radius_mm, pr.radius_mm);
+        let (again, _) = parse_query(&p.to_query());
+        assert_eq!(again, p);
+    }
+}
+
+#[test]
+fn explicit_values_override_the_preset() {
+    let (p, notices) = parse_query("preset=lactose-sphere&E=3000");
+    assert!(notices.is_empty());
+    assert_eq!(p.youngs_modulus_mpa, 3000.0);
+    assert_eq!(p.radius_mm, preset("lactose-sphere").unwrap().radius_mm);
+    assert_eq!(p.preset, None);
+}
+
+#[test]
+fn bad_values_are_clamped_or_defaulted_with_a_notice_naming_the_key() {
+    let cases: &[(&str, &str, f64)] = &[
+        ("E=-5", "E", 1.0),
+        ("E=abc", "E", 820.0),
+        ("nu=0.7", "nu", 0.49),
+        ("nu=NaN", "nu", 0.28),
+        ("r=inf", "r", 0.7),
+        ("sy=0", "sy", 0.1),
+        ("modes=99", "modes", 16.0),
+        ("modes=2.5", "modes", 3.0),
+        ("res=1", "res", 4.0),
+        ("zoom=1e9", "zoom", 8.0),
+    ];
+    for (q, key, used) in cases {
+        let (p, notices) = parse_query(q);
+        assert_eq!(notices.len(), 1, "{q}: {notices:?}");
+        assert_eq!(notices[0].key, *key, "{q}");
+        assert!(
+            notices[0].message.contains(key),
+            "{q}: {}",
+            notices[0].message
+        );
+        let got: f64 = p.value_text(key).unwrap().parse().unwrap();
+        assert_eq!(got, *used, "{q}");
+    }
+}
+
+#[test]
+fn force_is_clamped_to_the_materials_range() {
+    let (p, notices) = parse_query("F=1e9");
+    assert_eq!(notices.len(), 1);
+    assert_eq!(p.force_n, force_max_n(&p));
+    let (p, notices) = parse_query("F=-1");
+    assert_eq!(notices.len(), 1);
+    assert_eq!(p.force_n, 0.0);
+}
+
+#[test]
+fn bad_choices_and_unknown_keys_are_listed() {
+    let (p, notices) =
+        parse_query("shape=cube&yield=maybe&preset=chalk&cut=perhaps&colour=red&x=1");
+    let keys: Vec<&str> = notices.iter().map(|n| n.key.as_str()).collect();
+    assert!(keys.contains(&"shape") && keys.contains(&"yield") && keys.contains(&"preset"));
+    assert!(keys.contains(&"cut"));
+    assert!(notices
+        .iter()
+        .any(|n| n.message.contains("colour") && n.message.contains('x')));
+    assert_eq!(p.shape, Shape::Sphere);
+    assert_eq!(p.yield_convention, YieldConvention::Continuous);
+}
+
+#[test]
+fn markup_in_the_query_comes_back_as_plain_text() {
+    let (_, notices) = parse_query("E=%3Cimg%20src=x%20onerror=alert(1)%3E");
+    assert_eq!(notices.len(), 1);
+    // The message quotes the input (as text; the shell never inserts it as HTML), shortened.
+    assert!(notices[0].message.contains("<img"));
+    let (_, notices) = parse_query(&format!("E={}", "9".repeat(500) + "x"));
+    assert!(notices[0].message.chars().count() < 200);
+}
+
+#[test]
+fn choosing_a_preset_or_shape_loads_its_material_and_force() {
+    let p0 = Params::default();
+    let (p, notices) = update(&p0, &pairs(&[("preset", "lactose-cylinder-4mm")]));
+    assert!(notices.is_empty(), "{notices:?}");
+    assert_eq!(p.shape, Shape::Cylinder);
+    assert_eq!(p.radius_mm, 4.0);
+    assert!(p.force_n > 0.0 && p.force_n <= force_max_n(&p));
+    let (p, _) = update(&p0, &pairs(&[("shape", "cylinder")]));
+    assert_eq!(p.shape, Shape::Cylinder);
+    assert!(p.preset.is_some());
+    // One material value: the rest stays, the preset becomes custom, the force is kept.
+    let (p, _) = update(&p0, &pairs(&[("E", "900")]));
+    assert_eq!(p.youngs_modulus_mpa, 900.0);
+    assert_eq!(p.radius_mm, p0.radius_mm);
+    assert_eq!(p.force_n, p0.force_n);
+    assert_eq!(p.preset, None);
+    // Back to the preset's value: the preset is recognised again.
+    let (p, _) = update(&p, &pairs(&[("E", "820")]));
+    assert_eq!(p.preset, Some("kostrolith-sphere"));
+}
+
+#[test]
+fn the_table_is_consistent() {
+    for s in PARAMS {
+        assert!(spec(s.key).is_some());
+        if let Kind::Number { min, max, .. } = s.kind {
+            assert!(min < max, "{}", s.key);
+        }
+        assert!(
+            Params::default().value_text(s.key).is_some(),
+            "{} has a value",
+            s.key
+        );
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Any query text: no panic, finite values inside the table's ranges, and a canonical query
+    /// that parses back to the same params without notices.
+    #[test]
+    fn any_query_gives_safe_params(q in "[a-zA-Z=&%0-9.+-]{0,80}") {
+        let (p, _) = parse_query(&q);
+        for s in PARAMS {
+            if let Kind::Number { min, max, .. } = s.kind {
+                let v: f64 = p.value_text(s.key).unwrap().parse().unwrap();
+                prop_assert!(v.is_finite());
+                if s.key != "F" {
+                    prop_assert!(v >= min && v <= max, "{} = {}", s.key, v);
+                }
+            }
+        }
+        prop_assert!(p.force_n >= 0.0 && p.force_n <= force_max_n(&p));
+        let (back, notices) = parse_query(&p.to_query());
+        prop_assert!(notices.is_empty(), "{:?}", notices);
+        prop_assert_eq!(back, p);
+    }
+
+    #[test]
+    fn any_value_of_any_key_is_safe(key_index in 0usize..16, value in ".{0,30}") {
+        let key = PARAMS[key_index % PARAMS.len()].key;
+        let (p, _) = update(&Params::default(), &[(key.to_string(), value)]);
+        prop_assert!(p.force_n.is_finite());
+        let (back, _) = parse_query(&p.to_query());
+        prop_assert_eq!(back, p);
+    }
+}
