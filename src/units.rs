@@ -10,6 +10,7 @@
 //! | force           | newton           | `_n`     |
 //! | stress, modulus | MPa = N/mm²      | `_mpa`   |
 //! | energy          | N·mm = mJ        | `_nmm`   |
+//! | compliance      | mm per N         | `_mm_per_n` |
 //!
 //! The set is coherent: N / mm² = MPa and N · mm = mJ, so no formula needs a conversion factor.
 //! Every equation of the source paper except Eq. (1) is dimensionally homogeneous in it
