@@ -1,0 +1,303 @@
+//! A render-agnostic triangle mesh of the PDE solid, and the checks the tests rely on.
+//!
+//! ```text
+//! boundary of the parameter box [0,1]_u × [v_0,v_1] × [0,1]_w under χ(u, v, w) (Eq. 14):
+//!   w = 1            outer surface (Eq. 9)
+//!   u = 0, u = 1     end faces: discs (sectors for a cut-away) through w
+//!   v = v_0, v = v_1 cut planes, only for a cut-away: the u × w cell faces (paper Fig. 5)
+//!   w = 0            the spine: degenerate, left out
+//! each face is wound with its parameter-space outward normal; the image is outward when
+//! det ∂χ/∂(u,v,w) > 0, so the whole mesh is flipped once if its signed volume is negative
+//! mirror_z: z' = 2 A_0z(0) − z (the hemisphere's equator), winding reversed, u = 0 faces omitted
+//! enclosed volume (divergence theorem): V = Σ_t p_0·(p_1 × p_2) / 6
+//! ```
+//!
+//! Triangles with two vertices closer than 1e-6 of the bounding-box diagonal (the spine at w = 0,
+//! a pole with ρ(1) = 0) are dropped, so every triangle has a proper normal. Vertices are shared
+//! within one face and not across faces, so normals stay sharp at the rims. The scalar is w.
+//!
+//! References: paper.md Eq. (14), Fig. 5; science.md §5.5.
+
+use crate::pde::{PdeSolution, SolidGrid};
+use glam::{DVec3, Vec3};
+use std::collections::HashMap;
+
+/// Positions (mm), unit normals, a per-vertex scalar in [0, 1] (here w) and CCW triangles.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TriangleMesh {
+    pub positions: Vec<[f32; 3]>,
+    pub normals: Vec<[f32; 3]>,
+    pub scalars: Vec<f32>,
+    pub indices: Vec<u32>,
+}
+
+/// Relative weld / degeneracy tolerance (of the bounding-box diagonal); above f32 resolution.
+const REL_TOL: f64 = 1e-6;
+
+impl TriangleMesh {
+    pub fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+
+    /// All positions, normals and scalars finite, arrays consistent, indices in range.
+    pub fn check_finite(&self) -> bool {
+        let n = self.positions.len();
+        self.normals.len() == n
+            && self.scalars.len() == n
+            && self.indices.len().is_multiple_of(3)
+            && self.positions.iter().flatten().all(|x| x.is_finite())
+            && self.normals.iter().flatten().all(|x| x.is_finite())
+            && self.scalars.iter().all(|x| x.is_finite())
+            && self.indices.iter().all(|&i| (i as usize) < n)
+    }
+
+    /// (min, max) corners; zeros for an empty mesh.
+    pub fn bounding_box(&self) -> ([f32; 3], [f32; 3]) {
+        if self.positions.is_empty() {
+            return ([0.0; 3], [0.0; 3]);
+        }
+        let mut lo = [f32::INFINITY; 3];
+        let mut hi = [f32::NEG_INFINITY; 3];
+        for p in &self.positions {
+            for a in 0..3 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        (lo, hi)
+    }
+
+    fn diagonal(&self) -> f64 {
+        let (lo, hi) = self.bounding_box();
+        Vec3::from(hi)
+            .as_dvec3()
+            .distance(Vec3::from(lo).as_dvec3())
+    }
+
+    /// Map each vertex to a representative of its cluster of coincident vertices.
+    fn weld(&self) -> Vec<u32> {
+        let tol = (REL_TOL * self.diagonal()).max(f64::MIN_POSITIVE);
+        let key = |p: DVec3| {
+            let q = (p / tol).floor();
+            (q.x as i64, q.y as i64, q.z as i64)
+        };
+        let mut cells: HashMap<(i64, i64, i64), Vec<u32>> = HashMap::new();
+        let mut rep = vec![0u32; self.positions.len()];
+        for (i, p) in self.positions.iter().enumerate() {
+            let p = Vec3::from(*p).as_dvec3();
+            let (kx, ky, kz) = key(p);
+            let mut found = None;
+            'search: for dx in -1..=1 {
+                for dy in -1..=1 {
+                    for dz in -1..=1 {
+                        if let Some(list) = cells.get(&(kx + dx, ky + dy, kz + dz)) {
+                            for &j in list {
+                                let q = Vec3::from(self.positions[j as usize]).as_dvec3();
+                                if p.distance(q) <= tol {
+                                    found = Some(j);
+                                    break 'search;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            rep[i] = match found {
+                Some(j) => j,
+                None => {
+                    cells.entry((kx, ky, kz)).or_default().push(i as u32);
+                    i as u32
+                }
+            };
+        }
+        rep
+    }
+
+    /// Closed and consistently oriented: after welding coincident vertices, every edge is used
+    /// by exactly two triangles, once in each direction. Triangles that weld to a point or a
+    /// segment are ignored. An empty mesh is not closed.
+    pub fn is_closed(&self) -> bool {
+        if self.indices.is_empty() || !self.check_finite() {
+            return false;
+        }
+        let rep = self.weld();
+        let mut edges: HashMap<(u32, u32), u32> = HashMap::new();
+        for t in self.indices.chunks_exact(3) {
+            let [a, b, c] = [rep[t[0] as usize], rep[t[1] as usize], rep[t[2] as usize]];
+            if a == b || b == c || a == c {
+                continue;
+            }
+            for e in [(a, b), (b, c), (c, a)] {
+                *edges.entry(e).or_default() += 1;
+            }
+        }
+        !edges.is_empty()
+            && edges
+                .iter()
+                .all(|(&(a, b), &n)| n == 1 && edges.get(&(b, a)) == Some(&1))
+    }
+
+    /// Signed enclosed volume by the divergence theorem (mm³); positive for outward winding.
+    pub fn enclosed_volume_mm3(&self) -> f64 {
+        let p = |i: u32| Vec3::from(self.positions[i as usize]).as_dvec3();
+        self.indices
+            .chunks_exact(3)
+            .filter(|t| t.iter().all(|&i| (i as usize) < self.positions.len()))
+            .map(|t| p(t[0]).dot(p(t[1]).cross(p(t[2]))) / 6.0)
+            .sum()
+    }
+}
+
+/// One face of the parameter box, as a grid of f64 nodes before triangulation.
+struct Patch {
+    nodes: Vec<(DVec3, f64)>,
+    /// Node counts along the two grid directions (a, b); node (i, k) is at i·nb + k.
+    na: usize,
+    nb: usize,
+    /// Whether the b direction wraps (a full turn in v): column nb−1 joins column 0.
+    wrap_b: bool,
+    /// Parameter-space orientation: triangles wound a × b (true) or b × a (false).
+    forward: bool,
+}
+
+fn grid_patch(
+    na: usize,
+    nb: usize,
+    wrap_b: bool,
+    forward: bool,
+    f: impl Fn(usize, usize) -> (DVec3, f64),
+) -> Patch {
+    let mut nodes = Vec::with_capacity(na * nb);
+    for i in 0..na {
+        for k in 0..nb {
+            nodes.push(f(i, k));
+        }
+    }
+    Patch {
+        nodes,
+        na,
+        nb,
+        wrap_b,
+        forward,
+    }
+}
+
+/// The mesh of the solid χ(u, v, w) on `grid` (sanitized first): outer surface, end faces and,
+/// for a cut-away v range, the two cut planes; with `mirror_z` the solid reflected in
+/// z = A_0z(0) is added and the u = 0 faces are left out, so the mirrored solid is closed.
+pub fn solid_mesh(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> TriangleMesh {
+    let g = grid.sanitized();
+    let full = g.is_full_turn();
+    let (nu, nw, nv) = (g.u_divisions, g.w_divisions, g.v_divisions);
+    // With a full turn the last v column is column 0 (shared vertices, no seam).
+    let v_nodes = if full { nv } else { nv + 1 };
+    let at = |i: usize, j: usize, k: usize| {
+        let (u, v, w) = g.node(i, j, k);
+        (solution.point(u, v, w), w)
+    };
+
+    let mut patches = Vec::new();
+    // w = 1, outer normal +w = ∂u × ∂v: grid (a = u, b = v), forward.
+    patches.push(grid_patch(nu + 1, v_nodes, full, true, |i, k| at(i, nw, k)));
+    // u = 1, outward +u = ∂v × ∂w: grid (a = w, b = v) wound b × a.
+    patches.push(grid_patch(nw + 1, v_nodes, full, false, |j, k| {
+        at(nu, j, k)
+    }));
+    if !mirror_z {
+        // u = 0, outward −u: the opposite winding.
+        patches.push(grid_patch(nw + 1, v_nodes, full, true, |j, k| at(0, j, k)));
+    }
+    if !full {
+        // v = v_1, outward +v = ∂w × ∂u: grid (a = u, b = w) wound b × a; v = v_0 opposite.
+        patches.push(grid_patch(nu + 1, nw + 1, false, false, |i, j| {
+            at(i, j, nv)
+        }));
+        patches.push(grid_patch(nu + 1, nw + 1, false, true, |i, j| at(i, j, 0)));
+    }
+    if mirror_z {
+        let z0 = solution.spine(0.0).z;
+        let mirrored: Vec<Patch> = patches
+            .iter()
+            .map(|p| Patch {
+                nodes: p
+                    .nodes
+                    .iter()
+                    .map(|&(q, s)| (DVec3::new(q.x, q.y, 2.0 * z0 - q.z), s))
+                    .collect(),
+                na: p.na,
+                nb: p.nb,
+                wrap_b: p.wrap_b,
+                forward: !p.forward,
+            })
+            .collect();
+        patches.extend(mirrored);
+    }
+
+    // Degeneracy tolerance from the bounding box of all nodes.
+    let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+    for p in &patches {
+        for (q, _) in &p.nodes {
+            lo = lo.min(*q);
+            hi = hi.max(*q);
+        }
+    }
+    let diag = if lo.is_finite() && hi.is_finite() {
+        lo.distance(hi)
+    } else {
+        0.0
+    };
+    let tol = REL_TOL * diag;
+
+    let mut mesh = TriangleMesh::default();
+    let mut tri: Vec<[u32; 3]> = Vec::new();
+    for p in &patches {
+        let base = mesh.positions.len() as u32;
+        for (q, s) in &p.nodes {
+            let q = if q.is_finite() { *q } else { DVec3::ZERO };
+            mesh.positions.push(q.as_vec3().to_array());
+            mesh.scalars.push(s.clamp(0.0, 1.0) as f32);
+        }
+        let b_cells = if p.wrap_b { p.nb } else { p.nb - 1 };
+        let id = |i: usize, k: usize| i * p.nb + (k % p.nb);
+        for i in 0..p.na - 1 {
+            for k in 0..b_cells {
+                let quad = [id(i, k), id(i + 1, k), id(i + 1, k + 1), id(i, k + 1)];
+                for t in [[quad[0], quad[1], quad[2]], [quad[0], quad[2], quad[3]]] {
+                    let t = if p.forward { t } else { [t[0], t[2], t[1]] };
+                    let [a, b, c] = t.map(|n| p.nodes[n].0);
+                    if a.distance(b) <= tol || b.distance(c) <= tol || a.distance(c) <= tol {
+                        continue;
+                    }
+                    tri.push(t.map(|n| base + n as u32));
+                }
+            }
+        }
+    }
+    mesh.indices = tri.iter().flatten().copied().collect();
+    if mesh.enclosed_volume_mm3() < 0.0 {
+        for t in mesh.indices.chunks_exact_mut(3) {
+            t.swap(1, 2);
+        }
+    }
+    // Area-weighted vertex normals from the (now outward) winding.
+    let mut acc = vec![DVec3::ZERO; mesh.positions.len()];
+    for t in mesh.indices.chunks_exact(3) {
+        let p = |i: u32| Vec3::from(mesh.positions[i as usize]).as_dvec3();
+        let n = (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0]));
+        for &i in t {
+            acc[i as usize] += n;
+        }
+    }
+    mesh.normals = acc
+        .iter()
+        .map(|n| {
+            let u = n.normalize_or_zero();
+            if u == DVec3::ZERO {
+                [0.0, 0.0, 1.0]
+            } else {
+                u.as_vec3().to_array()
+            }
+        })
+        .collect();
+    mesh
+}
