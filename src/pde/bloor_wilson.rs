@@ -370,6 +370,14 @@ impl PdeSolution {
         self.spine_d(u, 0) + s * w
     }
 
+    /// ∂χ/∂u (u, v, w) = A_0'(u) + w·S_u(u, v), for option-B checks and normals; clamped like
+    /// [`Self::point`].
+    pub fn derivative_u(&self, u: f64, v: f64, w: f64) -> DVec3 {
+        let (u, v, w) = (unit(u), wrap_v(v), unit(w));
+        let (su, _) = self.radial_d(u, v, 1);
+        self.spine_d(u, 1) + su * w
+    }
+
     /// The surface χ(u, v) = χ(u, v, 1), Eq. (9).
     pub fn surface_point(&self, u: f64, v: f64) -> DVec3 {
         self.point(u, v, 1.0)
