@@ -147,13 +147,13 @@ fn scan(text: &str) -> Result<Scan, ObjError> {
                 let parts0 = args[0].split('/').count();
                 for a in args {
                     let parts: Vec<&str> = a.split('/').collect();
+                    check_index(parts[0], vertices.len(), "vertex", line)?;
                     if parts.len() > 2 || parts.len() != parts0 {
                         return err(
                             line,
                             format!("polyline vertex '{a}' is not 'v' or 'v/vt' like the first"),
                         );
                     }
-                    check_index(parts[0], vertices.len(), "vertex", line)?;
                     if let Some(t) = parts.get(1) {
                         check_index(t, n_vt, "texture", line)?;
                     }
