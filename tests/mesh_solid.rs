@@ -1,0 +1,203 @@
+//! The render-agnostic mesh: counts, closedness, outward normals, cut-away, mirror, big grids.
+
+use glam::{DVec3, Vec3};
+use std::f64::consts::{PI, TAU};
+use tablet_crushing_lab::mesh::{solid_mesh, TriangleMesh};
+use tablet_crushing_lab::pde::*;
+use tablet_crushing_lab::shape::*;
+
+fn cylinder() -> TabletShape {
+    let input = CylinderShapeInput {
+        radius_mm: 5.0,
+        height_mm: 4.0,
+        stroke_mm: 0.5,
+        friction: 0.5,
+    };
+    cylinder_shape(&input, 1, 64).unwrap()
+}
+
+fn face_normal(m: &TriangleMesh, t: &[u32]) -> (Vec3, Vec3) {
+    let p = |i: u32| Vec3::from(m.positions[i as usize]);
+    let n = (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0]));
+    (n, (p(t[0]) + p(t[1]) + p(t[2])) / 3.0)
+}
+
+/// Every face normal points away from `centre` and agrees with its vertex normals.
+fn assert_outward(m: &TriangleMesh, centre: Vec3) {
+    for t in m.indices.chunks_exact(3) {
+        let (n, c) = face_normal(m, t);
+        assert!(n.dot(c - centre) > 0.0, "inward triangle at {c}");
+        for &i in t {
+            assert!(Vec3::from(m.normals[i as usize]).dot(n) > 0.0);
+        }
+    }
+}
+
+#[test]
+fn paper_grid_counts_and_closed_cylinder() {
+    let s = cylinder();
+    let g = SolidGrid::paper();
+    assert_eq!(g.cell_count(), 2000);
+    let m = s.mesh(&g);
+    assert!(m.check_finite());
+    // Outer 2·10·20; each end disc 2·10·20 less the 20 degenerate triangles at the spine.
+    assert_eq!(m.triangle_count(), 400 + 2 * 380);
+    assert!(m.is_closed());
+    let centre = Vec3::new(0.0, 0.0, (s.full_height_mm() / 2.0) as f32);
+    assert_outward(&m, centre);
+    assert!(m.scalars.iter().all(|&w| (0.0..=1.0).contains(&w)));
+    let v = m.enclosed_volume_mm3();
+    assert!(v > 0.0 && (v / s.volume_mm3() - 1.0).abs() < 0.02, "{v}");
+}
+
+#[test]
+fn cut_away_exposes_the_cell_faces_and_stays_closed() {
+    let s = cylinder();
+    let g = SolidGrid::paper_cutaway();
+    assert_eq!(g.cell_count(), 10 * 10 * 15);
+    let m = s.mesh(&g);
+    // Outer 2·10·15, end sectors 2·(2·10·15 − 15), two cut planes of 2·10·10 cells each.
+    assert_eq!(m.triangle_count(), 300 + 2 * 285 + 2 * 200);
+    assert!(m.check_finite() && m.is_closed());
+    // The cut planes hold vertices at every interior w_j, coloured by the scalar w.
+    let interior = m.scalars.iter().filter(|&&w| w > 0.05 && w < 0.95).count();
+    assert!(interior > 0);
+    // Three-quarters of the solid.
+    let full = s.mesh(&SolidGrid::paper()).enclosed_volume_mm3();
+    assert!((m.enclosed_volume_mm3() / full - 0.75).abs() < 0.01);
+    // Points on the v = π/2 cut plane lie in the plane x = 0, y ≥ 0.
+    let on_plane = m
+        .positions
+        .iter()
+        .filter(|p| p[0].abs() < 1e-5 && p[1] >= 0.0)
+        .count();
+    assert!(on_plane >= 11 * 11);
+}
+
+#[test]
+fn large_grid_64_64_256() {
+    let s = cylinder();
+    let g = SolidGrid {
+        u_divisions: 64,
+        w_divisions: 64,
+        v_divisions: 256,
+        ..SolidGrid::paper()
+    };
+    assert!(g.validate().is_ok());
+    assert_eq!(g.cell_count(), 1_048_576);
+    let m = s.mesh(&g);
+    assert!(m.check_finite() && m.is_closed());
+    assert_eq!(m.triangle_count(), 2 * 64 * 256 + 2 * (2 * 64 * 256 - 256));
+    let cut = s.mesh(&SolidGrid {
+        v_start: 0.5 * PI,
+        ..g
+    });
+    assert!(cut.check_finite() && cut.is_closed());
+}
+
+#[test]
+fn fig3_patch_mesh_is_closed_with_positive_volume() {
+    let curves = fig3_rectangles(64);
+    let sol = PdeSolution::solve(&BoundaryConditions::FourCurves(curves), 5).unwrap();
+    let g = SolidGrid {
+        u_divisions: 30,
+        w_divisions: 4,
+        v_divisions: 128,
+        ..SolidGrid::paper()
+    };
+    let m = solid_mesh(&sol, &g, false);
+    assert!(m.check_finite() && m.is_closed());
+    let rel = m.enclosed_volume_mm3() / sol.volume_mm3() - 1.0;
+    assert!(rel.abs() < 0.01, "mesh vs parametric volume {rel}");
+    // Mirrored in its base plane (z = 0, where the first rectangle lies): closed, twice the volume.
+    let mm = solid_mesh(&sol, &g, true);
+    assert!(mm.is_closed());
+    assert!((mm.enclosed_volume_mm3() / m.enclosed_volume_mm3() - 2.0).abs() < 1e-4);
+}
+
+#[test]
+fn reversed_parametrisation_still_gives_outward_winding() {
+    // Curves listed top-down and turning clockwise: det ∂χ/∂(u,v,w) has the other sign.
+    let curves = [0, 1, 2, 3].map(|k| {
+        let z = 3.0 - k as f64;
+        BoundaryCurve {
+            points: (0..32)
+                .map(|j| {
+                    let v = -TAU * j as f64 / 32.0;
+                    DVec3::new(2.0 * v.cos(), 2.0 * v.sin(), z)
+                })
+                .collect(),
+        }
+    });
+    let sol = PdeSolution::solve(&BoundaryConditions::FourCurves(curves), 1).unwrap();
+    let m = solid_mesh(&sol, &SolidGrid::paper(), false);
+    assert!(m.is_closed());
+    assert_outward(&m, Vec3::new(0.0, 0.0, 1.5));
+    assert!(m.enclosed_volume_mm3() > 0.0);
+}
+
+#[test]
+fn degenerate_and_invalid_inputs_do_not_panic() {
+    let s = cylinder();
+    for g in [
+        SolidGrid {
+            u_divisions: 0,
+            w_divisions: 0,
+            v_divisions: 0,
+            v_start: 0.0,
+            v_end: 0.0,
+        },
+        SolidGrid {
+            v_start: f64::NAN,
+            ..SolidGrid::paper()
+        },
+        SolidGrid {
+            u_divisions: 100_000,
+            v_divisions: 1,
+            ..SolidGrid::paper()
+        },
+    ] {
+        let m = s.mesh(&g);
+        assert!(m.check_finite() && m.is_closed(), "{g:?}");
+    }
+    let empty = TriangleMesh::default();
+    assert!(!empty.is_closed() && empty.check_finite());
+    assert_eq!(empty.bounding_box(), ([0.0; 3], [0.0; 3]));
+    assert_eq!(empty.enclosed_volume_mm3(), 0.0);
+    // A single triangle is not closed; bad indices are reported by check_finite.
+    let tri = TriangleMesh {
+        positions: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        normals: vec![[0.0, 0.0, 1.0]; 3],
+        scalars: vec![1.0; 3],
+        indices: vec![0, 1, 2],
+    };
+    assert!(!tri.is_closed());
+    let broken = TriangleMesh {
+        indices: vec![0, 1, 7],
+        ..tri
+    };
+    assert!(!broken.check_finite() && !broken.is_closed());
+}
+
+#[test]
+fn sphere_vertices_move_little_for_a_small_force_step() {
+    let make = |omega: f64| {
+        let input = SphereShapeInput {
+            radius_mm: 1.0,
+            displacement_mm: omega,
+            contact_radius_mm: omega.sqrt(),
+        };
+        sphere_shape(&input, 1, 64)
+            .unwrap()
+            .mesh(&SolidGrid::paper())
+    };
+    let (a, b) = (make(0.4), make(0.4 + 1e-5));
+    assert_eq!(a.indices, b.indices, "same topology");
+    let d = a
+        .positions
+        .iter()
+        .zip(&b.positions)
+        .map(|(p, q)| Vec3::from(*p).distance(Vec3::from(*q)))
+        .fold(0.0f32, f32::max);
+    assert!(d < 1e-4, "{d}");
+}
