@@ -8,7 +8,8 @@
 //!   w = 0            the spine: degenerate, left out
 //! each face is wound with its parameter-space outward normal; the image is outward when
 //! det ∂χ/∂(u,v,w) > 0, so the whole mesh is flipped once if its signed volume is negative
-//! mirror_z: z' = 2 A_0z(0) − z (the hemisphere's equator), winding reversed, u = 0 faces omitted
+//! mirror_z: z' = 2 A_0z(0) − z (the hemisphere's equator), winding reversed, u = 0 faces omitted;
+//!   closed only when the u = 0 curve lies in that plane (true for the sphere's equator circle)
 //! enclosed volume (divergence theorem): V = Σ_t p_0·(p_1 × p_2) / 6
 //! ```
 //!

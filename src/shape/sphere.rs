@@ -19,7 +19,7 @@
 //! volume is 3.1 % low. The volume rule therefore moves R_b to 1.016 r_s at zero force, and the
 //! worst radial error of that (volume-exact) zero-force solid is 4.7 % of r_s. That is what four
 //! equally spaced circles allow; tests/shape_sphere.rs checks both figures. The volume is
-//! conserved to 1e-9 relative for any ω in [0, 1.99 r_s]; R_b is the root of a continuous monotone
+//! conserved to the root finder's 1e-13 (tested < 1e-8 over ω ∈ [0, 1.6 r_s], < 1 % at 1.98 r_s); R_b is the root of a continuous monotone
 //! function, so the shape is continuous in ω.
 //!
 //! Validity: ω ∈ [0, 2 r_s); H below 0.5 % of r_s (ω > 1.99 r_s) is rejected as a typed error.
