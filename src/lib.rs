@@ -5,8 +5,18 @@
 //! - [`units`]: the unit system (mm, N, MPa = N/mm², N·mm) in one place.
 //! - [`contact`]: the contact laws (Hertz, Antonyuk elastic–plastic, Ahmat cylinder), Table 1
 //!   presets, validity warnings and sampled force–displacement series.
+//! - [`pde`]: the Bloor–Wilson biharmonic solver (Eqs. 7–15), boundary curves, OBJ polylines, the solid.
+//! - [`shape`]: contact state → boundary curves → PDE solution (sphere, cylinder, oval; science.md §6).
+//! - [`mesh`]: a render-agnostic triangle mesh of the solid, with closedness and volume checks.
 //! - [`params`]: the one parameter table, validation with notices, and the URL query codec.
+//! - [`model`]: `compute(&Params) -> Output`, the one pure function the page calls.
+//! - `web` (wasm32 only): the wasm handle and the three-d renderer; the only module that names
+//!   web crates.
 
 pub mod contact;
+pub mod mesh;
 pub mod params;
+pub mod pde;
+pub mod shape;
 pub mod units;
+

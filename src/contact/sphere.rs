@@ -308,6 +308,14 @@ impl SphereLaw {
         s
     }
 
+    /// Pure Hertz displacement, Eq. (2) inverted, at any force, also past yield (where the page
+    /// draws it as the `paper` convention's reference branch).
+    pub fn hertz_displacement_mm(&self, force_n: f64) -> Result<f64, ContactError> {
+        error::non_negative("force_n", force_n, ">= 0 N")?;
+        // Eq. (2), Ahmat et al., inverted, relative to (ω', F_y): ω = ω'·(F/F_y)^{2/3}.
+        Ok(self.yield_displacement_mm * (force_n / self.yield_force_n).powf(2.0 / 3.0))
+    }
+
     /// Pure Hertz, Eq. (2), from 0 to `max_force_n`, continued past yield (the page draws it in
     /// the paper convention so that the √2 jump is visible). Uniform in ω, includes (ω', F_y)
     /// when F_y ≤ `max_force_n`; contact radius Eq. (6). Invalid input gives an empty series.
@@ -315,9 +323,7 @@ impl SphereLaw {
         if error::non_negative("force_n", max_force_n, ">= 0 N").is_err() {
             return Series::default();
         }
-        // Eq. (2), Ahmat et al., inverted, relative to (ω', F_y).
-        let hertz_w =
-            |f: f64| self.yield_displacement_mm * (f / self.yield_force_n).powf(2.0 / 3.0);
+        let hertz_w = |f: f64| self.hertz_displacement_mm(f).unwrap_or(f64::INFINITY);
         let hertz_f = |w: f64| self.yield_force_n * (w / self.yield_displacement_mm).powf(1.5);
         let w_max = hertz_w(max_force_n);
         if !w_max.is_finite() {
