@@ -19,7 +19,7 @@
 //!
 //! References: paper.md Fig. 4(a, b), Eqs. (1), (25), (26); science.md §6.2.
 
-use super::{coaxial_circles, illinois, TabletShape};
+use super::{coaxial_circles, coaxial_volume_mm3, illinois, TabletShape};
 use crate::pde::PdeError;
 use std::f64::consts::PI;
 
@@ -76,7 +76,9 @@ pub fn cylinder_shape(
     let c_end = (1.0 - kappa) * c_uniform + kappa * c;
     let target = PI * c * c * h0;
     let solve = |d: f64| coaxial_circles(h, radii(c_end, d), modes, samples);
-    let g = |d: f64| -> Result<f64, PdeError> { Ok(solve(d)?.volume_mm3() / target - 1.0) };
+    let g = |d: f64| -> Result<f64, PdeError> {
+        Ok(coaxial_volume_mm3(h, radii(c_end, d)) / target - 1.0)
+    };
 
     // Bracket δ_b from 0 outwards; the middle radius must stay positive.
     let floor = -9.0 / 8.0 * c_end * 0.999;

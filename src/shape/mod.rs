@@ -66,6 +66,73 @@ pub(crate) fn coaxial_circles(
     PdeSolution::solve(&BoundaryConditions::FourCurves(curves), modes)
 }
 
+/// Volume of the solid of four coaxial circles (z_k = k·H/3, radii ρ_k), mm³, without solving:
+///
+/// ```text
+/// V = π H ∫₀¹ ρ(u)² du = π H ρᵀ G ρ,   G_ij = ∫₀¹ φ_i φ_j du
+/// ```
+///
+/// For circles the solid is one of revolution, χ = (wρ(u) cos v, wρ(u) sin v, H u) with
+/// |det ∂χ/∂(u,v,w)| = w ρ² H, and ρ(u) = Σ ρ_k φ_k(u) is linear in the radii through the M_1
+/// cardinal functions φ_k (science.md §5.6), which depend on u alone. So G is one constant 4 × 4
+/// matrix: the volume-conserving root finds cost a few flops per step instead of a PDE solve and a
+/// 3-D quadrature. Equal to [`PdeSolution::volume_mm3`] while ρ(u) > 0 (tested).
+pub(crate) fn coaxial_volume_mm3(height_mm: f64, radii_mm: [f64; 4]) -> f64 {
+    let g = coaxial_gram();
+    let mut q = 0.0;
+    for i in 0..4 {
+        for j in 0..4 {
+            q += radii_mm[i] * g[i][j] * radii_mm[j];
+        }
+    }
+    std::f64::consts::PI * height_mm * q
+}
+
+/// G_ij = ∫₀¹ φ_i φ_j du of the M_1 cardinal functions, from the solver itself (unit radii).
+fn coaxial_gram() -> &'static [[f64; 4]; 4] {
+    static GRAM: std::sync::OnceLock<[[f64; 4]; 4]> = std::sync::OnceLock::new();
+    GRAM.get_or_init(|| {
+        let cardinal: Vec<PdeSolution> = (0..4)
+            .filter_map(|k| {
+                let mut e = [0.0; 4];
+                e[k] = 1.0;
+                coaxial_circles(1.0, e, 1, 8).ok()
+            })
+            .collect();
+        let mut g = [[0.0; 4]; 4];
+        if cardinal.len() != 4 {
+            return g; // unreachable for these fixed, well-posed inputs; tests cover the values
+        }
+        // Composite 4-point Gauss–Legendre on 16 panels: exact to round-off for e^{±2u}·poly.
+        const X: [f64; 4] = [
+            -0.861_136_311_594_052_6,
+            -0.339_981_043_584_856_3,
+            0.339_981_043_584_856_3,
+            0.861_136_311_594_052_6,
+        ];
+        const W: [f64; 4] = [
+            0.347_854_845_137_453_9,
+            0.652_145_154_862_546_1,
+            0.652_145_154_862_546_1,
+            0.347_854_845_137_453_9,
+        ];
+        let panels = 16;
+        for p in 0..panels {
+            let (a, b) = (p as f64 / panels as f64, (p + 1) as f64 / panels as f64);
+            for (x, w) in X.iter().zip(W) {
+                let u = 0.5 * (a + b) + 0.5 * (b - a) * x;
+                let phi: Vec<f64> = cardinal.iter().map(|s| s.point(u, 0.0, 1.0).x).collect();
+                for i in 0..4 {
+                    for j in 0..4 {
+                        g[i][j] += 0.5 * (b - a) * w * phi[i] * phi[j];
+                    }
+                }
+            }
+        }
+        g
+    })
+}
+
 /// Root of g on [lo, hi] where g(lo) ≤ 0 ≤ g(hi) (Illinois regula falsi), to `xtol`.
 pub(crate) fn illinois(
     g: &dyn Fn(f64) -> Result<f64, PdeError>,
@@ -148,4 +215,22 @@ pub fn oval_shape(
         solution,
         mirrored: false,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coaxial_volume_equals_the_parametric_volume_of_the_solved_solid() {
+        for (h, radii) in [
+            (1.0, [1.0, 1.0, 1.0, 1.0]),
+            (0.6, [0.71, 0.69, 0.58, 0.2]),
+            (3.0, [5.0, 5.4, 5.4, 5.0]),
+        ] {
+            let solved = coaxial_circles(h, radii, 1, 32).unwrap().volume_mm3();
+            let fast = coaxial_volume_mm3(h, radii);
+            assert!((fast / solved - 1.0).abs() < 1e-12, "{fast} vs {solved}");
+        }
+    }
 }

@@ -26,7 +26,7 @@
 //!
 //! References: paper.md Fig. 4(c, d), Eqs. (6), (25), (26); science.md §§3.4, 6.1.
 
-use super::{coaxial_circles, illinois, TabletShape};
+use super::{coaxial_circles, coaxial_volume_mm3, illinois, TabletShape};
 use crate::pde::{PdeError, PdeSolution};
 use std::f64::consts::PI;
 
@@ -82,7 +82,9 @@ pub fn sphere_shape(
     }
     let target = 2.0 / 3.0 * PI * rs.powi(3);
     let solve = |rb: f64| coaxial_circles(h, radii(rb, rc), modes, samples);
-    let g = |rb: f64| -> Result<f64, PdeError> { Ok(solve(rb)?.volume_mm3() / target - 1.0) };
+    let g = |rb: f64| -> Result<f64, PdeError> {
+        Ok(coaxial_volume_mm3(h, radii(rb, rc)) / target - 1.0)
+    };
 
     // Bracket around the ideal profile's R_b, then refine on the PDE solid's own volume.
     let guess = (rs.powi(3) / h - 0.5 * rc * rc).max(0.25 * rs * rs).sqrt();
