@@ -15,8 +15,11 @@
 
 pub mod contact;
 pub mod mesh;
+pub mod model;
 pub mod params;
 pub mod pde;
 pub mod shape;
 pub mod units;
 
+#[cfg(target_arch = "wasm32")]
+pub mod web;
