@@ -1,0 +1,161 @@
+#!/usr/bin/env bash
+# Tablet Crushing Lab: build, serve, test, bench. One script, no bundler.
+#
+#   ./build.sh            build the page (wasm core + JS shell) so that serving the repo root works
+#   ./build.sh serve [P]  build, then serve http://127.0.0.1:${P:-8000}/ (or PORT=P)
+#   ./build.sh test       everything CI runs: fmt, clippy (host + wasm32), cargo test,
+#                         wasm-bindgen-test in headless Chromium, browser end-to-end tests
+#   ./build.sh bench      the performance table (see README)
+#
+# On a fresh machine it installs what is missing (rustup target, wasm-bindgen CLI at the exact
+# version in Cargo.lock, Debian packages, npm ci) and skips whatever is already there.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+CRATE=tablet_crushing_lab
+WASM_TARGET=wasm32-unknown-unknown
+PKG_DIR=www/pkg
+VENDOR_DIR=www/vendor
+
+log() { printf '\033[1m[build.sh]\033[0m %s\n' "$*" >&2; }
+
+apt_updated=0
+apt_install() {
+  # Installs Debian packages that are missing; apt-get update at most once per run.
+  local missing=()
+  for p in "$@"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  if [ $apt_updated -eq 0 ]; then
+    log "apt-get update"
+    $sudo apt-get update -qq
+    apt_updated=1
+  fi
+  log "apt-get install ${missing[*]}"
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+}
+
+ensure_rust() {
+  rustup target list --installed | grep -qx "$WASM_TARGET" || {
+    log "rustup target add $WASM_TARGET"
+    rustup target add "$WASM_TARGET"
+  }
+  for c in rustfmt clippy; do
+    rustup component list --installed | grep -q "^$c" || rustup component add "$c"
+  done
+}
+
+wasm_bindgen_version() {
+  # The CLI must equal the wasm-bindgen crate in Cargo.lock exactly.
+  awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock
+}
+
+ensure_wasm_bindgen() {
+  local want have=""
+  want=$(wasm_bindgen_version)
+  [ -n "$want" ] || { log "no wasm-bindgen in Cargo.lock"; exit 1; }
+  command -v wasm-bindgen >/dev/null 2>&1 && have=$(wasm-bindgen --version | awk '{print $2}')
+  if [ "$have" != "$want" ]; then
+    log "cargo install wasm-bindgen-cli --version $want (a few minutes on 2 cores)"
+    # Not --locked: one of its pinned dependencies may be missing from the registry mirror.
+    cargo install wasm-bindgen-cli --version "$want" --force
+  fi
+}
+
+wasm_opt() {
+  # binaryen from npm (pinned in package-lock.json): Debian's wasm-opt 108 cannot parse what
+  # current Rust and wasm-bindgen emit (reference types). Optional: without it the page is larger.
+  if [ -x node_modules/.bin/wasm-opt ]; then echo node_modules/.bin/wasm-opt
+  elif command -v wasm-opt >/dev/null 2>&1; then command -v wasm-opt
+  fi
+}
+
+ensure_npm() {
+  command -v npm >/dev/null 2>&1 || apt_install nodejs npm
+  if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+    log "npm ci"
+    npm ci --no-audit --no-fund --loglevel=error
+  fi
+}
+
+ensure_browser() {
+  apt_install chromium chromium-driver
+}
+
+build() {
+  ensure_rust
+  ensure_wasm_bindgen
+  ensure_npm
+  log "cargo build --release --target $WASM_TARGET"
+  cargo build --lib --release --target "$WASM_TARGET"
+  rm -rf "$PKG_DIR"
+  wasm-bindgen --target web --no-typescript --out-dir "$PKG_DIR" \
+    "target/$WASM_TARGET/release/$CRATE.wasm"
+  local opt
+  opt=$(wasm_opt)
+  if [ -n "$opt" ]; then
+    log "wasm-opt -Oz ($("$opt" --version))"
+    # Exactly the features Rust's wasm32 target emits (not --all-features: that lets it use
+    # proposals browsers do not ship). A failing wasm-opt is not fatal: the unoptimised module works, only larger.
+    "$opt" -Oz --strip-debug --strip-producers \
+      --enable-bulk-memory --enable-reference-types --enable-nontrapping-float-to-int \
+      --enable-sign-ext --enable-mutable-globals --enable-multivalue \
+      "$PKG_DIR/${CRATE}_bg.wasm" -o "$PKG_DIR/${CRATE}_bg.opt.wasm" &&
+      mv "$PKG_DIR/${CRATE}_bg.opt.wasm" "$PKG_DIR/${CRATE}_bg.wasm" ||
+      { rm -f "$PKG_DIR/${CRATE}_bg.opt.wasm"; log "wasm-opt failed; keeping the unoptimised module"; }
+  fi
+  # Charting library from npm, served beside the shell (no bundler).
+  mkdir -p "$VENDOR_DIR"
+  cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css "$VENDOR_DIR/"
+  log "built: $(du -b "$PKG_DIR/${CRATE}_bg.wasm" | cut -f1) bytes of wasm"
+}
+
+serve() {
+  local port=${1:-${PORT:-8000}}
+  build
+  log "serving http://127.0.0.1:$port/  (Ctrl-C to stop)"
+  exec python3 -m http.server "$port" --bind 127.0.0.1
+}
+
+test_all() {
+  ensure_rust
+  ensure_browser
+  log "cargo fmt --check"
+  cargo fmt --all -- --check
+  log "clippy (host)"
+  cargo clippy --all-targets -- -D warnings
+  log "clippy (wasm32)"
+  cargo clippy --lib --test web --target "$WASM_TARGET" -- -D warnings
+  log "native core does not depend on web crates"
+  local host leak
+  host=$(rustc -vV | sed -n 's/^host: //p')
+  leak=$(cargo tree -e normal --target "$host" --prefix none |
+    grep -E '^(wasm-bindgen|web-sys|js-sys|three-d|serde-wasm-bindgen) ' || true)
+  [ -z "$leak" ] || { log "web crates in the native tree: $leak"; exit 1; }
+  log "cargo test"
+  cargo test
+  build
+  log "wasm-bindgen-test in headless Chromium"
+  CHROMEDRIVER=/usr/bin/chromedriver \
+    CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+    WASM_BINDGEN_TEST_TIMEOUT=120 \
+    cargo test --target "$WASM_TARGET" --test web
+  log "browser end-to-end tests"
+  node --test --test-concurrency=1 tests/e2e/
+}
+
+bench() {
+  ensure_rust
+  ensure_browser
+  build
+  node tests/bench/run.mjs
+}
+
+case "${1:-build}" in
+  build) build ;;
+  serve) shift; serve "$@" ;;
+  test) test_all ;;
+  bench) bench ;;
+  *) echo "usage: $0 [build|serve [port]|test|bench]" >&2; exit 2 ;;
+esac

@@ -1,0 +1,339 @@
+//! The wasm boundary: one handle, [`Lab`], with a handful of methods that each delegate in a few
+//! lines. Big data (mesh, curves) stays in Rust; params cross as key/value text through the same
+//! [`params::parse`] path whatever their source (URL, control, scripting API). No panic crosses
+//! into JS unannounced: a hook reports it to the page before the module traps.
+
+mod dto;
+mod renderer;
+
+use js_sys::{Float64Array, Object, Reflect};
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+use crate::contact::Shape;
+use crate::model::{self, Curves, State};
+use crate::params::{self, Notice, Params};
+use dto::{NoticeView, OutputsView, ParamsView};
+use renderer::Renderer;
+
+fn to_js<T: serde::Serialize>(value: &T) -> JsValue {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap_or(JsValue::NULL)
+}
+
+/// Reports a panic to the page (`window.__tabletSimPanic`) before the module traps.
+fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let message = info.to_string();
+        web_sys::console::error_1(&JsValue::from_str(&message));
+        if let Some(w) = web_sys::window() {
+            if let Ok(f) = Reflect::get(&w, &"__tabletSimPanic".into()) {
+                if let Some(f) = f.dyn_ref::<js_sys::Function>() {
+                    let _ = f.call1(&JsValue::NULL, &JsValue::from_str(&message));
+                }
+            }
+        }
+    }));
+}
+
+/// The simulation behind the page.
+#[wasm_bindgen]
+pub struct Lab {
+    params: Params,
+    notices: Vec<Notice>,
+    state: State,
+    curves: Curves,
+    triangles: usize,
+    renderer: Option<Renderer>,
+    webgl_error: Option<String>,
+    css_size: (f64, f64, f64),
+}
+
+#[wasm_bindgen]
+impl Lab {
+    /// Opens the simulation on a URL query. Without a canvas, or without WebGL2, the readouts and
+    /// charts still work and [`Lab::webgl_error`] says why there is no 3D view.
+    #[wasm_bindgen(constructor)]
+    pub fn new(canvas: Option<HtmlCanvasElement>, query: &str) -> Lab {
+        install_panic_hook();
+        let (renderer, webgl_error) = match canvas.as_ref().map(Renderer::new) {
+            Some(Ok(r)) => (Some(r), None),
+            Some(Err(e)) => (None, Some(e)),
+            None => (None, Some("no canvas".to_string())),
+        };
+        let (params, mut notices) = params::parse_query(query);
+        let (params, state, curves, mesh) = match model::compute(&params) {
+            Ok(out) => (params, out.state, out.curves, out.mesh),
+            Err(e) => {
+                // A combination the laws refuse: open on the defaults and say so.
+                notices.push(Notice {
+                    key: "query".into(),
+                    message: format!("{e}; opened with the default tablet instead"),
+                });
+                let p = Params::default();
+                let out = model::compute(&p).expect("the default params compute");
+                (p, out.state, out.curves, out.mesh)
+            }
+        };
+        let mut lab = Lab {
+            params,
+            notices,
+            triangles: mesh.triangle_count(),
+            state,
+            curves,
+            renderer,
+            webgl_error,
+            css_size: (1.0, 1.0, 1.0),
+        };
+        lab.upload_mesh(&mesh);
+        lab
+    }
+
+    /// The parameter table the shell builds its controls from.
+    #[wasm_bindgen(js_name = paramTable)]
+    pub fn param_table() -> JsValue {
+        to_js(&dto::param_table())
+    }
+
+    /// Why there is no 3D view, if there is none.
+    #[wasm_bindgen(getter, js_name = webglError)]
+    pub fn webgl_error(&self) -> Option<String> {
+        self.webgl_error.clone()
+    }
+
+    /// Replaces the whole state from a URL query. Returns the state.
+    #[wasm_bindgen(js_name = setQuery)]
+    pub fn set_query(&mut self, query: &str) -> JsValue {
+        let (params, notices) = params::parse_query(query);
+        self.apply(params, notices);
+        self.state_js()
+    }
+
+    /// Applies a partial update `{ key: value }` (URL keys; numbers, strings or booleans) over the
+    /// current state, through the same validation as a URL. Returns the state, with the notices
+    /// of this update.
+    pub fn update(&mut self, partial: JsValue) -> JsValue {
+        let mut pairs = Vec::new();
+        let mut notices = Vec::new();
+        if let Some(obj) = partial.dyn_ref::<Object>() {
+            for entry in Object::entries(obj).iter() {
+                let entry: js_sys::Array = entry.unchecked_into();
+                let key = entry.get(0).as_string().unwrap_or_default();
+                let value = entry.get(1);
+                let text = if let Some(s) = value.as_string() {
+                    s
+                } else if let Some(n) = value.as_f64() {
+                    n.to_string()
+                } else if let Some(b) = value.as_bool() {
+                    if b { "1" } else { "0" }.to_string()
+                } else {
+                    notices.push(Notice {
+                        key: key.clone(),
+                        message: format!("{key} must be a number or a string; ignored"),
+                    });
+                    continue;
+                };
+                pairs.push((key, text));
+            }
+        } else {
+            notices.push(Notice {
+                key: "update".into(),
+                message: "setParams expects an object such as { F: 2.5 }; nothing changed".into(),
+            });
+        }
+        let (params, mut more) = params::update(&self.params, &pairs);
+        notices.append(&mut more);
+        self.apply(params, notices);
+        self.state_js()
+    }
+
+    /// `{ params, outputs, query, notices }`.
+    pub fn state(&self) -> JsValue {
+        self.state_js()
+    }
+
+    /// The canonical share-link query of the current state.
+    pub fn query(&self) -> String {
+        self.params.to_query()
+    }
+
+    /// The theory curves as Float64Arrays, sampled at common forces.
+    pub fn curves(&self) -> JsValue {
+        let c = &self.curves;
+        let out = Object::new();
+        let arrays: [(&str, &[f64]); 6] = [
+            ("force_n", &c.force_n),
+            ("displacement_mm", &c.displacement_mm),
+            ("contact_radius_mm", &c.contact_radius_mm),
+            ("pde_contact_radius_mm", &c.pde_contact_radius_mm),
+            ("height_mm", &c.height_mm),
+            ("hertz_displacement_mm", &c.hertz_displacement_mm),
+        ];
+        for (k, v) in arrays {
+            let _ = Reflect::set(&out, &k.into(), &Float64Array::from(v).into());
+        }
+        let _ = Reflect::set(&out, &"key".into(), &c.key.clone().into());
+        out.into()
+    }
+
+    /// Identifies the current curves: unchanged while only the force or the view moves.
+    #[wasm_bindgen(getter, js_name = curvesKey)]
+    pub fn curves_key(&self) -> String {
+        self.curves.key.clone()
+    }
+
+    /// Sets the canvas size: CSS pixels and the device pixel ratio (sharp on high-DPI screens).
+    pub fn resize(&mut self, css_width: f64, css_height: f64, device_pixel_ratio: f64) {
+        self.css_size = (css_width, css_height, device_pixel_ratio);
+        if let Some(r) = &mut self.renderer {
+            let px = |v: f64| (v * device_pixel_ratio).round().clamp(1.0, 8192.0) as u32;
+            r.resize(px(css_width), px(css_height));
+        }
+    }
+
+    /// Draws one frame. Returns false when there is no 3D view.
+    pub fn render(&mut self) -> bool {
+        let p = &self.params;
+        match &mut self.renderer {
+            Some(r) => {
+                r.set_view(
+                    p.view_azimuth_deg as f32,
+                    p.view_elevation_deg as f32,
+                    p.view_zoom as f32,
+                );
+                r.render();
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// CSS pixels per mm at the tablet's centre (the scale bar); 0 without a 3D view.
+    #[wasm_bindgen(js_name = pixelsPerMm)]
+    pub fn pixels_per_mm(&self) -> f64 {
+        match &self.renderer {
+            Some(r) => r.pixels_per_mm(self.params.view_zoom as f32) as f64 / self.css_size.2,
+            None => 0.0,
+        }
+    }
+
+    /// Re-creates the GPU side after a lost WebGL context came back.
+    #[wasm_bindgen(js_name = restoreContext)]
+    pub fn restore_context(&mut self, canvas: &HtmlCanvasElement) -> bool {
+        match Renderer::new(canvas) {
+            Ok(r) => {
+                self.renderer = Some(r);
+                self.webgl_error = None;
+                let (w, h, dpr) = self.css_size;
+                self.resize(w, h, dpr);
+                if let Ok(out) = model::compute_state(&self.params) {
+                    let mesh = out.1.mesh(&model::grid(&self.params));
+                    self.upload_mesh(&mesh);
+                }
+                true
+            }
+            Err(e) => {
+                self.webgl_error = Some(e);
+                false
+            }
+        }
+    }
+}
+
+impl Lab {
+    /// Computes the new params; on a refusal keeps the last good state and adds a notice.
+    fn apply(&mut self, params: Params, mut notices: Vec<Notice>) {
+        let curves_stale = Curves::key_of(&params) != self.curves.key;
+        let view_only = params_differ_only_in_view(&self.params, &params);
+        if view_only {
+            self.params = params;
+            self.notices = notices;
+            return;
+        }
+        let result = model::compute_state(&params).and_then(|(state, shape)| {
+            let curves = if curves_stale {
+                Some(model::compute_curves(&params)?)
+            } else {
+                None
+            };
+            Ok((state, shape, curves))
+        });
+        match result {
+            Ok((state, shape, curves)) => {
+                let mesh = shape.mesh(&model::grid(&params));
+                self.triangles = mesh.triangle_count();
+                self.upload_mesh_for(&mesh, &params, &state);
+                self.params = params;
+                self.state = state;
+                if let Some(c) = curves {
+                    self.curves = c;
+                }
+            }
+            Err(e) => notices.push(Notice {
+                key: "model".into(),
+                message: format!("{e}; kept the previous state"),
+            }),
+        }
+        self.notices = notices;
+    }
+
+    fn upload_mesh(&mut self, mesh: &crate::mesh::TriangleMesh) {
+        let (params, state) = (self.params.clone(), self.state.clone());
+        self.upload_mesh_for(mesh, &params, &state);
+    }
+
+    fn upload_mesh_for(
+        &mut self,
+        mesh: &crate::mesh::TriangleMesh,
+        params: &Params,
+        state: &State,
+    ) {
+        if let Some(r) = &mut self.renderer {
+            let (center_z, scene_radius) = match params.shape {
+                Shape::Sphere => (0.0, params.radius_mm),
+                Shape::Cylinder => (
+                    state.height_mm / 2.0,
+                    params.radius_mm.max(params.height_mm / 2.0),
+                ),
+            };
+            r.set_tablet(
+                mesh,
+                center_z as f32,
+                (state.height_mm / 2.0) as f32,
+                scene_radius as f32,
+            );
+        }
+    }
+
+    fn state_js(&self) -> JsValue {
+        #[derive(serde::Serialize)]
+        struct View {
+            params: ParamsView,
+            outputs: OutputsView,
+            query: String,
+            notices: Vec<NoticeView>,
+            webgl: bool,
+            webgl_error: Option<String>,
+        }
+        to_js(&View {
+            params: ParamsView::from(&self.params),
+            outputs: OutputsView::new(&self.state, self.triangles),
+            query: self.params.to_query(),
+            notices: self.notices.iter().map(NoticeView::from).collect(),
+            webgl: self.renderer.is_some(),
+            webgl_error: self.webgl_error.clone(),
+        })
+    }
+}
+
+/// True when only the camera changed: nothing to recompute.
+fn params_differ_only_in_view(a: &Params, b: &Params) -> bool {
+    let strip = |p: &Params| Params {
+        view_azimuth_deg: 0.0,
+        view_elevation_deg: 0.0,
+        view_zoom: 1.0,
+        ..p.clone()
+    };
+    strip(a) == strip(b)
+}

@@ -1,0 +1,115 @@
+//! wasm-bindgen-test of the wasm handle, in headless Chromium (`./build.sh test`).
+#![cfg(target_arch = "wasm32")]
+
+use tablet_crushing_lab::web::Lab;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn get(v: &JsValue, path: &[&str]) -> JsValue {
+    path.iter().fold(v.clone(), |acc, k| {
+        js_sys::Reflect::get(&acc, &JsValue::from_str(k)).unwrap_or(JsValue::UNDEFINED)
+    })
+}
+
+fn num(v: &JsValue, path: &[&str]) -> f64 {
+    get(v, path).as_f64().unwrap_or(f64::NAN)
+}
+
+fn canvas() -> web_sys::HtmlCanvasElement {
+    let doc = web_sys::window().unwrap().document().unwrap();
+    let c = doc.create_element("canvas").unwrap();
+    let c: web_sys::HtmlCanvasElement = c.dyn_into().unwrap();
+    c.set_width(320);
+    c.set_height(240);
+    doc.body().unwrap().append_child(&c).unwrap();
+    c
+}
+
+#[wasm_bindgen_test]
+fn opens_on_the_default_state_and_draws() {
+    let c = canvas();
+    let mut lab = Lab::new(Some(c), "");
+    assert!(lab.webgl_error().is_none(), "{:?}", lab.webgl_error());
+    lab.resize(320.0, 240.0, 1.0);
+    assert!(lab.render());
+    let s = lab.state();
+    assert_eq!(
+        get(&s, &["params", "preset"]).as_string().unwrap(),
+        "kostrolith-sphere"
+    );
+    assert_eq!(
+        get(&s, &["outputs", "regime"]).as_string().unwrap(),
+        "elastic-plastic"
+    );
+    assert_eq!(num(&s, &["outputs", "cells"]), 2000.0);
+    assert!(num(&s, &["outputs", "displacement_mm"]) > 0.0);
+    assert!(lab.pixels_per_mm() > 0.0);
+}
+
+#[wasm_bindgen_test]
+fn without_a_canvas_the_numbers_still_work() {
+    let mut lab = Lab::new(None, "F=1");
+    assert!(lab.webgl_error().is_some());
+    assert!(!lab.render());
+    let s = lab.state();
+    assert_eq!(num(&s, &["params", "F"]), 1.0);
+    assert_eq!(
+        get(&s, &["outputs", "regime"]).as_string().unwrap(),
+        "elastic"
+    );
+}
+
+#[wasm_bindgen_test]
+fn update_goes_through_validation_and_reports_notices() {
+    let mut lab = Lab::new(None, "");
+    let partial = js_sys::Object::new();
+    js_sys::Reflect::set(&partial, &"E".into(), &JsValue::from_f64(-5.0)).unwrap();
+    js_sys::Reflect::set(&partial, &"F".into(), &JsValue::from_str("abc")).unwrap();
+    let s = lab.update(partial.into());
+    let notices: js_sys::Array = get(&s, &["notices"]).dyn_into().unwrap();
+    assert_eq!(notices.length(), 2, "one notice per bad value");
+    assert_eq!(
+        num(&s, &["params", "E"]),
+        1.0,
+        "E clamped to the table's minimum"
+    );
+    assert!(num(&s, &["outputs", "displacement_mm"]).is_finite());
+    // Not an object: a notice, nothing changes.
+    let before = lab.query();
+    let s = lab.update(JsValue::from_f64(3.0));
+    assert_eq!(lab.query(), before);
+    assert_eq!(js_sys::Array::from(&get(&s, &["notices"])).length(), 1);
+}
+
+#[wasm_bindgen_test]
+fn the_query_restores_exactly_the_same_outputs() {
+    let mut a = Lab::new(None, "preset=lactose-cylinder-5mm&F=123.456789&fric=0.37");
+    let b = Lab::new(None, &a.query());
+    let (sa, sb) = (a.state(), b.state());
+    for k in [
+        "displacement_mm",
+        "height_mm",
+        "volume_mm3",
+        "contact_radius_mm",
+    ] {
+        assert_eq!(num(&sa, &["outputs", k]), num(&sb, &["outputs", k]), "{k}");
+    }
+    let partial = js_sys::Object::new();
+    js_sys::Reflect::set(&partial, &"F".into(), &JsValue::from_f64(0.1 + 0.2)).unwrap();
+    a.update(partial.into());
+    let c = Lab::new(None, &a.query());
+    assert_eq!(num(&c.state(), &["params", "F"]), 0.1 + 0.2);
+}
+
+#[wasm_bindgen_test]
+fn curves_cross_as_float64_arrays() {
+    let lab = Lab::new(None, "");
+    let c = lab.curves();
+    let f: js_sys::Float64Array = get(&c, &["force_n"]).dyn_into().unwrap();
+    let w: js_sys::Float64Array = get(&c, &["displacement_mm"]).dyn_into().unwrap();
+    assert!(f.length() > 100);
+    assert_eq!(f.length(), w.length());
+    assert_eq!(get(&c, &["key"]).as_string().unwrap(), lab.curves_key());
+}

@@ -1,0 +1,147 @@
+// Linked charts with uPlot: every chart has the force on x, so one cursor sync links them, and a
+// click or drag anywhere on a chart sets the force. The curves come from Rust as Float64Arrays.
+
+import uPlot from './vendor/uPlot.esm.js';
+
+// Okabe–Ito colours: distinguishable with the common colour-vision deficiencies.
+const COLOR = { model: '#0072B2', pde: '#D55E00', hertz: '#999999', point: '#000000', yield: '#009E73' };
+
+function drawMarkers(u, points) {
+  const ctx = u.ctx;
+  ctx.save();
+  for (const p of points) {
+    if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) continue;
+    const x = u.valToPos(p.x, 'x', true);
+    const y = u.valToPos(p.y, p.scale || 'y', true);
+    ctx.beginPath();
+    ctx.fillStyle = p.fill;
+    ctx.strokeStyle = '#ffffff';
+    ctx.lineWidth = 2 * devicePixelRatio;
+    const r = (p.r || 5) * devicePixelRatio;
+    if (p.shape === 'diamond') {
+      ctx.moveTo(x, y - r); ctx.lineTo(x + r, y); ctx.lineTo(x, y + r); ctx.lineTo(x - r, y); ctx.closePath();
+    } else {
+      ctx.arc(x, y, r, 0, 2 * Math.PI);
+    }
+    ctx.fill();
+    ctx.stroke();
+  }
+  ctx.restore();
+}
+
+export class Charts {
+  constructor(containers, onForce) {
+    this.onForce = onForce;
+    this.markers = [[], [], []];
+    this.containers = containers;
+    this.key = null;
+    this.plots = [];
+    this.sync = uPlot.sync('tablet-force');
+  }
+
+  options(i, title, yLabel, series) {
+    const self = this;
+    const c = this.containers[i];
+    return {
+      title: '',
+      width: Math.max(200, c.clientWidth),
+      height: Math.max(140, Math.min(220, c.clientWidth * 0.6)),
+      scales: { x: { time: false } },
+      legend: { show: true, live: false },
+      cursor: { sync: { key: this.sync.key }, drag: { x: false, y: false }, points: { show: false } },
+      axes: [
+        { label: 'Force F (N)', size: 40, labelSize: 18 },
+        { label: yLabel, size: 60, labelSize: 18 },
+      ],
+      series: [{ label: 'F (N)' }, ...series],
+      hooks: {
+        draw: [u => drawMarkers(u, self.markers[i])],
+        ready: [u => self.attachPointer(u)],
+      },
+    };
+  }
+
+  // Click or drag on the plot area sets the force.
+  attachPointer(u) {
+    const over = u.over;
+    let dragging = false;
+    const setFrom = e => {
+      const rect = over.getBoundingClientRect();
+      const f = u.posToVal(e.clientX - rect.left, 'x');
+      if (Number.isFinite(f)) this.onForce(Math.max(0, f));
+    };
+    over.addEventListener('pointerdown', e => { dragging = true; over.setPointerCapture(e.pointerId); setFrom(e); });
+    over.addEventListener('pointermove', e => { if (dragging) setFrom(e); });
+    const stop = () => { dragging = false; };
+    over.addEventListener('pointerup', stop);
+    over.addEventListener('pointercancel', stop);
+    over.style.cursor = 'crosshair';
+  }
+
+  build(state, curves) {
+    for (const p of this.plots) p.destroy();
+    for (const c of this.containers) c.replaceChildren();
+    const sphere = state.params.shape === 'sphere';
+    const paper = state.params.yield === 'paper';
+    const f = Array.from(curves.force_n);
+    const s1 = [{ label: sphere ? 'ω, Eqs. 2–3 (mm)' : 'stroke, Eq. 1 (mm)', stroke: COLOR.model, width: 2 }];
+    const d1 = [f, Array.from(curves.displacement_mm)];
+    if (sphere && paper) {
+      s1.push({ label: 'Hertz, Eq. 2 continued (mm)', stroke: COLOR.hertz, width: 1.5, dash: [6, 4] });
+      d1.push(Array.from(curves.hertz_displacement_mm));
+    }
+    const s2 = sphere
+      ? [{ label: 'r_c, Eq. 6 (mm)', stroke: COLOR.model, width: 2 },
+         { label: 'PDE, Eq. 26 (mm)', stroke: COLOR.pde, width: 1.5, dash: [4, 3] }]
+      : [{ label: 'top radius, PDE Eq. 26 (mm)', stroke: COLOR.pde, width: 2 }];
+    const d2 = sphere
+      ? [f, Array.from(curves.contact_radius_mm), Array.from(curves.pde_contact_radius_mm)]
+      : [f, Array.from(curves.pde_contact_radius_mm)];
+    const s3 = [{ label: 'height, PDE spine Eq. 25 (mm)', stroke: COLOR.pde, width: 2 }];
+    const d3 = [f, Array.from(curves.height_mm)];
+    const defs = [
+      [sphere ? 'Displacement ω (mm)' : 'Stroke (mm)', s1, d1],
+      ['Contact radius (mm)', s2, d2],
+      ['Height (mm)', s3, d3],
+    ];
+    this.plots = defs.map(([yl, s, d], i) => {
+      const u = new uPlot(this.options(i, '', yl, s), d, this.containers[i]);
+      this.sync.sub(u);
+      return u;
+    });
+    this.key = curves.key;
+  }
+
+  // Current point and yield markers; redraws without rebuilding.
+  show(state, curves) {
+    if (curves.key !== this.key) this.build(state, curves);
+    const o = state.outputs;
+    const F = o.force_n;
+    const m0 = [{ x: F, y: o.displacement_mm, fill: COLOR.point, r: 6 }];
+    if (o.yield_force_n !== null) {
+      m0.push({ x: o.yield_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond' });
+      if (o.plastic_onset_force_n !== null && o.plastic_onset_force_n > o.yield_force_n * (1 + 1e-9)) {
+        m0.push({ x: o.plastic_onset_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond' });
+      }
+    }
+    this.markers[0] = m0;
+    this.markers[1] = state.params.shape === 'sphere'
+      ? [{ x: F, y: o.contact_radius_mm, fill: COLOR.point, r: 6 }, { x: F, y: o.pde_contact_radius_mm, fill: COLOR.pde, r: 4 }]
+      : [{ x: F, y: o.pde_contact_radius_mm, fill: COLOR.point, r: 6 }];
+    this.markers[2] = [{ x: F, y: o.height_mm, fill: COLOR.point, r: 6 }];
+    for (const p of this.plots) p.redraw(false, false);
+    // Machine-readable current point, for tests and assistive tech.
+    this.containers.forEach((c, i) => {
+      const mk = this.markers[i][0];
+      c.dataset.pointX = String(mk.x);
+      c.dataset.pointY = String(mk.y);
+    });
+  }
+
+  resize() {
+    this.plots.forEach((p, i) => {
+      const w = Math.max(200, this.containers[i].clientWidth);
+      p.setSize({ width: w, height: Math.max(140, Math.min(220, w * 0.6)) });
+    });
+  }
+}

@@ -1,0 +1,131 @@
+// Controls built from the Rust parameter table: a slider and a typed field per number, a select
+// per choice, a checkbox per toggle. Every change goes to `onChange({ key: value })`; the values
+// shown always come back from Rust (`show(state)`), never from the control itself.
+
+const SLIDER_STEPS = 1000;
+
+function el(tag, attrs = {}, text) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+// Slider position in [0, SLIDER_STEPS] <-> value, linear or logarithmic.
+function toSlider(spec, min, max, v) {
+  if (max <= min) return 0;
+  const t = spec.log && min > 0
+    ? Math.log(v / min) / Math.log(max / min)
+    : (v - min) / (max - min);
+  return Math.round(Math.min(1, Math.max(0, t)) * SLIDER_STEPS);
+}
+function fromSlider(spec, min, max, s) {
+  const t = s / SLIDER_STEPS;
+  const v = spec.log && min > 0 ? min * Math.pow(max / min, t) : min + t * (max - min);
+  if (spec.integer) return Math.round(v);
+  // Four significant figures: a slider's resolution, not more.
+  return Number(v.toPrecision(4));
+}
+
+export function formatNumber(v, digits = 4) {
+  if (v === null || v === undefined || !Number.isFinite(v)) return '–';
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  if (a >= 1e5 || a < 1e-3) return v.toExponential(digits - 1);
+  return Number(v.toPrecision(digits)).toString();
+}
+
+export class Controls {
+  constructor(form, table, onChange) {
+    this.form = form;
+    this.onChange = onChange;
+    this.rows = new Map();
+    this.ranges = new Map();
+    const groups = new Map();
+    const groupTitles = { material: 'Material', load: 'Load', model: 'Model', view: 'View' };
+    for (const spec of table) {
+      let fs = groups.get(spec.group);
+      if (!fs) {
+        fs = el('fieldset', { class: `group group-${spec.group}` });
+        fs.append(el('legend', {}, groupTitles[spec.group] || spec.group));
+        groups.set(spec.group, fs);
+        form.append(fs);
+      }
+      fs.append(this.build(spec));
+    }
+  }
+
+  build(spec) {
+    const id = `param-${spec.key}`;
+    const row = el('div', { class: `param param-${spec.kind}${spec.essential ? ' essential' : ''}`, 'data-key': spec.key });
+    const unit = spec.unit ? ` (${spec.unit})` : '';
+    const label = el('label', { for: id }, spec.label + unit);
+    const help = el('small', { id: `${id}-help`, class: 'help' }, spec.help);
+    const entry = { spec, row };
+    if (spec.kind === 'number') {
+      const slider = el('input', {
+        type: 'range', id, min: 0, max: SLIDER_STEPS, step: 1,
+        'aria-describedby': `${id}-help`,
+      });
+      const field = el('input', {
+        type: 'number', id: `${id}-field`, 'aria-label': `${spec.label}${unit}, typed value`,
+        step: 'any', inputmode: 'decimal',
+      });
+      slider.addEventListener('input', () => {
+        const [min, max] = this.range(spec);
+        const v = fromSlider(spec, min, max, Number(slider.value));
+        field.value = v;
+        slider.setAttribute('aria-valuetext', `${formatNumber(v)} ${spec.unit}`);
+        this.onChange({ [spec.key]: v });
+      });
+      // Typed values apply on Enter or leaving the field, so half-typed numbers are not clamped.
+      field.addEventListener('change', () => {
+        if (field.value.trim() === '') return;
+        this.onChange({ [spec.key]: field.value });
+      });
+      row.append(label, el('div', { class: 'inputs' }), help);
+      row.querySelector('.inputs').append(slider, field);
+      Object.assign(entry, { slider, field });
+    } else if (spec.kind === 'choice') {
+      const select = el('select', { id, 'aria-describedby': `${id}-help` });
+      for (const c of spec.choices) select.append(el('option', { value: c.id }, c.label));
+      select.addEventListener('change', () => this.onChange({ [spec.key]: select.value }));
+      row.append(label, select, help);
+      entry.select = select;
+    } else {
+      const box = el('input', { type: 'checkbox', id, 'aria-describedby': `${id}-help` });
+      box.addEventListener('change', () => this.onChange({ [spec.key]: box.checked }));
+      row.append(box, label, help);
+      entry.box = box;
+    }
+    this.rows.set(spec.key, entry);
+    return row;
+  }
+
+  // The force's range depends on the material; the others are the table's.
+  range(spec) {
+    return this.ranges.get(spec.key) || [spec.min, spec.max];
+  }
+
+  show(state) {
+    const p = state.params;
+    this.ranges.set('F', [0, state.outputs.force_max_n]);
+    for (const [key, entry] of this.rows) {
+      const v = p[key];
+      entry.row.classList.toggle('not-applicable',
+        (key === 'h' || key === 'fric') ? p.shape !== 'cylinder' : key === 'sy' ? p.shape !== 'sphere' : false);
+      if (entry.slider) {
+        const [min, max] = this.range(entry.spec);
+        if (document.activeElement !== entry.slider) entry.slider.value = toSlider(entry.spec, min, max, v);
+        if (document.activeElement !== entry.field) entry.field.value = v;
+        entry.field.min = min;
+        entry.field.max = max;
+        entry.slider.setAttribute('aria-valuetext', `${formatNumber(v)} ${entry.spec.unit}`);
+      } else if (entry.select) {
+        entry.select.value = v;
+      } else if (entry.box) {
+        entry.box.checked = !!v;
+      }
+    }
+  }
+}

@@ -1,0 +1,303 @@
+// The shell: boots the wasm core, passes inputs to it and shows what it returns. Data flows one
+// way: input → lab.update() (Rust validates) → state → views (3D, charts, readouts, URL).
+// Nothing from the URL or from Rust is ever inserted as HTML: only textContent and attributes.
+
+import init, { Lab } from './pkg/tablet_crushing_lab.js';
+import { Controls, formatNumber } from './controls.js';
+import { Charts } from './charts.js';
+
+const $ = id => document.getElementById(id);
+const embed = new URLSearchParams(location.search).get('embed') === '1';
+
+function fatal(message) {
+  const box = $('fatal');
+  box.textContent = message;
+  box.hidden = false;
+  $('app').setAttribute('aria-busy', 'false');
+}
+
+let resolveReady, rejectReady;
+const ready = new Promise((res, rej) => { resolveReady = res; rejectReady = rej; });
+ready.catch(() => {});
+
+// A panic in Rust is reported here before the module traps: the page says so instead of freezing.
+window.__tabletSimPanic = message => {
+  fatal(`Internal error in the simulation: ${message}. The last values stay on screen; reload the page to continue.`);
+};
+
+const READOUTS = [
+  ['displacement_mm', 'Displacement', 'mm', o => o.shape === 'sphere' ? 'Displacement ω (both platens)' : 'Platen stroke (shortening)'],
+  ['contact_radius_mm', 'Contact radius', 'mm', o => o.shape === 'sphere' ? 'Contact radius r_c (Eq. 6)' : 'Top-face radius (Eq. 26)'],
+  ['pde_contact_radius_mm', 'Contact radius, PDE (Eq. 26)', 'mm'],
+  ['mechanical_contact_radius_mm', 'Mechanical contact radius √(r_s ω/2)', 'mm'],
+  ['height_mm', 'Height (PDE spine, Eq. 25)', 'mm'],
+  ['yield_force_n', 'Yield force F_y', 'N'],
+  ['yield_displacement_mm', 'Yield displacement ω′', 'mm'],
+  ['plastic_onset_force_n', 'Eq. 3 starts at', 'N'],
+  ['regime', 'Regime', ''],
+  ['volume_mm3', 'Volume (PDE solid)', 'mm³'],
+  ['residual_displacement_mm', 'Residual ω after unloading', 'mm'],
+  ['energy_absorbed_nmm', 'Energy absorbed', 'N·mm'],
+  ['cells', 'Cells (u × w × v)', ''],
+];
+const COEFFICIENTS = [
+  ['a_00z_mm', 'a₀₀z'], ['a_01z_mm', 'a₀₁z'], ['a_02z_mm', 'a₀₂z'], ['a_03z_mm', 'a₀₃z'],
+  ['a_1x_at_1_mm', 'A₁x(1)'], ['a_1y_at_1_mm', 'A₁y(1)'], ['b_1x_at_1_mm', 'B₁x(1)'], ['b_1y_at_1_mm', 'B₁y(1)'],
+  ['max_higher_mode_mm', 'max |n ≥ 2 coefficient|'], ['max_remainder_mm', 'max |R|'],
+];
+
+function buildDl(dl, rows, prefix) {
+  const cells = new Map();
+  for (const [key, label] of rows) {
+    const dt = document.createElement('dt');
+    dt.textContent = label;
+    const dd = document.createElement('dd');
+    dd.id = `${prefix}-${key}`;
+    dd.dataset.key = key;
+    dl.append(dt, dd);
+    cells.set(key, { dt, dd });
+  }
+  return cells;
+}
+
+function showValue(cell, value, unit) {
+  const text = typeof value === 'number' ? `${formatNumber(value)}${unit ? ' ' + unit : ''}` : (value ?? '–');
+  cell.dd.textContent = text;
+  cell.dd.dataset.value = value === null || value === undefined ? '' : String(value);
+  const na = value === null || value === undefined;
+  cell.dt.hidden = na;
+  cell.dd.hidden = na;
+}
+
+async function main() {
+  if (embed) document.body.classList.add('embed');
+  try {
+    await init();
+  } catch (e) {
+    fatal(`The simulation could not be loaded (${e && e.message ? e.message : e}). It needs a browser with WebAssembly.`);
+    rejectReady(e);
+    return;
+  }
+  const canvas = $('view');
+  const lab = new Lab(canvas, location.search);
+  let state = lab.state();
+  let curves = lab.curves();
+
+  const readoutCells = buildDl($('readouts'), READOUTS, 'out');
+  const coefficientCells = buildDl($('coefficients'), COEFFICIENTS, 'coef');
+  const controls = new Controls($('control-form'), Lab.paramTable(), partial => apply(partial));
+  const charts = new Charts(
+    [$('chart-displacement'), $('chart-radius'), $('chart-height')],
+    force => apply({ F: force }),
+  );
+
+  if (lab.webglError) {
+    canvas.hidden = true;
+    $('scale').hidden = true;
+    const msg = $('webgl-message');
+    msg.textContent = `The 3D view needs WebGL2 (${lab.webglError}). The readouts and charts below still work.`;
+    msg.hidden = false;
+  }
+
+  function showNotices(notices) {
+    const box = $('notices');
+    box.replaceChildren();
+    if (!notices.length) { box.hidden = true; return; }
+    const title = document.createElement('strong');
+    title.textContent = 'Some values were adjusted: ';
+    const list = document.createElement('ul');
+    for (const n of notices) {
+      const li = document.createElement('li');
+      li.textContent = n.message;
+      li.dataset.key = n.key;
+      list.append(li);
+    }
+    const close = document.createElement('button');
+    close.type = 'button';
+    close.textContent = 'Dismiss';
+    close.addEventListener('click', () => { box.hidden = true; });
+    box.append(title, list, close);
+    box.hidden = false;
+  }
+
+  function showReadouts() {
+    const o = state.outputs;
+    for (const [key, label, unit, labelFor] of READOUTS) {
+      const cell = readoutCells.get(key);
+      if (labelFor) cell.dt.textContent = labelFor(o);
+      showValue(cell, o[key], unit);
+    }
+    for (const [key] of COEFFICIENTS) showValue(coefficientCells.get(key), o.coefficients[key], 'mm');
+    $('convention').textContent = o.shape === 'sphere' ? `Yield point: ${o.convention_description}` : 'Cylinder: Ahmat law, Eq. 1 (linear, no yield).';
+    const warnings = $('warnings');
+    warnings.replaceChildren();
+    for (const w of o.warnings) {
+      const li = document.createElement('li');
+      li.textContent = w.message;
+      li.dataset.id = w.id;
+      warnings.append(li);
+    }
+    $('app').dataset.regime = o.regime;
+  }
+
+  function showScale() {
+    const ppm = lab.pixelsPerMm();
+    if (!(ppm > 0)) return;
+    const target = 90 / ppm;
+    const p = Math.pow(10, Math.floor(Math.log10(target)));
+    const len = [1, 2, 5, 10].map(m => m * p).find(l => l * ppm >= 60) || target;
+    $('scale-bar').style.width = `${len * ppm}px`;
+    $('scale-label').textContent = `${formatNumber(len, 3)} mm`;
+  }
+
+  function syncUrl() {
+    const q = state.query + (embed ? '&embed=1' : '');
+    history.replaceState(null, '', `${location.pathname}?${q}`);
+  }
+
+  let framePending = false;
+  function requestFrame() {
+    if (framePending) return;
+    framePending = true;
+    requestAnimationFrame(() => {
+      framePending = false;
+      try {
+        if (lab.render()) showScale();
+        canvas.dataset.frames = String(Number(canvas.dataset.frames || 0) + 1);
+      } catch (e) {
+        fatal(`Drawing failed: ${e.message || e}`);
+      }
+    });
+  }
+
+  const VIEW_KEYS = ['az', 'el', 'zoom'];
+  function refresh(viewOnly) {
+    controls.show(state);
+    if (!viewOnly) {
+      if (curves.key !== lab.curvesKey) curves = lab.curves();
+      showReadouts();
+      charts.show(state, curves);
+    }
+    syncUrl();
+    requestFrame();
+  }
+
+  function apply(partial) {
+    state = lab.update(partial);
+    showNotices(state.notices);
+    const keys = Object.keys(partial);
+    refresh(keys.length > 0 && keys.every(k => VIEW_KEYS.includes(k)));
+    window.dispatchEvent(new CustomEvent('tablet-sim:change', { detail: state }));
+    return state;
+  }
+
+  // Sizing: CSS decides the box, the canvas follows in device pixels.
+  const box = $('canvas-box');
+  const resize = () => {
+    const r = box.getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    canvas.width = Math.max(1, Math.round(r.width * dpr));
+    canvas.height = Math.max(1, Math.round(r.height * dpr));
+    lab.resize(r.width, r.height, dpr);
+    charts.resize();
+    requestFrame();
+  };
+  new ResizeObserver(resize).observe(box);
+
+  // Orbit and zoom: pointer (mouse, pen, touch), wheel when focused, keyboard.
+  let drag = null;
+  const pointers = new Map();
+  canvas.addEventListener('pointerdown', e => {
+    canvas.focus();
+    canvas.setPointerCapture(e.pointerId);
+    pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    drag = { x: e.clientX, y: e.clientY };
+  });
+  canvas.addEventListener('pointermove', e => {
+    if (!pointers.has(e.pointerId)) return;
+    const prev = pointers.get(e.pointerId);
+    pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    if (pointers.size === 2) {
+      const [a, b] = [...pointers.values()];
+      const others = [...pointers.entries()].find(([id]) => id !== e.pointerId)[1];
+      const d0 = Math.hypot(prev.x - others.x, prev.y - others.y);
+      const d1 = Math.hypot(a.x - b.x, a.y - b.y);
+      if (d0 > 0) orbitBy(0, 0, d1 / d0);
+      return;
+    }
+    if (!drag) return;
+    orbitBy(-(e.clientX - drag.x) * 0.5, (e.clientY - drag.y) * 0.5, 1);
+    drag = { x: e.clientX, y: e.clientY };
+  });
+  const endPointer = e => { pointers.delete(e.pointerId); if (!pointers.size) drag = null; };
+  canvas.addEventListener('pointerup', endPointer);
+  canvas.addEventListener('pointercancel', endPointer);
+  canvas.addEventListener('wheel', e => {
+    if (document.activeElement !== canvas) return; // the page scrolls unless the view has focus
+    e.preventDefault();
+    orbitBy(0, 0, Math.exp(-e.deltaY * 0.001));
+  }, { passive: false });
+  canvas.addEventListener('keydown', e => {
+    const step = e.shiftKey ? 15 : 5;
+    const moves = { ArrowLeft: [-step, 0, 1], ArrowRight: [step, 0, 1], ArrowUp: [0, step, 1], ArrowDown: [0, -step, 1], '+': [0, 0, 1.1], '=': [0, 0, 1.1], '-': [0, 0, 1 / 1.1] };
+    const m = moves[e.key];
+    if (!m) return;
+    e.preventDefault();
+    orbitBy(...m);
+  });
+  function orbitBy(dAz, dEl, zoomFactor) {
+    const p = state.params;
+    let az = p.az + dAz;
+    az = ((az + 180) % 360 + 360) % 360 - 180;
+    const el = Math.max(-85, Math.min(85, p.el + dEl));
+    const zoom = Math.max(0.25, Math.min(8, p.zoom * zoomFactor));
+    apply({ az: Number(az.toFixed(1)), el: Number(el.toFixed(1)), zoom: Number(zoom.toPrecision(3)) });
+  }
+
+  // A lost context is restored; until then the last frame stays.
+  canvas.addEventListener('webglcontextlost', e => { e.preventDefault(); });
+  canvas.addEventListener('webglcontextrestored', () => {
+    if (lab.restoreContext(canvas)) resize();
+  });
+
+  // Share and embed.
+  $('copy-link').addEventListener('click', async () => {
+    const url = location.href;
+    try {
+      await navigator.clipboard.writeText(url);
+      $('copy-status').textContent = 'Link copied.';
+    } catch {
+      $('copy-status').textContent = `Copy this link: ${url}`;
+    }
+  });
+  const dialog = $('embed-dialog');
+  $('embed-button').addEventListener('click', () => {
+    const src = `${location.origin}${location.pathname}?${state.query}&embed=1`;
+    $('embed-snippet').value = `<iframe src="${src.replace(/"/g, '&quot;')}" width="800" height="600" style="border:0;max-width:100%" title="Tablet Crushing Lab" loading="lazy"></iframe>`;
+    dialog.showModal();
+  });
+  $('embed-close').addEventListener('click', () => dialog.close());
+  $('embed-copy').addEventListener('click', async () => {
+    try { await navigator.clipboard.writeText($('embed-snippet').value); } catch { $('embed-snippet').select(); }
+  });
+
+  // Scripting API for course authors (README: "Scripting API").
+  window.tabletSim.getState = () => ({ params: { ...state.params }, outputs: structuredClone(state.outputs) });
+  window.tabletSim.setParams = partial => {
+    const s = apply(partial && typeof partial === 'object' ? partial : {});
+    return { params: { ...s.params }, outputs: structuredClone(s.outputs), warnings: s.outputs.warnings, notices: s.notices };
+  };
+  window.tabletSim.getCurves = () => lab.curves();
+
+  showNotices(state.notices);
+  refresh(false);
+  $('app').setAttribute('aria-busy', 'false');
+  document.body.dataset.ready = '1';
+  resolveReady(window.tabletSim);
+}
+
+window.tabletSim = { ready };
+main().catch(e => {
+  fatal(`The page failed to start: ${e && e.message ? e.message : e}`);
+  rejectReady(e);
+});
