@@ -183,10 +183,10 @@ fn grid_patch(
     }
 }
 
-/// The mesh of the solid χ(u, v, w) on `grid` (sanitized first): outer surface, end faces and,
-/// for a cut-away v range, the two cut planes; with `mirror_z` the solid reflected in
+/// The faces of the solid on `grid` (sanitized first) as node grids: outer surface, end faces
+/// and, for a cut-away v range, the two cut planes; with `mirror_z` the solid reflected in
 /// z = A_0z(0) is added and the u = 0 faces are left out, so the mirrored solid is closed.
-pub fn solid_mesh(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> TriangleMesh {
+fn patches(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> Vec<Patch> {
     let g = grid.sanitized();
     let full = g.is_full_turn();
     let (nu, nw, nv) = (g.u_divisions, g.w_divisions, g.v_divisions);
@@ -233,6 +233,42 @@ pub fn solid_mesh(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> T
             .collect();
         patches.extend(mirrored);
     }
+    patches
+}
+
+/// The edges of the cells on the visible faces of the solid (the grid lines of Fig. 5/6), as
+/// line segments in mm, for a renderer to draw over [`solid_mesh`]. Zero-length segments (at
+/// the spine, at a pole) are left out.
+pub fn cell_edges(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> Vec<[[f32; 3]; 2]> {
+    let mut edges = Vec::new();
+    for p in patches(solution, grid, mirror_z) {
+        let id = |i: usize, k: usize| i * p.nb + (k % p.nb);
+        let b_cells = if p.wrap_b { p.nb } else { p.nb - 1 };
+        let mut push = |a: usize, b: usize| {
+            let (qa, qb) = (p.nodes[a].0, p.nodes[b].0);
+            if qa.is_finite() && qb.is_finite() && qa.distance(qb) > 0.0 {
+                edges.push([qa.as_vec3().to_array(), qb.as_vec3().to_array()]);
+            }
+        };
+        for i in 0..p.na {
+            for k in 0..b_cells {
+                push(id(i, k), id(i, k + 1));
+            }
+        }
+        for i in 0..p.na - 1 {
+            for k in 0..p.nb {
+                push(id(i, k), id(i + 1, k));
+            }
+        }
+    }
+    edges
+}
+
+/// The mesh of the solid χ(u, v, w) on `grid` (sanitized first): outer surface, end faces and,
+/// for a cut-away v range, the two cut planes; with `mirror_z` the solid reflected in
+/// z = A_0z(0) is added and the u = 0 faces are left out, so the mirrored solid is closed.
+pub fn solid_mesh(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> TriangleMesh {
+    let patches = patches(solution, grid, mirror_z);
 
     // Degeneracy tolerance from the bounding box of all nodes.
     let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));

@@ -13,6 +13,7 @@ use web_sys::HtmlCanvasElement;
 use crate::contact::Shape;
 use crate::model::{self, Curves, State};
 use crate::params::{self, Notice, Params};
+use crate::shape::TabletShape;
 use dto::{NoticeView, OutputsView, ParamsView};
 use renderer::Renderer;
 
@@ -63,8 +64,8 @@ impl Lab {
             None => (None, Some("no canvas".to_string())),
         };
         let (params, mut notices) = params::parse_query(query);
-        let (params, state, curves, mesh) = match model::compute(&params) {
-            Ok(out) => (params, out.state, out.curves, out.mesh),
+        let computed = match compute_all(&params) {
+            Ok(c) => (params, c),
             Err(e) => {
                 // A combination the laws refuse: open on the defaults and say so.
                 notices.push(Notice {
@@ -72,21 +73,22 @@ impl Lab {
                     message: format!("{e}; opened with the default tablet instead"),
                 });
                 let p = Params::default();
-                let out = model::compute(&p).expect("the default params compute");
-                (p, out.state, out.curves, out.mesh)
+                let c = compute_all(&p).expect("the default params compute (tested natively)");
+                (p, c)
             }
         };
+        let (params, (state, shape, curves)) = computed;
         let mut lab = Lab {
             params,
             notices,
-            triangles: mesh.triangle_count(),
+            triangles: 0,
             state,
             curves,
             renderer,
             webgl_error,
             css_size: (1.0, 1.0, 1.0),
         };
-        lab.upload_mesh(&mesh);
+        lab.upload(&shape);
         lab
     }
 
@@ -227,9 +229,8 @@ impl Lab {
                 self.webgl_error = None;
                 let (w, h, dpr) = self.css_size;
                 self.resize(w, h, dpr);
-                if let Ok(out) = model::compute_state(&self.params) {
-                    let mesh = out.1.mesh(&model::grid(&self.params));
-                    self.upload_mesh(&mesh);
+                if let Ok((_, shape)) = model::compute_state(&self.params) {
+                    self.upload(&shape);
                 }
                 true
             }
@@ -261,11 +262,9 @@ impl Lab {
         });
         match result {
             Ok((state, shape, curves)) => {
-                let mesh = shape.mesh(&model::grid(&params));
-                self.triangles = mesh.triangle_count();
-                self.upload_mesh_for(&mesh, &params, &state);
                 self.params = params;
                 self.state = state;
+                self.upload(&shape);
                 if let Some(c) = curves {
                     self.curves = c;
                 }
@@ -278,27 +277,20 @@ impl Lab {
         self.notices = notices;
     }
 
-    fn upload_mesh(&mut self, mesh: &crate::mesh::TriangleMesh) {
-        let (params, state) = (self.params.clone(), self.state.clone());
-        self.upload_mesh_for(mesh, &params, &state);
-    }
-
-    fn upload_mesh_for(
-        &mut self,
-        mesh: &crate::mesh::TriangleMesh,
-        params: &Params,
-        state: &State,
-    ) {
+    /// Meshes the shape of the current params and hands it to the renderer.
+    fn upload(&mut self, shape: &TabletShape) {
+        let (p, state) = (&self.params, &self.state);
+        let grid = model::grid(p);
+        let mesh = shape.mesh(&grid);
+        self.triangles = mesh.triangle_count();
         if let Some(r) = &mut self.renderer {
-            let (center_z, scene_radius) = match params.shape {
-                Shape::Sphere => (0.0, params.radius_mm),
-                Shape::Cylinder => (
-                    state.height_mm / 2.0,
-                    params.radius_mm.max(params.height_mm / 2.0),
-                ),
+            let (center_z, scene_radius) = match p.shape {
+                Shape::Sphere => (0.0, p.radius_mm),
+                Shape::Cylinder => (state.height_mm / 2.0, p.radius_mm.max(p.height_mm / 2.0)),
             };
             r.set_tablet(
-                mesh,
+                &mesh,
+                &shape.cell_edges(&grid),
                 center_z as f32,
                 (state.height_mm / 2.0) as f32,
                 scene_radius as f32,
@@ -325,6 +317,11 @@ impl Lab {
             webgl_error: self.webgl_error.clone(),
         })
     }
+}
+
+fn compute_all(params: &Params) -> Result<(State, TabletShape, Curves), model::ModelError> {
+    let (state, shape) = model::compute_state(params)?;
+    Ok((state, shape, model::compute_curves(params)?))
 }
 
 /// True when only the camera changed: nothing to recompute.

@@ -3,9 +3,9 @@
 //! (`three_d::Context::from_gl_context`), with three-d's `window` feature off.
 
 use three_d::{
-    degrees, vec3, AmbientLight, Camera, ClearState, Context, CpuMaterial, CpuMesh,
-    DirectionalLight, Gm, Indices, Mat4, Mesh, PhysicalMaterial, Positions, RenderTarget, Srgba,
-    Vec3, Viewport,
+    degrees, vec3, vec4, AmbientLight, Camera, ClearState, ColorMaterial, Context, CpuMaterial,
+    CpuMesh, DirectionalLight, Gm, Indices, InnerSpace, InstancedMesh, Instances, Mat4, Mesh,
+    PhysicalMaterial, Positions, RenderTarget, Srgba, Vec3, Viewport,
 };
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlCanvasElement, WebGl2RenderingContext};
@@ -19,6 +19,8 @@ pub struct Renderer {
     context: Context,
     camera: Camera,
     tablet: Option<Gm<Mesh, PhysicalMaterial>>,
+    /// The cell edges of Fig. 5/6, as thin instanced cylinders.
+    edges: Option<Gm<InstancedMesh, ColorMaterial>>,
     platens: [Gm<Mesh, PhysicalMaterial>; 2],
     ambient: AmbientLight,
     key_light: DirectionalLight,
@@ -66,8 +68,9 @@ impl Renderer {
             0.01,
             1000.0,
         );
+        // Translucent, so the tablet stays visible between them from any elevation.
         let steel = CpuMaterial {
-            albedo: Srgba::new(150, 158, 170, 255),
+            albedo: Srgba::new(150, 158, 170, 110),
             metallic: 0.6,
             roughness: 0.35,
             ..Default::default()
@@ -75,7 +78,7 @@ impl Renderer {
         let platen = || {
             Gm::new(
                 Mesh::new(&context, &CpuMesh::cube()),
-                PhysicalMaterial::new_opaque(&context, &steel),
+                PhysicalMaterial::new_transparent(&context, &steel),
             )
         };
         let platens = [platen(), platen()];
@@ -86,6 +89,7 @@ impl Renderer {
             context,
             camera,
             tablet: None,
+            edges: None,
             platens,
             ambient,
             key_light,
@@ -107,6 +111,7 @@ impl Renderer {
     pub fn set_tablet(
         &mut self,
         mesh: &TriangleMesh,
+        edges: &[[[f32; 3]; 2]],
         center_z_mm: f32,
         half_height_mm: f32,
         scene_radius_mm: f32,
@@ -146,15 +151,64 @@ impl Renderer {
                 ))
             }
         }
+        self.set_edges(edges, center_z_mm);
         // Platens: square plates touching the tablet's end faces.
-        let side = 1.6 * self.scene_radius_mm;
-        let thickness = 0.12 * self.scene_radius_mm;
+        let side = 1.35 * self.scene_radius_mm;
+        let thickness = 0.06 * self.scene_radius_mm;
         for (i, sign) in [1.0f32, -1.0].into_iter().enumerate() {
             let z = sign * (half_height_mm + thickness);
             self.platens[i].set_transformation(
                 Mat4::from_translation(vec3(0.0, 0.0, z))
                     * Mat4::from_nonuniform_scale(side, side, thickness),
             );
+        }
+    }
+
+    /// Each edge becomes a unit cylinder (three-d's, along x from 0 to 1) mapped onto the segment.
+    fn set_edges(&mut self, edges: &[[[f32; 3]; 2]], center_z_mm: f32) {
+        let radius = 0.004 * self.scene_radius_mm;
+        let shift = vec3(0.0, 0.0, center_z_mm);
+        let transformations: Vec<Mat4> = edges
+            .iter()
+            .filter_map(|[a, b]| {
+                let (a, b) = (Vec3::from(*a) - shift, Vec3::from(*b) - shift);
+                let d = b - a;
+                let len = d.magnitude();
+                if len <= 0.0 || !len.is_finite() {
+                    return None;
+                }
+                let x = d / len;
+                let helper = if x.z.abs() < 0.9 {
+                    vec3(0.0, 0.0, 1.0)
+                } else {
+                    vec3(1.0, 0.0, 0.0)
+                };
+                let y = x.cross(helper).normalize() * radius;
+                let z = x.cross(y).normalize() * radius;
+                Some(Mat4::from_cols(
+                    vec4(d.x, d.y, d.z, 0.0),
+                    vec4(y.x, y.y, y.z, 0.0),
+                    vec4(z.x, z.y, z.z, 0.0),
+                    vec4(a.x, a.y, a.z, 1.0),
+                ))
+            })
+            .collect();
+        let instances = Instances {
+            transformations,
+            ..Default::default()
+        };
+        match &mut self.edges {
+            Some(gm) => gm.geometry.set_instances(&instances),
+            None => {
+                let material = ColorMaterial {
+                    color: Srgba::new(90, 60, 40, 255),
+                    ..Default::default()
+                };
+                self.edges = Some(Gm::new(
+                    InstancedMesh::new(&self.context, &instances, &CpuMesh::cylinder(6)),
+                    material,
+                ));
+            }
         }
     }
 
@@ -186,10 +240,14 @@ impl Renderer {
         let target = RenderTarget::screen(&self.context, self.width_px, self.height_px);
         target.clear(ClearState::color_and_depth(0.96, 0.97, 0.98, 1.0, 1.0));
         let lights: [&dyn three_d::Light; 3] = [&self.ambient, &self.key_light, &self.fill_light];
-        target.render(&self.camera, self.platens.iter(), &lights);
+        // Opaque first, the translucent platens last so they blend over the tablet.
         if let Some(t) = &self.tablet {
             target.render(&self.camera, std::iter::once(t), &lights);
         }
+        if let Some(e) = &self.edges {
+            target.render(&self.camera, std::iter::once(e), &[]);
+        }
+        target.render(&self.camera, self.platens.iter(), &lights);
     }
 }
 
