@@ -297,6 +297,11 @@ impl SphereLaw {
             pts.push((self.plastic_onset_force_n, w_y));
         }
         pts.push((max_force_n, w_max));
+        self.series_by_force(pts)
+    }
+
+    /// (F, ω) points sorted by force, one per force, with the Eq. (6) contact radius.
+    fn series_by_force(&self, mut pts: Vec<(f64, f64)>) -> Series {
         pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
         pts.dedup_by(|a, b| a.0 == b.0);
         let r = self.material.radius_mm;
@@ -340,14 +345,7 @@ impl SphereLaw {
             pts.push((self.yield_force_n, self.yield_displacement_mm));
         }
         pts.push((max_force_n, w_max));
-        pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-        pts.dedup_by(|a, b| a.0 == b.0);
-        let r = self.material.radius_mm;
-        let mut s = Series::default();
-        for (f, w) in pts {
-            s.push(f, w, (r * w).sqrt());
-        }
-        s
+        self.series_by_force(pts)
     }
 
     /// Work done on the loading curve from 0 to ω (N·mm): (2/5) F_e ω for ω ≤ ω' (Eq. 2
