@@ -14,6 +14,7 @@
 //!   web crates.
 
 pub mod contact;
+pub mod export;
 pub mod mesh;
 pub mod model;
 pub mod params;

@@ -26,6 +26,8 @@ pub const CURVE_POINTS: usize = 241;
 pub struct State {
     pub shape: Shape,
     pub force_n: f64,
+    /// On the sphere's unloading branch (science.md §3.7) rather than the loading curve.
+    pub unloading_branch: bool,
     /// Sphere: total approach ω of the platens. Cylinder: platen stroke (positive = shortening).
     pub displacement_mm: f64,
     /// Sphere: Eq. 6, r_c = √(r_s ω). Cylinder: the radius of the top face from the PDE (Eq. 26).
@@ -49,7 +51,8 @@ pub struct State {
     /// Cells of the PDE solid on its u × w × v grid (for the sphere: the mirrored hemisphere's).
     pub cells: usize,
     pub coefficients: Coefficients,
-    /// Unloading from the current force (spheres): residual displacement, energy.
+    /// Unloading (spheres) from the current force, or on the unloading branch from
+    /// [`Params::unload_from_n`]: residual displacement, energy.
     pub unloading: Option<SphereUnloading>,
     pub warnings: Vec<ValidityWarning>,
     pub force_max_n: f64,
@@ -162,7 +165,21 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
     match params.shape {
         Shape::Sphere => {
             let law = SphereLaw::new(params.sphere_material(), params.yield_convention)?;
-            let contact = law.state(params.force_n)?;
+            let mut contact = law.state(params.force_n)?;
+            let unloading_branch = params.is_unloading();
+            let unloading = if unloading_branch {
+                // On the unloading branch from F_max = `unload` (science.md §3.7).
+                let unl = law.unloading_from(params.unload_from_n)?;
+                let point = unloading_point(&unl, params.force_n);
+                contact.displacement_mm = point.displacement_mm;
+                contact.contact_radius_mm = point.contact_radius_mm;
+                contact.mechanical_contact_radius_mm = point.mechanical_contact_radius_mm;
+                // Unloading is elastic recovery (Hertz on the flattened cap).
+                contact.regime = Regime::Elastic;
+                Some(unl)
+            } else {
+                law.unloading_from(params.force_n).ok()
+            };
             let shape = sphere_shape(
                 &SphereShapeInput {
                     radius_mm: params.radius_mm,
@@ -172,11 +189,11 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
                 params.modes,
                 CURVE_SAMPLES,
             )?;
-            let unloading = law.unloading_from(params.force_n).ok();
             let r = params.radius_mm;
             let state = State {
                 shape: params.shape,
                 force_n: params.force_n,
+                unloading_branch,
                 displacement_mm: contact.displacement_mm,
                 contact_radius_mm: contact.contact_radius_mm,
                 mechanical_contact_radius_mm: Some(contact.mechanical_contact_radius_mm),
@@ -214,6 +231,8 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
             let state = State {
                 shape: params.shape,
                 force_n: params.force_n,
+                // Eq. 1 is linear and reversible: unloading retraces loading.
+                unloading_branch: false,
                 displacement_mm: contact.stroke_mm,
                 contact_radius_mm: shape.contact_radius_mm(),
                 mechanical_contact_radius_mm: None,
@@ -312,4 +331,72 @@ pub fn compute_curves(params: &Params) -> Result<Curves, ModelError> {
             })
         }
     }
+}
+
+/// A point of the sphere's unloading branch (science.md §3.7).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnloadingPoint {
+    /// ω on the unloading branch, ω_p + (ω_max − ω_p)(F/F_unl(ω_max))^(2/3) (mm).
+    pub displacement_mm: f64,
+    /// The Eq. (6) analogue on the unloading cap, √(R_p (ω − ω_p)) (mm): equal to Eq. (6) at ω_max,
+    /// 0 when the platens leave the tablet.
+    pub contact_radius_mm: f64,
+    /// Per contact, √(R_p (ω − ω_p) / 2) (mm), the analogue of science.md §3.4.
+    pub mechanical_contact_radius_mm: f64,
+}
+
+/// The unloading branch at force F (N).
+pub fn unloading_point(unl: &SphereUnloading, force_n: f64) -> UnloadingPoint {
+    let w = unl.displacement_mm(force_n);
+    let cap = (unl.unloading_curvature_radius_mm * (w - unl.residual_displacement_mm)).max(0.0);
+    UnloadingPoint {
+        displacement_mm: w,
+        contact_radius_mm: cap.sqrt(),
+        mechanical_contact_radius_mm: (0.5 * cap).sqrt(),
+    }
+}
+
+/// The hysteresis branch the charts draw: the unloading branch from `params.unload_from_n`
+/// sampled at the loading curves' forces below F_max and at F_max itself, with
+/// the PDE read-outs (Eqs. 25–26) along it. Spheres only; `None` for a cylinder (Eq. 1 retraces
+/// loading) or when nothing has been loaded.
+pub fn compute_unloading_curves(
+    params: &Params,
+    loading: &Curves,
+) -> Result<Option<Curves>, ModelError> {
+    let f_max = params.unload_from_n;
+    if params.shape != Shape::Sphere || f_max <= 0.0 {
+        return Ok(None);
+    }
+    let law = SphereLaw::new(params.sphere_material(), params.yield_convention)?;
+    let unl = law.unloading_from(f_max)?;
+    let mut forces: Vec<f64> = loading
+        .force_n
+        .iter()
+        .copied()
+        .filter(|&f| f < f_max)
+        .collect();
+    forces.push(f_max);
+    let mut out = Curves {
+        key: format!("{}|unload={}", loading.key, f_max),
+        ..Curves::default()
+    };
+    for &f in &forces {
+        let p = unloading_point(&unl, f);
+        let shape = sphere_shape(
+            &SphereShapeInput {
+                radius_mm: params.radius_mm,
+                displacement_mm: p.displacement_mm,
+                contact_radius_mm: p.contact_radius_mm,
+            },
+            params.modes,
+            CURVE_SAMPLES,
+        )?;
+        out.force_n.push(f);
+        out.displacement_mm.push(p.displacement_mm);
+        out.contact_radius_mm.push(p.contact_radius_mm);
+        out.pde_contact_radius_mm.push(shape.contact_radius_mm());
+        out.height_mm.push(shape.full_height_mm());
+    }
+    Ok(Some(out))
 }

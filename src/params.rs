@@ -44,6 +44,11 @@ pub struct Params {
     pub view_azimuth_deg: f64,
     pub view_elevation_deg: f64,
     pub view_zoom: f64,
+    /// The largest force reached before unloading began (N), for the sphere's unloading branch
+    /// (science.md §3.7); 0 = on the loading curve. Effective only while 0 < F < this value:
+    /// the state then follows [`crate::contact::SphereUnloading`] from it. Cylinders retrace
+    /// Eq. 1, so it changes nothing there. Set by the "Play a crush" animation.
+    pub unload_from_n: f64,
 }
 
 /// What kind of control a parameter gets.
@@ -71,6 +76,8 @@ pub enum Group {
     Load,
     Model,
     View,
+    /// State of the load–unload animation: in the share link, not a control of its own.
+    Play,
 }
 
 impl Group {
@@ -80,6 +87,7 @@ impl Group {
             Group::Load => "load",
             Group::Model => "model",
             Group::View => "view",
+            Group::Play => "play",
         }
     }
 }
@@ -330,6 +338,21 @@ pub const PARAMS: &[Spec] = &[
         essential: false,
         help: "Magnification of the 3D view",
     },
+    Spec {
+        key: "unload",
+        label: "Unloading from F_max",
+        unit: "N",
+        kind: Kind::Number {
+            min: 0.0,
+            max: 1.0e6,
+            step: 0.0,
+            log: false,
+            integer: false,
+        },
+        group: Group::Play,
+        essential: false,
+        help: "Largest force reached before unloading (0: loading); set by Play a crush",
+    },
 ];
 
 /// Looks up a row of [`PARAMS`].
@@ -384,6 +407,7 @@ impl Params {
             view_azimuth_deg: DEFAULT_AZIMUTH_DEG,
             view_elevation_deg: DEFAULT_ELEVATION_DEG,
             view_zoom: 1.0,
+            unload_from_n: 0.0,
         }
     }
 
@@ -426,14 +450,24 @@ impl Params {
             "az" => self.view_azimuth_deg.to_string(),
             "el" => self.view_elevation_deg.to_string(),
             "zoom" => self.view_zoom.to_string(),
+            "unload" => self.unload_from_n.to_string(),
             _ => return None,
         })
     }
 
-    /// The canonical share-link query: every key of the table, in table order.
+    /// True when the state is on the sphere's unloading branch (science.md §3.7).
+    pub fn is_unloading(&self) -> bool {
+        self.shape == Shape::Sphere && self.unload_from_n > self.force_n
+    }
+
+    /// The canonical share-link query: every key of the table, in table order (`unload` only
+    /// while it is set, so links on the loading curve stay as they were).
     pub fn to_query(&self) -> String {
         let mut out = form_urlencoded::Serializer::new(String::new());
         for s in PARAMS {
+            if s.key == "unload" && self.unload_from_n == 0.0 {
+                continue;
+            }
             if let Some(v) = self.value_text(s.key) {
                 out.append_pair(s.key, &v);
             }
@@ -531,7 +565,7 @@ pub fn parse_query(query: &str) -> (Params, Vec<Notice>) {
 }
 
 /// Keys the page itself uses that are not simulation state.
-const SHELL_KEYS: &[&str] = &["embed"];
+const SHELL_KEYS: &[&str] = &["embed", "explain", "pin", "contrast"];
 
 /// Parses key/value pairs into validated params. Later pairs win over earlier ones; a preset
 /// supplies the material, explicit values override it; every value not used as given is noticed.
@@ -652,6 +686,17 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
             &mut notices,
         ),
         None => default_force,
+    };
+    params.unload_from_n = match values.get("unload") {
+        Some(text) => parse_number_in(
+            "unload",
+            text,
+            0.0,
+            0.0,
+            force_max_n(&params).min(1.0e6),
+            &mut notices,
+        ),
+        None => 0.0,
     };
 
     chosen_preset = chosen_preset.filter(|p| params.matches_preset(p));
@@ -796,7 +841,13 @@ pub fn update(current: &Params, partial: &[(String, String)]) -> (Params, Vec<No
         .into_iter()
         .filter(|(k, _)| {
             let k = k.as_str();
-            if reload_material && (MATERIAL_KEYS.contains(&k) || k == "F" || k == "preset") {
+            if reload_material
+                && (MATERIAL_KEYS.contains(&k) || k == "F" || k == "preset" || k == "unload")
+            {
+                return false;
+            }
+            // A force set on its own (slider, chart, API) is a force on the loading curve.
+            if k == "unload" && given("F") && !given("unload") {
                 return false;
             }
             // A material value given alone turns the preset into a custom material.

@@ -113,3 +113,27 @@ fn curves_cross_as_float64_arrays() {
     assert_eq!(f.length(), w.length());
     assert_eq!(get(&c, &["key"]).as_string().unwrap(), lab.curves_key());
 }
+
+#[wasm_bindgen_test]
+fn exports_and_the_unloading_branch_cross_the_boundary() {
+    let mut lab = Lab::new(None, "F=0&unload=5");
+    let s = lab.state();
+    assert_eq!(
+        get(&s, &["outputs", "branch"]).as_string().unwrap(),
+        "unloading"
+    );
+    assert_eq!(
+        num(&s, &["outputs", "displacement_mm"]),
+        num(&s, &["outputs", "residual_displacement_mm"])
+    );
+    let stl = lab.export_stl();
+    let n = u32::from_le_bytes(stl[80..84].try_into().unwrap()) as usize;
+    assert_eq!(stl.len(), 84 + 50 * n);
+    assert!(lab.export_obj().contains("\nf "));
+    assert!(lab.export_curves_obj().contains("\nl "));
+    let csv = lab.export_csv();
+    assert!(csv.contains("# param,E,") && csv.contains("unloading_displacement_mm"));
+    assert!(!get(&lab.unloading_curves(), &["force_n"]).is_undefined());
+    let mut loading = Lab::new(None, "F=2");
+    assert!(loading.unloading_curves().is_null());
+}

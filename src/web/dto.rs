@@ -102,6 +102,7 @@ pub struct ParamsView {
     pub az: f64,
     pub el: f64,
     pub zoom: f64,
+    pub unload: f64,
 }
 
 impl From<&Params> for ParamsView {
@@ -123,6 +124,7 @@ impl From<&Params> for ParamsView {
             az: p.view_azimuth_deg,
             el: p.view_elevation_deg,
             zoom: p.view_zoom,
+            unload: p.unload_from_n,
         }
     }
 }
@@ -166,6 +168,10 @@ pub struct CoefficientsView {
 pub struct OutputsView {
     pub shape: &'static str,
     pub force_n: f64,
+    /// `"loading"` or `"unloading"` (the sphere's elastic recovery from `unload`, science.md §3.7).
+    pub branch: &'static str,
+    /// F_max of the unloading branch (N), or `null` on the loading curve.
+    pub unload_from_n: Option<f64>,
     pub displacement_mm: f64,
     pub contact_radius_mm: f64,
     pub mechanical_contact_radius_mm: Option<f64>,
@@ -194,6 +200,16 @@ impl OutputsView {
         OutputsView {
             shape: s.shape.id(),
             force_n: s.force_n,
+            branch: if s.unloading_branch {
+                "unloading"
+            } else {
+                "loading"
+            },
+            unload_from_n: if s.unloading_branch {
+                s.unloading.as_ref().map(|u| u.max_force_n)
+            } else {
+                None
+            },
             displacement_mm: s.displacement_mm,
             contact_radius_mm: s.contact_radius_mm,
             mechanical_contact_radius_mm: s.mechanical_contact_radius_mm,

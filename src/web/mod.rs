@@ -11,6 +11,7 @@ use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 use crate::contact::Shape;
+use crate::export;
 use crate::model::{self, Curves, State};
 use crate::params::{self, Notice, Params};
 use dto::{NoticeView, OutputsView, ParamsView};
@@ -48,6 +49,8 @@ pub struct Lab {
     renderer: Option<Renderer>,
     webgl_error: Option<String>,
     css_size: (f64, f64, f64),
+    /// The hysteresis branch of the current `unload`, computed when first asked for.
+    unloading: Option<Curves>,
 }
 
 #[wasm_bindgen]
@@ -85,6 +88,7 @@ impl Lab {
             renderer,
             webgl_error,
             css_size: (1.0, 1.0, 1.0),
+            unloading: None,
         };
         lab.upload_mesh(&mesh);
         lab
@@ -177,6 +181,63 @@ impl Lab {
         out.into()
     }
 
+    /// The unloading branch from `unload` = F_max (spheres, science.md §3.7) as Float64Arrays
+    /// (`force_n`, `displacement_mm`, `contact_radius_mm`, `pde_contact_radius_mm`, `height_mm`,
+    /// `key`), at the loading curves' forces below F_max and at F_max; `null` on the loading curve
+    /// or for a cylinder (Eq. 1 retraces loading).
+    #[wasm_bindgen(js_name = unloadingCurves)]
+    pub fn unloading_curves(&mut self) -> JsValue {
+        match self.unloading_branch() {
+            Some(c) => {
+                let out = Object::new();
+                let arrays: [(&str, &[f64]); 5] = [
+                    ("force_n", &c.force_n),
+                    ("displacement_mm", &c.displacement_mm),
+                    ("contact_radius_mm", &c.contact_radius_mm),
+                    ("pde_contact_radius_mm", &c.pde_contact_radius_mm),
+                    ("height_mm", &c.height_mm),
+                ];
+                for (k, v) in arrays {
+                    let _ = Reflect::set(&out, &k.into(), &Float64Array::from(v).into());
+                }
+                let _ = Reflect::set(&out, &"key".into(), &c.key.clone().into());
+                out.into()
+            }
+            None => JsValue::NULL,
+        }
+    }
+
+    /// The deformed solid, whole and closed, as Wavefront OBJ (mm).
+    #[wasm_bindgen(js_name = exportObj)]
+    pub fn export_obj(&self) -> String {
+        self.export_shape()
+            .map(|s| export::mesh_to_obj(&export::export_mesh(&s, &self.params)))
+            .unwrap_or_default()
+    }
+
+    /// The deformed solid, whole and closed, as binary STL (mm).
+    #[wasm_bindgen(js_name = exportStl)]
+    pub fn export_stl(&self) -> Vec<u8> {
+        self.export_shape()
+            .map(|s| export::mesh_to_stl(&export::export_mesh(&s, &self.params)))
+            .unwrap_or_default()
+    }
+
+    /// The four boundary curves of the PDE solution as OBJ polylines (readable by `pde::read_obj`).
+    #[wasm_bindgen(js_name = exportCurvesObj)]
+    pub fn export_curves_obj(&self) -> String {
+        self.export_shape()
+            .map(|s| export::boundary_curves_obj(&s, model::CURVE_SAMPLES))
+            .unwrap_or_default()
+    }
+
+    /// The curves and the state as CSV: parameters and outputs with units in a header.
+    #[wasm_bindgen(js_name = exportCsv)]
+    pub fn export_csv(&mut self) -> String {
+        let unloading = self.unloading_branch().cloned();
+        export::curves_to_csv(&self.params, &self.state, &self.curves, unloading.as_ref())
+    }
+
     /// Identifies the current curves: unchanged while only the force or the view moves.
     #[wasm_bindgen(getter, js_name = curvesKey)]
     pub fn curves_key(&self) -> String {
@@ -242,6 +303,25 @@ impl Lab {
 }
 
 impl Lab {
+    fn export_shape(&self) -> Option<crate::shape::TabletShape> {
+        model::compute_state(&self.params)
+            .ok()
+            .map(|(_, shape)| shape)
+    }
+
+    fn unloading_branch(&mut self) -> Option<&Curves> {
+        if self.params.shape != Shape::Sphere || self.params.unload_from_n <= 0.0 {
+            return None;
+        }
+        let key = format!("{}|unload={}", self.curves.key, self.params.unload_from_n);
+        if self.unloading.as_ref().map(|c| c.key.as_str()) != Some(key.as_str()) {
+            self.unloading = model::compute_unloading_curves(&self.params, &self.curves)
+                .ok()
+                .flatten();
+        }
+        self.unloading.as_ref()
+    }
+
     /// Computes the new params; on a refusal keeps the last good state and adds a notice.
     fn apply(&mut self, params: Params, mut notices: Vec<Notice>) {
         let curves_stale = Curves::key_of(&params) != self.curves.key;

@@ -1,0 +1,245 @@
+//! Exports of the current state: the deformed solid as Wavefront OBJ and as binary STL, the
+//! boundary curves as OBJ polylines (readable back by [`crate::pde::read_obj`]), and the curves
+//! and state as CSV with units and every parameter in a header.
+//!
+//! ```text
+//! OBJ mesh:  v x y z (mm) · vn nx ny nz · f a//a b//b c//c   (1-based, CCW seen from outside)
+//! STL:       80-byte header · u32 triangle count · per triangle: normal, 3 vertices (f32 LE),
+//!            u16 attribute 0                                   (the binary STL of 3D Systems)
+//! solid:     the whole tablet (no cut-away, even when the view shows one), closed, so it encloses
+//!            the volume the readout reports (Eq. 14 solid, mirrored for the sphere); u and v get at
+//!            least 16 and 48 divisions, so the inscribed polyhedron is within ~1 % of the volume
+//! curves:    the four curves χ(u_k, v_j, 1) at u_k = 0, 1/3, 2/3, 1 the solver interpolates
+//!            (science.md §5.2 option A): the sphere's upper hemisphere, the cylinder's whole side
+//! CSV:       '#' header lines (query, parameters with units, outputs with units), then a column
+//!            header whose names carry the units, then one row per force sample
+//! ```
+//!
+//! References: Wavefront OBJ specification; 3D Systems StereoLithography Interface Specification
+//! (1988); paper.md §3 (curves kept in .OBJ files).
+
+use std::f64::consts::TAU;
+use std::fmt::Write as _;
+
+use glam::{DVec3, Vec3};
+
+use crate::mesh::TriangleMesh;
+use crate::model::{Curves, State};
+use crate::params::{Params, PARAMS};
+use crate::pde::{BoundaryCurve, SolidGrid};
+use crate::shape::TabletShape;
+
+/// Fewest v divisions of an exported solid: the 48-gon has 99.7 % of the circle's area.
+pub const EXPORT_MIN_V_DIVISIONS: usize = 48;
+/// Fewest u divisions (along the axis): the profile's chords stay within ~0.5 % of the volume.
+pub const EXPORT_MIN_U_DIVISIONS: usize = 16;
+
+/// The grid of an exported solid: the view's resolution, the whole turn, u and v at least
+/// [`EXPORT_MIN_U_DIVISIONS`] and [`EXPORT_MIN_V_DIVISIONS`].
+pub fn export_grid(params: &Params) -> SolidGrid {
+    let res = params.resolution.max(1);
+    SolidGrid {
+        u_divisions: res.max(EXPORT_MIN_U_DIVISIONS),
+        w_divisions: res,
+        v_divisions: (2 * res).max(EXPORT_MIN_V_DIVISIONS),
+        v_start: 0.0,
+        v_end: TAU,
+    }
+}
+
+/// The closed solid of the whole tablet, for OBJ/STL.
+pub fn export_mesh(shape: &TabletShape, params: &Params) -> TriangleMesh {
+    shape.mesh(&export_grid(params))
+}
+
+/// The mesh as Wavefront OBJ text (positions in mm, vertex normals, triangles).
+pub fn mesh_to_obj(mesh: &TriangleMesh) -> String {
+    let mut s = String::with_capacity(mesh.positions.len() * 60 + mesh.indices.len() * 8);
+    let _ = writeln!(
+        s,
+        "# Tablet Crushing Lab: deformed tablet, {} triangles, units mm",
+        mesh.triangle_count()
+    );
+    let _ = writeln!(s, "o tablet");
+    for p in &mesh.positions {
+        let _ = writeln!(s, "v {} {} {}", p[0], p[1], p[2]);
+    }
+    for n in &mesh.normals {
+        let _ = writeln!(s, "vn {} {} {}", n[0], n[1], n[2]);
+    }
+    for t in mesh.indices.chunks_exact(3) {
+        let [a, b, c] = [t[0] + 1, t[1] + 1, t[2] + 1];
+        let _ = writeln!(s, "f {a}//{a} {b}//{b} {c}//{c}");
+    }
+    s
+}
+
+/// The mesh as binary STL (mm), facet normals from the winding.
+pub fn mesh_to_stl(mesh: &TriangleMesh) -> Vec<u8> {
+    let n = mesh.triangle_count();
+    let mut out = Vec::with_capacity(84 + 50 * n);
+    let mut header = [b' '; 80];
+    let title = b"Tablet Crushing Lab: deformed tablet, binary STL, units mm";
+    header[..title.len()].copy_from_slice(title);
+    out.extend_from_slice(&header);
+    out.extend_from_slice(&(n as u32).to_le_bytes());
+    let p = |i: u32| Vec3::from(mesh.positions[i as usize]);
+    for t in mesh.indices.chunks_exact(3) {
+        let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+        let normal = (b - a).cross(c - a).normalize_or_zero();
+        for v in [normal, a, b, c] {
+            for x in v.to_array() {
+                out.extend_from_slice(&x.to_le_bytes());
+            }
+        }
+        out.extend_from_slice(&0u16.to_le_bytes());
+    }
+    out
+}
+
+/// The four boundary curves the shape's PDE solution interpolates, M = `samples` each.
+pub fn boundary_curves(shape: &TabletShape, samples: usize) -> Vec<BoundaryCurve> {
+    let m = samples.max(3);
+    (0..4)
+        .map(|k| BoundaryCurve {
+            points: (0..m)
+                .map(|j| {
+                    let v = TAU * j as f64 / m as f64;
+                    let q: DVec3 = shape.solution.point(k as f64 / 3.0, v, 1.0);
+                    q
+                })
+                .collect(),
+        })
+        .collect()
+}
+
+/// The boundary curves as OBJ polylines ([`crate::pde::write_obj`]).
+pub fn boundary_curves_obj(shape: &TabletShape, samples: usize) -> String {
+    crate::pde::write_obj(&boundary_curves(shape, samples))
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+fn opt(v: Option<f64>) -> String {
+    v.map_or(String::new(), |x| x.to_string())
+}
+
+/// The curves and the current state as CSV.
+///
+/// Header lines start with `#`: the share-link query, every parameter of the table
+/// (`# param,key,value,unit,label`), the state (`# output,key,value,unit`), then one column
+/// header (`force_N,displacement_mm,…`) and a row per force sample of the loading curves. With
+/// `unloading` (the hysteresis branch) its columns follow, empty above its F_max.
+pub fn curves_to_csv(
+    params: &Params,
+    state: &State,
+    curves: &Curves,
+    unloading: Option<&Curves>,
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# Tablet Crushing Lab export");
+    let _ = writeln!(s, "# query,{}", csv_field(&params.to_query()));
+    let _ = writeln!(s, "# param,key,value,unit,label");
+    for spec in PARAMS {
+        if let Some(v) = params.value_text(spec.key) {
+            let _ = writeln!(
+                s,
+                "# param,{},{},{},{}",
+                spec.key,
+                csv_field(&v),
+                csv_field(spec.unit),
+                csv_field(spec.label)
+            );
+        }
+    }
+    let _ = writeln!(s, "# output,key,value,unit");
+    let outputs: [(&str, String, &str); 16] = [
+        ("shape", state.shape.id().into(), ""),
+        ("force", state.force_n.to_string(), "N"),
+        (
+            "branch",
+            if state.unloading_branch {
+                "unloading"
+            } else {
+                "loading"
+            }
+            .into(),
+            "",
+        ),
+        ("displacement", state.displacement_mm.to_string(), "mm"),
+        ("contact_radius", state.contact_radius_mm.to_string(), "mm"),
+        (
+            "pde_contact_radius",
+            state.pde_contact_radius_mm.to_string(),
+            "mm",
+        ),
+        ("height", state.height_mm.to_string(), "mm"),
+        ("yield_force", opt(state.yield_force_n), "N"),
+        ("yield_displacement", opt(state.yield_displacement_mm), "mm"),
+        ("regime", state.regime.id().into(), ""),
+        ("convention", state.convention.id().into(), ""),
+        ("volume", state.volume_mm3.to_string(), "mm^3"),
+        (
+            "initial_volume",
+            state.initial_volume_mm3.to_string(),
+            "mm^3",
+        ),
+        (
+            "residual_displacement",
+            opt(state.unloading.as_ref().map(|u| u.residual_displacement_mm)),
+            "mm",
+        ),
+        (
+            "energy_absorbed",
+            opt(state.unloading.as_ref().map(|u| u.energy_absorbed_nmm)),
+            "N*mm",
+        ),
+        ("cells", state.cells.to_string(), ""),
+    ];
+    for (k, v, u) in outputs {
+        let _ = writeln!(s, "# output,{k},{},{u}", csv_field(&v));
+    }
+    for w in &state.warnings {
+        let _ = writeln!(s, "# warning,{},{}", w.id(), csv_field(&w.message()));
+    }
+    s.push_str(
+        "force_N,displacement_mm,contact_radius_mm,pde_contact_radius_mm,height_mm,hertz_displacement_mm",
+    );
+    if unloading.is_some() {
+        s.push_str(",unloading_displacement_mm,unloading_contact_radius_mm,unloading_height_mm");
+    }
+    s.push('\n');
+    let at = |v: &[f64], i: usize| v.get(i).map_or(String::new(), |x| x.to_string());
+    for (i, f) in curves.force_n.iter().enumerate() {
+        let _ = write!(
+            s,
+            "{f},{},{},{},{},{}",
+            at(&curves.displacement_mm, i),
+            at(&curves.contact_radius_mm, i),
+            at(&curves.pde_contact_radius_mm, i),
+            at(&curves.height_mm, i),
+            at(&curves.hertz_displacement_mm, i)
+        );
+        if let Some(u) = unloading {
+            // The unloading branch is sampled at the same forces below its F_max.
+            match u.force_n.iter().position(|&g| g == *f) {
+                Some(j) => {
+                    let _ = write!(
+                        s,
+                        ",{},{},{}",
+                        u.displacement_mm[j], u.contact_radius_mm[j], u.height_mm[j]
+                    );
+                }
+                None => s.push_str(",,,"),
+            }
+        }
+        s.push('\n');
+    }
+    s
+}

@@ -1,0 +1,78 @@
+//! The state on the sphere's unloading branch (`unload` = F_max): it starts on the loading curve
+//! at F_max, ends at F = 0 with the residual displacement of science.md §3.7, the shape follows
+//! it (height Eq. 25 grows back), and a cylinder retraces Eq. 1.
+
+use tablet_crushing_lab::contact::{Regime, SphereLaw};
+use tablet_crushing_lab::model::{compute_state, unloading_point};
+use tablet_crushing_lab::params::{parse_query, update, Params};
+
+fn state(q: &str) -> tablet_crushing_lab::model::State {
+    let (p, notices) = parse_query(q);
+    assert!(notices.is_empty(), "{notices:?}");
+    compute_state(&p).unwrap().0
+}
+
+#[test]
+fn unloading_ends_at_the_residual_displacement_of_the_core() {
+    let p = Params::default();
+    let law = SphereLaw::new(p.sphere_material(), p.yield_convention).unwrap();
+    let f_max = 5.0;
+    let unl = law.unloading_from(f_max).unwrap();
+    assert!(unl.residual_displacement_mm > 0.0);
+
+    let top = state(&format!("F={f_max}"));
+    let end = state(&format!("F=0&unload={f_max}"));
+    assert!(end.unloading_branch && !top.unloading_branch);
+    assert_eq!(end.displacement_mm, unl.residual_displacement_mm);
+    assert_eq!(end.contact_radius_mm, 0.0);
+    assert_eq!(end.regime, Regime::Elastic);
+    assert_eq!(
+        end.unloading.as_ref().unwrap().energy_absorbed_nmm,
+        unl.energy_absorbed_nmm
+    );
+    // Just below F_max the branch is next to the loading curve's point.
+    let near = state(&format!("F={}&unload={f_max}", f_max * (1.0 - 1e-9)));
+    assert!((near.displacement_mm - top.displacement_mm).abs() < 1e-6 * top.displacement_mm);
+    assert!((near.height_mm - top.height_mm).abs() < 1e-6);
+    // Elastic recovery: the height grows back, but not all the way.
+    let unloaded = state("F=0");
+    assert!(end.height_mm > top.height_mm && end.height_mm < unloaded.height_mm);
+    // The branch lies above the loading curve in displacement (a loop), monotone in F.
+    let mut last = end.displacement_mm;
+    for i in 1..20 {
+        let f = f_max * i as f64 / 20.0;
+        let s = state(&format!("F={f}&unload={f_max}"));
+        let loading = law.displacement_mm(f).unwrap();
+        assert!(s.displacement_mm >= loading - 1e-12, "F = {f}");
+        assert!(s.displacement_mm >= last);
+        assert_eq!(s.displacement_mm, unloading_point(&unl, f).displacement_mm);
+        last = s.displacement_mm;
+    }
+}
+
+#[test]
+fn past_f_max_or_for_a_cylinder_the_loading_curve_holds() {
+    assert!(!state("F=6&unload=5").unloading_branch);
+    let c = state("preset=lactose-cylinder-4mm&F=20&unload=40");
+    let c0 = state("preset=lactose-cylinder-4mm&F=20");
+    assert!(!c.unloading_branch);
+    assert_eq!(c.displacement_mm, c0.displacement_mm);
+}
+
+#[test]
+fn a_force_alone_returns_to_the_loading_curve_and_unload_is_in_the_link() {
+    let (p, _) = parse_query("F=1&unload=5");
+    assert_eq!(p.unload_from_n, 5.0);
+    assert!(p.to_query().contains("unload=5"));
+    assert!(!Params::default().to_query().contains("unload"));
+    let pair = |k: &str, v: &str| vec![(k.to_string(), v.to_string())];
+    let (q, _) = update(&p, &pair("F", "2"));
+    assert_eq!(q.unload_from_n, 0.0);
+    let (q, _) = update(&p, &pair("preset", "lactose-sphere"));
+    assert_eq!(q.unload_from_n, 0.0);
+    let (q, _) = update(
+        &p,
+        &[("F".into(), "2".into()), ("unload".into(), "5".into())],
+    );
+    assert_eq!((q.force_n, q.unload_from_n), (2.0, 5.0));
+}
