@@ -400,3 +400,27 @@ pub fn compute_unloading_curves(
     }
     Ok(Some(out))
 }
+
+/// The force above which the core flags the law as used outside its small-strain range, read off
+/// the loading curves: ω/d > [`crate::contact::SPHERE_STRAIN_LIMIT`] (d = 2 r_s) for spheres,
+/// |stroke|/h > [`crate::contact::CYLINDER_STROKE_LIMIT`] for cylinders (science.md §6.3), by
+/// linear interpolation between samples. `None` when the curves stay inside.
+pub fn validity_limit_force_n(params: &Params, curves: &Curves) -> Option<f64> {
+    let (scale, limit) = match params.shape {
+        Shape::Sphere => (2.0 * params.radius_mm, crate::contact::SPHERE_STRAIN_LIMIT),
+        Shape::Cylinder => (params.height_mm, crate::contact::CYLINDER_STROKE_LIMIT),
+    };
+    let ratio = |w: f64| w.abs() / scale;
+    let (f, w) = (&curves.force_n, &curves.displacement_mm);
+    let i = w.iter().position(|&x| ratio(x) > limit)?;
+    if i == 0 {
+        return f.first().copied();
+    }
+    let (r0, r1) = (ratio(w[i - 1]), ratio(w[i]));
+    let t = if r1 > r0 {
+        (limit - r0) / (r1 - r0)
+    } else {
+        1.0
+    };
+    Some(f[i - 1] + t.clamp(0.0, 1.0) * (f[i] - f[i - 1]))
+}

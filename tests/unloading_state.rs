@@ -76,3 +76,25 @@ fn a_force_alone_returns_to_the_loading_curve_and_unload_is_in_the_link() {
     );
     assert_eq!((q.force_n, q.unload_from_n), (2.0, 5.0));
 }
+
+#[test]
+fn the_validity_limit_is_where_the_core_starts_warning() {
+    use tablet_crushing_lab::model::{compute, validity_limit_force_n};
+    for q in ["preset=lactose-sphere", "preset=lactose-cylinder-4mm", ""] {
+        let (p, _) = parse_query(q);
+        let out = compute(&p).unwrap();
+        if let Some(f) = validity_limit_force_n(&p, &out.curves) {
+            let warned = |f: f64| {
+                let (p, _) = parse_query(&format!("{q}&F={f}"));
+                let s = compute_state(&p).unwrap().0;
+                s.warnings
+                    .iter()
+                    .any(|w| w.id().ends_with("large-strain") || w.id() == "cylinder-large-stroke")
+            };
+            assert!(warned(f * 1.01), "{q}: warned just above {f} N");
+            assert!(!warned(f * 0.99), "{q}: not warned just below {f} N");
+        }
+    }
+    let (p, _) = parse_query("preset=lactose-sphere");
+    assert!(validity_limit_force_n(&p, &compute(&p).unwrap().curves).is_some());
+}

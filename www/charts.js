@@ -29,6 +29,43 @@ function drawMarkers(u, points) {
   ctx.restore();
 }
 
+// y values of `ys` (sampled at increasing `fs`) at the forces `xs`, linear between samples;
+// null outside [fs[0], fs[last]] so uPlot leaves a gap.
+export function resample(xs, fs, ys) {
+  const n = fs.length;
+  return xs.map(x => {
+    if (!n || x < fs[0] || x > fs[n - 1]) return null;
+    let lo = 0, hi = n - 1;
+    while (hi - lo > 1) { const m = (lo + hi) >> 1; if (fs[m] <= x) lo = m; else hi = m; }
+    if (fs[hi] === x) return ys[hi];
+    if (fs[lo] === x || fs[hi] === fs[lo]) return ys[lo];
+    const t = (x - fs[lo]) / (fs[hi] - fs[lo]);
+    const v = ys[lo] + t * (ys[hi] - ys[lo]);
+    return Number.isFinite(v) ? v : null;
+  });
+}
+
+// The force range where the core flags the law (validity), shaded under the curves.
+function drawValidity(u, limit) {
+  if (!Number.isFinite(limit)) return;
+  const { left, top, width, height } = u.bbox;
+  const x0 = Math.max(left, u.valToPos(limit, 'x', true));
+  if (x0 >= left + width) return;
+  const ctx = u.ctx;
+  ctx.save();
+  ctx.fillStyle = 'rgba(230, 159, 0, 0.16)';
+  ctx.fillRect(x0, top, left + width - x0, height);
+  ctx.strokeStyle = '#B07000';
+  ctx.setLineDash([4 * devicePixelRatio, 3 * devicePixelRatio]);
+  ctx.lineWidth = devicePixelRatio;
+  ctx.beginPath(); ctx.moveTo(x0, top); ctx.lineTo(x0, top + height); ctx.stroke();
+  ctx.fillStyle = '#7a4d00';
+  ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+  ctx.textAlign = 'right';
+  ctx.fillText('beyond small-strain validity', left + width - 4 * devicePixelRatio, top + 13 * devicePixelRatio);
+  ctx.restore();
+}
+
 export class Charts {
   constructor(containers, onForce) {
     this.onForce = onForce;
@@ -37,6 +74,28 @@ export class Charts {
     this.key = null;
     this.plots = [];
     this.sync = uPlot.sync('tablet-force');
+    // Extra curves (pinned comparison, unloading branch): see setOverlays.
+    this.overlays = [];
+    this.overlayKey = '';
+    this.contrast = false;
+    this.validityLimit = null;
+  }
+
+  /** Extra curves on every chart: [{ key, label, color, dash, band, force_n, ys: [ω, r_c, H] }]
+   * (`band`: fill between it and the model curve of the first chart, e.g. the hysteresis loop). */
+  setOverlays(list) {
+    this.overlays = list;
+    this.overlayKey = list.map(o => o.key).join(';');
+  }
+
+  /** Shade forces above `limit` (N) where the core warns; null for none. */
+  setValidityLimit(limit) {
+    this.validityLimit = Number.isFinite(limit) ? limit : null;
+  }
+
+  /** The charts' canvases with their captions, for a PNG export. */
+  canvases() {
+    return this.plots.map((p, i) => ({ canvas: p.ctx.canvas, caption: this.containers[i].closest('figure')?.querySelector('figcaption')?.textContent || '' }));
   }
 
   options(i, title, yLabel, series) {
@@ -55,6 +114,7 @@ export class Charts {
       ],
       series: [{ label: 'F (N)' }, ...series],
       hooks: {
+        drawClear: [u => drawValidity(u, self.validityLimit)],
         draw: [u => drawMarkers(u, self.markers[i])],
         ready: [u => self.attachPointer(u)],
       },
@@ -104,17 +164,39 @@ export class Charts {
       ['Contact radius (mm)', s2, d2],
       ['Height (mm)', s3, d3],
     ];
+    const bands = [[], [], []];
+    if (this.overlays.length) {
+      // One x for all series: the union of the forces, each curve resampled onto it.
+      const xs = [...new Set([...f, ...this.overlays.flatMap(o => Array.from(o.force_n))])].sort((a, b) => a - b);
+      defs.forEach(([, s, d], i) => {
+        for (let j = 1; j < d.length; j++) d[j] = resample(xs, f, d[j]);
+        d[0] = xs;
+        for (const o of this.overlays) {
+          if (!o.ys[i]) continue;
+          s.push({ label: o.label, stroke: o.color, width: o.width || 2, dash: o.dash, spanGaps: false });
+          d.push(resample(xs, Array.from(o.force_n), Array.from(o.ys[i])));
+          if (o.band && i === 0) bands[0].push({ series: [d.length - 1, 1], fill: o.band });
+        }
+      });
+    }
+    if (this.contrast) for (const [, s] of defs) for (const ser of s) ser.width = (ser.width || 1) * 1.8;
     this.plots = defs.map(([yl, s, d], i) => {
-      const u = new uPlot(this.options(i, '', yl, s), d, this.containers[i]);
+      const opts = this.options(i, '', yl, s);
+      if (bands[i].length) opts.bands = bands[i];
+      const u = new uPlot(opts, d, this.containers[i]);
       this.sync.sub(u);
       return u;
     });
-    this.key = curves.key;
+    this.key = this.fullKey(curves);
+  }
+
+  fullKey(curves) {
+    return `${curves.key}#${this.overlayKey}#${this.contrast ? 'hc' : ''}`;
   }
 
   // Current point and yield markers; redraws without rebuilding.
   show(state, curves) {
-    if (curves.key !== this.key) this.build(state, curves);
+    if (this.fullKey(curves) !== this.key) this.build(state, curves);
     const o = state.outputs;
     const F = o.force_n;
     const m0 = [{ x: F, y: o.displacement_mm, fill: COLOR.point, r: 6 }];

@@ -44,6 +44,7 @@ export class Controls {
     const groups = new Map();
     const groupTitles = { material: 'Material', load: 'Load', model: 'Model', view: 'View' };
     for (const spec of table) {
+      if (spec.group === 'play') continue; // animation state (teach.js), not a control
       let fs = groups.get(spec.group);
       if (!fs) {
         fs = el('fieldset', { class: `group group-${spec.group}` });

@@ -5,6 +5,7 @@
 import init, { Lab } from './pkg/tablet_crushing_lab.js';
 import { Controls, formatNumber } from './controls.js';
 import { Charts } from './charts.js';
+import { initTeach } from './teach.js';
 
 const $ = id => document.getElementById(id);
 const embed = new URLSearchParams(location.search).get('embed') === '1';
@@ -35,6 +36,7 @@ const READOUTS = [
   ['yield_displacement_mm', 'Yield displacement ω′', 'mm'],
   ['plastic_onset_force_n', 'Eq. 3 starts at', 'N'],
   ['regime', 'Regime', ''],
+  ['branch', 'Branch (loading / unloading)', ''],
   ['volume_mm3', 'Volume (PDE solid)', 'mm³'],
   ['residual_displacement_mm', 'Residual ω after unloading', 'mm'],
   ['energy_absorbed_nmm', 'Energy absorbed', 'N·mm'],
@@ -150,8 +152,11 @@ async function main() {
     $('scale-label').textContent = `${formatNumber(len, 3)} mm`;
   }
 
+  // Page keys that are not simulation state (teach.js: pin, explain, contrast), after the state's.
+  const shellParams = new Map();
   function syncUrl() {
-    const q = state.query + (embed ? '&embed=1' : '');
+    let q = state.query + (embed ? '&embed=1' : '');
+    for (const [k, v] of shellParams) q += `&${encodeURIComponent(k)}=${encodeURIComponent(v)}`;
     history.replaceState(null, '', `${location.pathname}?${q}`);
   }
 
@@ -171,12 +176,16 @@ async function main() {
   }
 
   const VIEW_KEYS = ['az', 'el', 'zoom'];
+  // Views added by teach.js: `before` may set chart overlays, `after` reads the shown state.
+  const hooks = { before: [], after: [] };
   function refresh(viewOnly) {
     controls.show(state);
     if (!viewOnly) {
       if (curves.key !== lab.curvesKey) curves = lab.curves();
       showReadouts();
+      for (const h of hooks.before) h(state, curves);
       charts.show(state, curves);
+      for (const h of hooks.after) h(state, curves);
     }
     syncUrl();
     requestFrame();
@@ -288,6 +297,19 @@ async function main() {
     return { params: { ...s.params }, outputs: structuredClone(s.outputs), warnings: s.outputs.warnings, notices: s.notices };
   };
   window.tabletSim.getCurves = () => lab.curves();
+
+  // Replaces the whole state from a query (Reset).
+  function setQuery(query) {
+    state = lab.setQuery(query);
+    showNotices(state.notices);
+    refresh(false);
+    window.dispatchEvent(new CustomEvent('tablet-sim:change', { detail: state }));
+    return state;
+  }
+  initTeach({
+    lab, Lab, charts, canvas, embed, shellParams, hooks, apply, setQuery, requestFrame,
+    getState: () => state, getCurves: () => curves, refresh: () => refresh(false), syncUrl,
+  });
 
   showNotices(state.notices);
   refresh(false);

@@ -178,6 +178,12 @@ impl Lab {
             let _ = Reflect::set(&out, &k.into(), &Float64Array::from(v).into());
         }
         let _ = Reflect::set(&out, &"key".into(), &c.key.clone().into());
+        let limit = model::validity_limit_force_n(&self.params, c);
+        let _ = Reflect::set(
+            &out,
+            &"validity_limit_force_n".into(),
+            &limit.map_or(JsValue::NULL, JsValue::from_f64),
+        );
         out.into()
     }
 
