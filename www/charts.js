@@ -95,7 +95,11 @@ export class Charts {
 
   /** The charts' canvases with their captions, for a PNG export. */
   canvases() {
-    return this.plots.map((p, i) => ({ canvas: p.ctx.canvas, caption: this.containers[i].closest('figure')?.querySelector('figcaption')?.textContent || '' }));
+    return this.plots.map((p, i) => ({
+      canvas: p.ctx.canvas,
+      caption: this.containers[i].closest('figure')?.querySelector('figcaption')?.textContent || '',
+      legend: p.series.slice(1).map((s, j) => ({ label: s.label, color: typeof s.stroke === 'function' ? s.stroke(p, j + 1) : s.stroke })),
+    }));
   }
 
   options(i, title, yLabel, series) {

@@ -376,7 +376,9 @@ export function initTeach(ctx) {
       const pad = 8 * devicePixelRatio;
       const titleH = 22 * devicePixelRatio;
       const w = parts.reduce((s, p) => s + p.canvas.width, 0) + pad * (parts.length + 1);
-      const h = Math.max(...parts.map(p => p.canvas.height)) + titleH + 2 * pad;
+      const lineH = 16 * devicePixelRatio;
+      const legendH = Math.max(...parts.map(p => p.legend.length)) * lineH;
+      const h = Math.max(...parts.map(p => p.canvas.height)) + titleH + legendH + 2 * pad;
       const out = el('canvas');
       out.width = w; out.height = h;
       const g = out.getContext('2d');
@@ -386,6 +388,15 @@ export function initTeach(ctx) {
       for (const p of parts) {
         g.fillText(p.caption, x, pad + 14 * devicePixelRatio);
         g.drawImage(p.canvas, x, pad + titleH);
+        g.font = `${12 * devicePixelRatio}px system-ui, sans-serif`;
+        p.legend.forEach((l, k) => {
+          const y = pad + titleH + p.canvas.height + k * lineH;
+          g.fillStyle = l.color || '#000000';
+          g.fillRect(x, y + 4 * devicePixelRatio, 14 * devicePixelRatio, 4 * devicePixelRatio);
+          g.fillStyle = '#000000';
+          g.fillText(l.label, x + 20 * devicePixelRatio, y + 10 * devicePixelRatio);
+        });
+        g.font = `600 ${14 * devicePixelRatio}px system-ui, sans-serif`;
         x += p.canvas.width + pad;
       }
       out.toBlob(b => { if (b) download(`${baseName()}-charts.png`, b); res(); }, 'image/png');
