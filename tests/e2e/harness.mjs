@@ -100,3 +100,56 @@ export async function canvasStats(page) {
     return { width: img.width, height: img.height, differing, fraction: differing / (img.width * img.height), hash, distinctColors: colors.size };
   }, shot.toString('base64'))) };
 }
+
+/** `window.tabletSim.getState()` of the page. */
+export async function getState(page) {
+  return page.evaluate(() => window.tabletSim.getState());
+}
+
+/** The query of the page's current URL as a plain object. */
+export async function query(page) {
+  return Object.fromEntries(new URL(page.url()).searchParams);
+}
+
+/** Number of frames the page has drawn so far (`#view` data-frames). */
+export async function frames(page) {
+  return page.$eval('#view', c => Number(c.dataset.frames || 0));
+}
+
+/** Waits until the page has drawn a frame after `since` (a value of `frames()`). */
+export async function waitForFrameAfter(page, since) {
+  await page.waitForFunction(n => Number(document.getElementById('view').dataset.frames || 0) > n, since, { timeout: 15000 });
+  // The screenshot must see the frame that was just drawn, not an older composited one.
+  await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+/** Waits until `getState().params.F` differs from `force`; returns the new state. */
+export async function waitForForceChange(page, force) {
+  await page.waitForFunction(f => window.tabletSim.getState().params.F !== f, force, { timeout: 15000 });
+  return getState(page);
+}
+
+/** Where on screen a range input's thumb sits for slider position `s` in [0, max]. */
+export async function sliderPoint(page, selector, s) {
+  const box = await page.locator(selector).boundingBox();
+  const max = Number(await page.$eval(selector, e => e.max));
+  // Chromium's thumb is about 16 px wide: its centre runs from 8 px to width − 8 px.
+  const thumb = 16;
+  return { x: box.x + thumb / 2 + (box.width - thumb) * (s / max), y: box.y + box.height / 2 };
+}
+
+/** Every readout's `data-value`, keyed by output key. */
+export async function readouts(page) {
+  return page.$$eval('#readouts dd[data-key]', dds => Object.fromEntries(dds.map(d => [d.dataset.key, d.dataset.value])));
+}
+
+/** The notices shown, as [{ key, text }]. */
+export async function notices(page) {
+  return page.$$eval('#notices li[data-key]', lis => lis.map(l => ({ key: l.dataset.key, text: l.textContent })));
+}
+
+/** The current point of the three charts (data-point-x / data-point-y). */
+export async function chartPoints(page) {
+  return page.$$eval('#chart-displacement, #chart-radius, #chart-height',
+    cs => cs.map(c => ({ id: c.id, x: c.dataset.pointX, y: c.dataset.pointY })));
+}
