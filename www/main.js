@@ -194,7 +194,13 @@ async function main() {
   // Sizing: CSS decides the box, the canvas follows in device pixels.
   const box = $('canvas-box');
   const resize = () => {
-    const r = box.getBoundingClientRect();
+    // The canvas fills the box's content area: its size without the box's border.
+    const b = box.getBoundingClientRect();
+    const cs = getComputedStyle(box);
+    const r = {
+      width: Math.max(0, b.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth)),
+      height: Math.max(0, b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth)),
+    };
     const dpr = window.devicePixelRatio || 1;
     canvas.width = Math.max(1, Math.round(r.width * dpr));
     canvas.height = Math.max(1, Math.round(r.height * dpr));
