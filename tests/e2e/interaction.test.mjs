@@ -103,3 +103,25 @@ test('arrow keys on the force slider step the force and everything follows', asy
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a mouse drag on the 3D view turns the tablet (the view is not covered)', async () => {
+  const { page, errors, context } = await open(env);
+  const before = await seen(page);
+  const box = await page.locator('#view').boundingBox();
+  const cx = box.x + box.width / 2; const cy = box.y + box.height / 2;
+  assert.deepEqual(await page.evaluate(([x, y]) => document.elementFromPoint(x, y).id, [cx, cy]), 'view', 'the canvas receives the pointer');
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx + 60, cy + 20, { steps: 6 });
+  await page.mouse.up();
+  await page.waitForFunction(az => window.tabletSim.getState().params.az !== az, before.state.params.az);
+  const after = await seen(page);
+  // Half a degree per pixel (the mouse moves in whole pixels, so ± 0.5°).
+  assert.ok(Math.abs(after.state.params.az - (before.state.params.az - 30)) <= 0.5, `azimuth ${after.state.params.az}`);
+  assert.ok(Math.abs(after.state.params.el - (before.state.params.el + 10)) <= 0.5, `elevation ${after.state.params.el}`);
+  assert.equal(after.query.az, String(after.state.params.az), 'URL follows the view');
+  assert.notEqual(after.canvas.hash, before.canvas.hash, 'canvas pixels changed');
+  assert.deepStrictEqual(after.state.outputs, before.state.outputs, 'turning the view changes no output');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
