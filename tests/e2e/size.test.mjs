@@ -1,0 +1,44 @@
+// The page's total transfer, gzipped (level 9), stays under 500 KB. Prints the per-file table.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { gzipSync, constants } from 'node:zlib';
+import { start, open } from './harness.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.stop(); });
+
+const LIMIT = 500 * 1024;
+
+test('every file the page loads, gzipped, totals under 500 KB', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const responses = [];
+  context.on('response', r => responses.push(r));
+  const { page, errors } = await open(env, '', { context });
+  await page.waitForLoadState('networkidle');
+  const rows = [];
+  for (const r of responses) {
+    const url = new URL(r.url());
+    if (url.protocol === 'data:') continue;
+    assert.equal(r.status(), 200, `${url.pathname}: HTTP ${r.status()}`);
+    const body = await r.body();
+    rows.push({ file: url.pathname, bytes: body.length, gzip: gzipSync(body, { level: constants.Z_BEST_COMPRESSION }).length });
+  }
+  rows.sort((a, b) => b.gzip - a.gzip);
+  const total = rows.reduce((s, r) => ({ bytes: s.bytes + r.bytes, gzip: s.gzip + r.gzip }), { bytes: 0, gzip: 0 });
+  const kb = n => (n / 1024).toFixed(1).padStart(8);
+  console.log(`\n${'file'.padEnd(44)}${'raw KB'.padStart(8)}${'gzip KB'.padStart(9)}`);
+  for (const r of rows) console.log(`${r.file.padEnd(44)}${kb(r.bytes)} ${kb(r.gzip)}`);
+  console.log(`${'total'.padEnd(44)}${kb(total.bytes)} ${kb(total.gzip)}   (limit ${LIMIT / 1024} KB gzipped)\n`);
+
+  // The count is real: the page, its module graph, the wasm and the chart library were all seen.
+  const files = rows.map(r => r.file);
+  for (const f of ['/index.html', '/www/main.js', '/www/controls.js', '/www/charts.js', '/www/style.css',
+    '/www/vendor/uPlot.esm.js', '/www/pkg/tablet_crushing_lab.js', '/www/pkg/tablet_crushing_lab_bg.wasm']) {
+    assert.ok(files.includes(f), `${f} loaded (${files.join(', ')})`);
+  }
+  assert.ok(total.gzip > 50 * 1024, 'the wasm alone is more than 50 KB gzipped');
+  assert.ok(total.gzip < LIMIT, `total ${(total.gzip / 1024).toFixed(1)} KB gzipped`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
