@@ -576,7 +576,22 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
     for (k, v) in pairs {
         match spec(k) {
             Some(s) => {
-                values.insert(s.key, v.trim());
+                let v = v.trim();
+                match values.get(s.key) {
+                    // A malformed value falls back to the key's earlier one (in an update: the
+                    // current state), so nothing already entered is lost.
+                    Some(previous) if !well_formed(s, v) => notices.push(Notice {
+                        key: s.key.into(),
+                        message: format!(
+                            "{} = \"{}\" is not a valid value; kept {previous}",
+                            s.key,
+                            shorten(v)
+                        ),
+                    }),
+                    _ => {
+                        values.insert(s.key, v);
+                    }
+                }
             }
             None if SHELL_KEYS.contains(&k.as_str()) => {}
             None => unknown.push(k.clone()),
@@ -709,10 +724,24 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
     (params, notices)
 }
 
+/// The default preset, or for another shape the first preset of that shape.
 fn default_preset_for(shape: Option<Shape>) -> &'static Preset {
+    let default = preset(DEFAULT_PRESET).unwrap_or(&PRESETS[0]);
     match shape {
-        Some(s) => PRESETS.iter().find(|p| p.shape == s).unwrap_or(&PRESETS[0]),
-        None => preset(DEFAULT_PRESET).unwrap_or(&PRESETS[0]),
+        Some(s) if s != default.shape => PRESETS.iter().find(|p| p.shape == s).unwrap_or(default),
+        _ => default,
+    }
+}
+
+/// Whether `text` is a value of the right kind for `spec` (in range or not).
+fn well_formed(spec: &Spec, text: &str) -> bool {
+    match spec.kind {
+        Kind::Number { .. } => text.parse::<f64>().is_ok_and(f64::is_finite),
+        Kind::Choice(choices) => choices.iter().any(|(id, _)| *id == text),
+        Kind::Toggle => matches!(
+            text,
+            "1" | "0" | "true" | "false" | "on" | "off" | "yes" | "no"
+        ),
     }
 }
 
@@ -827,7 +856,7 @@ pub fn update(current: &Params, partial: &[(String, String)]) -> (Params, Vec<No
         .rev()
         .find(|(k, _)| k == "preset")
         .map(|(_, v)| v.as_str())
-        .filter(|v| *v != "custom" && Some(*v) != current.preset);
+        .filter(|v| preset(v).is_some() && Some(*v) != current.preset);
     let new_shape = partial
         .iter()
         .rev()

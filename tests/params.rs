@@ -189,3 +189,38 @@ proptest! {
         prop_assert_eq!(back, p);
     }
 }
+
+#[test]
+fn a_malformed_update_keeps_the_current_value() {
+    let (p0, _) = parse_query("yield=paper&E=900&F=2");
+    for (k, v) in [
+        ("E", "abc"),
+        ("yield", "bogus"),
+        ("cut", "maybe"),
+        ("preset", "chalk"),
+        ("F", ""),
+    ] {
+        let (p, notices) = update(&p0, &pairs(&[(k, v)]));
+        assert_eq!(p, p0, "{k}={v} changed the state");
+        assert_eq!(notices.len(), 1, "{k}={v}: {notices:?}");
+        assert_eq!(notices[0].key, k);
+        assert!(
+            notices[0].message.contains("kept"),
+            "{}",
+            notices[0].message
+        );
+    }
+    // In a URL too: a later malformed repeat keeps the earlier value.
+    let (p, notices) = parse_query("E=900&E=oops");
+    assert_eq!(p.youngs_modulus_mpa, 900.0);
+    assert_eq!(notices.len(), 1);
+}
+
+#[test]
+fn a_shape_alone_opens_that_shapes_default_preset() {
+    assert_eq!(
+        parse_query("shape=sphere").0.preset,
+        Some("kostrolith-sphere")
+    );
+    assert_eq!(parse_query("shape=cylinder").0.shape, Shape::Cylinder);
+}

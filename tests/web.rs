@@ -65,15 +65,20 @@ fn without_a_canvas_the_numbers_still_work() {
 fn update_goes_through_validation_and_reports_notices() {
     let mut lab = Lab::new(None, "");
     let partial = js_sys::Object::new();
-    js_sys::Reflect::set(&partial, &"E".into(), &JsValue::from_f64(-5.0)).unwrap();
+    js_sys::Reflect::set(&partial, &"nu".into(), &JsValue::from_f64(0.7)).unwrap();
     js_sys::Reflect::set(&partial, &"F".into(), &JsValue::from_str("abc")).unwrap();
     let s = lab.update(partial.into());
     let notices: js_sys::Array = get(&s, &["notices"]).dyn_into().unwrap();
     assert_eq!(notices.length(), 2, "one notice per bad value");
     assert_eq!(
-        num(&s, &["params", "E"]),
-        1.0,
-        "E clamped to the table's minimum"
+        num(&s, &["params", "F"]),
+        3.44,
+        "a malformed force keeps the current one"
+    );
+    assert_eq!(
+        num(&s, &["params", "nu"]),
+        0.49,
+        "nu clamped to the table's maximum"
     );
     assert!(num(&s, &["outputs", "displacement_mm"]).is_finite());
     // Not an object: a notice, nothing changes.

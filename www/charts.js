@@ -161,12 +161,13 @@ export class Charts {
     const d2 = sphere
       ? [f, Array.from(curves.contact_radius_mm), Array.from(curves.pde_contact_radius_mm)]
       : [f, Array.from(curves.pde_contact_radius_mm)];
-    const s3 = [{ label: 'height, PDE spine Eq. 25 (mm)', stroke: COLOR.pde, width: 2 }];
+    const s3 = [{ label: 'height, Eq. 25 (mm)', stroke: COLOR.pde, width: 2 }];
     const d3 = [f, Array.from(curves.height_mm)];
     const defs = [
-      [sphere ? 'Displacement ω (mm)' : 'Stroke (mm)', s1, d1],
-      ['Contact radius (mm)', s2, d2],
-      ['Height (mm)', s3, d3],
+      // Short axis labels: the figure captions say the rest, and small embeds keep them whole.
+      [sphere ? 'ω (mm)' : 'stroke (mm)', s1, d1],
+      ['radius (mm)', s2, d2],
+      ['height (mm)', s3, d3],
     ];
     const bands = [[], [], []];
     if (this.overlays.length) {

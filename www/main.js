@@ -48,12 +48,16 @@ const COEFFICIENTS = [
   ['max_higher_mode_mm', 'max |n ≥ 2 coefficient|'], ['max_remainder_mm', 'max |R|'],
 ];
 
+// The readouts embed mode keeps (the rest stay in the full page).
+const ESSENTIAL_READOUTS = new Set(['displacement_mm', 'contact_radius_mm', 'height_mm', 'yield_force_n', 'regime']);
+
 function buildDl(dl, rows, prefix) {
   const cells = new Map();
   for (const [key, label] of rows) {
     const dt = document.createElement('dt');
     dt.textContent = label;
     const dd = document.createElement('dd');
+    if (ESSENTIAL_READOUTS.has(key)) dt.className = dd.className = 'essential';
     dd.id = `${prefix}-${key}`;
     dd.dataset.key = key;
     dl.append(dt, dd);

@@ -24,19 +24,23 @@ fn to_js<T: serde::Serialize>(value: &T) -> JsValue {
         .unwrap_or(JsValue::NULL)
 }
 
-/// Reports a panic to the page (`window.__tabletSimPanic`) before the module traps.
+/// Reports a panic to the page (`window.__tabletSimPanic`) before the module traps. Installed
+/// once, however many handles are made.
 fn install_panic_hook() {
-    std::panic::set_hook(Box::new(|info| {
-        let message = info.to_string();
-        web_sys::console::error_1(&JsValue::from_str(&message));
-        if let Some(w) = web_sys::window() {
-            if let Ok(f) = Reflect::get(&w, &"__tabletSimPanic".into()) {
-                if let Some(f) = f.dyn_ref::<js_sys::Function>() {
-                    let _ = f.call1(&JsValue::NULL, &JsValue::from_str(&message));
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        std::panic::set_hook(Box::new(|info| {
+            let message = info.to_string();
+            web_sys::console::error_1(&JsValue::from_str(&message));
+            if let Some(w) = web_sys::window() {
+                if let Ok(f) = Reflect::get(&w, &"__tabletSimPanic".into()) {
+                    if let Some(f) = f.dyn_ref::<js_sys::Function>() {
+                        let _ = f.call1(&JsValue::NULL, &JsValue::from_str(&message));
+                    }
                 }
             }
-        }
-    }));
+        }));
+    });
 }
 
 /// The simulation behind the page.

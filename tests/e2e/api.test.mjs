@@ -69,12 +69,11 @@ test('tabletSim: ready, getState, setParams and the change event', async () => {
   const keys = bad.notices.map(n => n.key).sort();
   assert.deepEqual(keys, ['E', 'F', 'yield', 'zzz'], JSON.stringify(bad.notices));
   assert.equal(bad.params.E, 1, 'E clamped to its minimum');
-  // (Which convention is used instead is params::update's business: see the todo test below.)
-  assert.ok(['paper', 'continuous'].includes(bad.params.yield));
-  assert.ok(bad.notices.find(n => n.key === 'yield').message.endsWith(`used ${bad.params.yield}`));
+  assert.equal(bad.params.yield, 'paper', 'an unknown convention keeps the current one');
+  assert.ok(bad.notices.find(n => n.key === 'yield').message.endsWith('kept paper'));
   assert.equal(bad.params.F, bad.outputs.force_max_n, 'F clamped to the maximum');
   assert.ok(Number.isFinite(bad.outputs.displacement_mm) && Number.isFinite(bad.outputs.height_mm));
-  for (const n of bad.notices) assert.match(n.message, /used|ignored/, n.message);
+  for (const n of bad.notices) assert.match(n.message, /used|ignored|kept/, n.message);
   assert.equal(await page.locator('#notices').isVisible(), true, 'the notices are shown on the page too');
   assert.deepEqual((await page.$$eval('#notices li', l => l.map(e => e.dataset.key))).sort(), keys);
   const junk = await page.evaluate(() => [window.tabletSim.setParams(null).params.E, window.tabletSim.setParams('F=3').params.E]);
@@ -84,9 +83,7 @@ test('tabletSim: ready, getState, setParams and the change event', async () => {
   await context.close();
 });
 
-test('a malformed value in setParams keeps the current material value', {
-  todo: 'src/params.rs update(): the fallback is the first preset of the shape (lactose-sphere), not the current value',
-}, async () => {
+test('a malformed value in setParams keeps the current material value', async () => {
   const { page, context } = await open(env);
   const r = await page.evaluate(() => window.tabletSim.setParams({ E: 'abc' }));
   try {

@@ -89,7 +89,7 @@ test('markup in URL values and keys is shown as text, never inserted as HTML', a
   // (Which fallback it uses is params::update's business; see api.test.mjs.)
   const r = await page.evaluate(v => window.tabletSim.setParams({ nu: v }), evil);
   assert.ok(r.params.nu >= 0 && r.params.nu <= 0.49, `nu ${r.params.nu} in range`);
-  assert.ok(r.notices.some(n => n.key === 'nu' && n.message.includes('<img') && n.message.endsWith(`used ${r.params.nu}`)), JSON.stringify(r.notices));
+  assert.ok(r.notices.some(n => n.key === 'nu' && n.message.includes('<img') && n.message.endsWith(`kept ${r.params.nu}`)), JSON.stringify(r.notices));
   assert.ok((await page.textContent('#notices')).includes('<img src=x'));
   assert.equal(await page.locator('img').count(), 0);
   assert.equal(await page.evaluate(() => window.__xss), undefined);
