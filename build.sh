@@ -83,16 +83,11 @@ ensure_browser() {
   apt_install chromium chromium-driver
 }
 
-build() {
-  ensure_rust
-  ensure_wasm_bindgen
-  ensure_npm
-  log "cargo build --release --target $WASM_TARGET"
-  cargo build --lib --release --target "$WASM_TARGET"
-  rm -rf "$PKG_DIR"
-  wasm-bindgen --target web --no-typescript --out-dir "$PKG_DIR" \
-    "target/$WASM_TARGET/release/$CRATE.wasm"
-  local opt
+bindgen_opt() {
+  # wasm-bindgen, then wasm-opt, of one module: the page's and the benchmark floor's alike.
+  local wasm=$1 out=$2 name=$3 opt
+  rm -rf "$out"
+  wasm-bindgen --target web --no-typescript --out-dir "$out" "$wasm"
   opt=$(wasm_opt)
   if [ -n "$opt" ]; then
     log "wasm-opt -Oz ($("$opt" --version))"
@@ -101,10 +96,19 @@ build() {
     "$opt" -Oz --strip-debug --strip-producers \
       --enable-bulk-memory --enable-reference-types --enable-nontrapping-float-to-int \
       --enable-sign-ext --enable-mutable-globals --enable-multivalue \
-      "$PKG_DIR/${CRATE}_bg.wasm" -o "$PKG_DIR/${CRATE}_bg.opt.wasm" &&
-      mv "$PKG_DIR/${CRATE}_bg.opt.wasm" "$PKG_DIR/${CRATE}_bg.wasm" ||
-      { rm -f "$PKG_DIR/${CRATE}_bg.opt.wasm"; log "wasm-opt failed; keeping the unoptimised module"; }
+      "$out/${name}_bg.wasm" -o "$out/${name}_bg.opt.wasm" &&
+      mv "$out/${name}_bg.opt.wasm" "$out/${name}_bg.wasm" ||
+      { rm -f "$out/${name}_bg.opt.wasm"; log "wasm-opt failed; keeping the unoptimised module"; }
   fi
+}
+
+build() {
+  ensure_rust
+  ensure_wasm_bindgen
+  ensure_npm
+  log "cargo build --release --target $WASM_TARGET"
+  cargo build --lib --release --target "$WASM_TARGET"
+  bindgen_opt "target/$WASM_TARGET/release/$CRATE.wasm" "$PKG_DIR" "$CRATE"
   # Charting library from npm, served beside the shell (no bundler).
   mkdir -p "$VENDOR_DIR"
   cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css "$VENDOR_DIR/"
@@ -145,10 +149,19 @@ test_all() {
   node --test --test-concurrency=1 tests/e2e/
 }
 
+build_floor() {
+  # The floor of the page benchmark: one three-d mesh, same toolchain and release profile, built
+  # into bench/floor/pkg (never into the page). Shares target/ so three-d is compiled once.
+  log "cargo build --release --target $WASM_TARGET (bench/floor)"
+  cargo build --release --target "$WASM_TARGET" --manifest-path bench/floor/Cargo.toml --target-dir target
+  bindgen_opt "target/$WASM_TARGET/release/floor.wasm" bench/floor/pkg floor
+}
+
 bench() {
   ensure_rust
   ensure_browser
   build
+  build_floor
   node tests/bench/run.mjs
 }
 

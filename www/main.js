@@ -156,13 +156,18 @@ async function main() {
   }
 
   let framePending = false;
+  let firstFrameMarked = false;
   function requestFrame() {
     if (framePending) return;
     framePending = true;
     requestAnimationFrame(() => {
       framePending = false;
       try {
-        if (lab.render()) showScale();
+        if (lab.render()) {
+          showScale();
+          // The benchmark's "first drawn tablet frame" (tests/bench/run.mjs).
+          if (!firstFrameMarked) { performance.mark('tablet-first-frame'); firstFrameMarked = true; }
+        }
         canvas.dataset.frames = String(Number(canvas.dataset.frames || 0) + 1);
       } catch (e) {
         fatal(`Drawing failed: ${e.message || e}`);

@@ -1,0 +1,296 @@
+// `./build.sh bench`: one table of performance figures, all measured in this run, against the
+// budgets of the performance issue. The page and the floor must have been built (build.sh does).
+//
+//   core, native   criterion (benches/core.rs); its JSON estimates under target/criterion
+//   core, wasm     the same workloads (src/web/bench.rs) in headless Chromium, timed from JS
+//   page           gzipped bytes of every file the page loads; navigation → first tablet frame,
+//                  against the floor (bench/floor: one three-d mesh, same build steps)
+//   interaction    a scripted 2 s drag of the force slider: pointer event → next painted frame
+//   memory         wasm linear memory after warm-up and after 10 000 setParams calls
+//
+// Progress goes to stderr, the table to stdout; the figures also go to bench-results/bench.json.
+
+import { spawnSync } from 'node:child_process';
+import { readFileSync, rmSync, mkdirSync, writeFileSync, existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import os from 'node:os';
+import { start, ROOT } from '../e2e/harness.mjs';
+
+const log = (...a) => console.error('[bench]', ...a);
+const median = xs => { const s = [...xs].sort((a, b) => a - b); const n = s.length; return n ? (n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2) : NaN; };
+const mad = xs => { const m = median(xs); return median(xs.map(x => Math.abs(x - m))); };
+
+const RESOLUTIONS = [10, 22, 46]; // benches/core.rs: cells = res · res · 2 res
+const HIGH_RES = 32;
+const CHANGES = 10000;
+
+// ---------------------------------------------------------------- core, native (criterion)
+function nativeCore() {
+  const dir = join(ROOT, 'target', 'criterion');
+  rmSync(dir, { recursive: true, force: true }); // only this run's estimates
+  log('cargo bench --bench core (criterion, about a minute)');
+  const r = spawnSync('cargo', ['bench', '--bench', 'core', '--', '--noplot'], { cwd: ROOT, stdio: ['ignore', 2, 2] });
+  if (r.status !== 0) throw new Error(`cargo bench failed (${r.status})`);
+  const est = rel => {
+    const e = JSON.parse(readFileSync(join(dir, rel, 'new', 'estimates.json'), 'utf8'));
+    return { median_ms: e.median.point_estimate / 1e6, mad_ms: e.median_abs_dev.point_estimate / 1e6, mean_ms: e.mean.point_estimate / 1e6 };
+  };
+  const compute = RESOLUTIONS.map(res => {
+    const cells = res * res * 2 * res;
+    return { res, cells, ...est(join('compute', 'res', `${res}-${cells}`)) };
+  });
+  const update = Object.fromEntries(['state+mesh', 'state', 'mesh'].map(k => [k, est(join('update', k))]));
+  return { compute, update };
+}
+
+// ---------------------------------------------------------------- browser helpers
+async function newPage(env, viewport = { width: 1280, height: 900 }) {
+  const context = await env.browser.newContext({ viewport });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', e => errors.push(String(e)));
+  page.on('console', m => { if (m.type() === 'error') errors.push(m.text()); });
+  return { context, page, errors };
+}
+
+async function openLab(env, query = '') {
+  const p = await newPage(env);
+  await p.page.goto(`${env.base}index.html${query}`);
+  await p.page.waitForFunction(() => document.body.dataset.ready === '1' || !document.getElementById('fatal').hidden, null, { timeout: 60000 });
+  await p.page.waitForFunction(() => performance.getEntriesByName('tablet-first-frame').length > 0, null, { timeout: 60000 });
+  if (p.errors.length) throw new Error(`page errors: ${p.errors.join('; ')}`);
+  return p;
+}
+
+// ---------------------------------------------------------------- core, in wasm
+async function wasmCore(env) {
+  const { page, context } = await openLab(env);
+  const out = await page.evaluate(async ({ resolutions }) => {
+    const m = await import('/www/pkg/tablet_crushing_lab.js');
+    // Same shape of harness as criterion: calibrate a batch to ≥ 25 ms, warm up, 20 samples.
+    function time(fn) {
+      let n = 1;
+      for (;;) {
+        const t0 = performance.now(); fn(n); const dt = performance.now() - t0;
+        if (dt >= 25 || n >= 1 << 20) break;
+        n *= 2;
+      }
+      fn(n); // warm-up
+      const per = [];
+      for (let s = 0; s < 20; s++) {
+        const t0 = performance.now(); fn(n); per.push((performance.now() - t0) / n);
+      }
+      per.sort((a, b) => a - b);
+      const med = per[per.length >> 1];
+      const dev = per.map(x => Math.abs(x - med)).sort((a, b) => a - b)[per.length >> 1];
+      return { median_ms: med, mad_ms: dev, iterations: n };
+    }
+    const compute = resolutions.map(res => ({ res, ...time(n => m.benchCompute(`res=${res}`, n)) }));
+    const update = time(n => m.benchUpdate('', n));
+    return { compute, update };
+  }, { resolutions: RESOLUTIONS });
+  await context.close();
+  return out;
+}
+
+// ---------------------------------------------------------------- page: bytes and first frame
+async function pageBytes(env) {
+  const { page, context } = await newPage(env);
+  const files = new Map();
+  page.on('response', async r => {
+    const url = new URL(r.url());
+    if (url.protocol !== 'http:') return;
+    try { const body = await r.body(); files.set(url.pathname, { raw: body.length, gzip: gzipSync(body, { level: 9 }).length }); } catch { /* redirect */ }
+  });
+  await page.goto(`${env.base}index.html`);
+  await page.waitForFunction(() => performance.getEntriesByName('tablet-first-frame').length > 0, null, { timeout: 60000 });
+  await page.waitForLoadState('networkidle');
+  const box = await page.locator('#canvas-box').boundingBox();
+  await context.close();
+  const list = [...files.entries()].map(([path, s]) => ({ path, ...s })).sort((a, b) => b.gzip - a.gzip);
+  return { files: list, total_gzip: list.reduce((a, f) => a + f.gzip, 0), total_raw: list.reduce((a, f) => a + f.raw, 0), canvas: box };
+}
+
+async function firstFrame(env, url, mark, runs) {
+  const times = [];
+  for (let i = 0; i < runs; i++) {
+    const { page, context, errors } = await newPage(env); // fresh context: cold cache each time
+    await page.goto(url);
+    await page.waitForFunction(m => performance.getEntriesByName(m).length > 0, mark, { timeout: 60000 });
+    times.push(await page.evaluate(m => performance.getEntriesByName(m)[0].startTime, mark));
+    if (errors.length) throw new Error(`${url}: ${errors.join('; ')}`);
+    await context.close();
+  }
+  return { median_ms: median(times), mad_ms: mad(times), runs: times };
+}
+
+// ---------------------------------------------------------------- interaction: drag the force
+async function drag(env, query) {
+  const { page, context } = await openLab(env, query);
+  const slider = page.locator('#param-F');
+  await slider.scrollIntoViewIfNeeded();
+  const box = await slider.boundingBox();
+  await page.evaluate(() => {
+    // rAF timestamps for frame intervals; pointer events' timeStamp → the time after the next
+    // frame's rendering step (a message posted from the rAF callback runs after it).
+    const b = window.__bench = { frames: [], lat: [], pending: [], on: true };
+    const channel = new MessageChannel();
+    channel.port1.onmessage = e => { const now = performance.now(); for (const t of e.data) b.lat.push(now - t); };
+    const loop = ts => {
+      if (!b.on) return;
+      b.frames.push(ts);
+      if (b.pending.length) { channel.port2.postMessage(b.pending); b.pending = []; }
+      requestAnimationFrame(loop);
+    };
+    requestAnimationFrame(loop);
+    addEventListener('pointermove', e => { if (e.buttons) b.pending.push(e.timeStamp); }, { capture: true, passive: true });
+  });
+  await page.waitForTimeout(1000); // idle frames: the display's frame interval
+  const y = box.y + box.height / 2;
+  const [x0, x1] = [box.x + 0.1 * box.width, box.x + 0.9 * box.width];
+  await page.mouse.move(x0, y);
+  await page.mouse.down();
+  const tDrag0 = await page.evaluate(() => performance.now());
+  const t0 = Date.now();
+  for (;;) {
+    const t = (Date.now() - t0) / 2000;
+    if (t >= 1) break;
+    await page.mouse.move(x0 + (x1 - x0) * t, y);
+    const next = t0 + Math.ceil((Date.now() - t0 + 1) / 16) * 16;
+    await new Promise(r => setTimeout(r, Math.max(0, next - Date.now())));
+  }
+  await page.mouse.up();
+  await page.waitForTimeout(200);
+  const r = await page.evaluate(t0 => {
+    const b = window.__bench; b.on = false;
+    return { frames: b.frames, lat: b.lat, t0, force: window.tabletSim.getState().params.F };
+  }, tDrag0);
+  await context.close();
+  const idle = r.frames.filter(t => t < r.t0);
+  const idleIv = idle.slice(1).map((t, i) => t - idle[i]);
+  const base = median(idleIv);
+  const during = r.frames.filter(t => t >= r.t0 && t <= r.t0 + 2000);
+  const iv = during.slice(1).map((t, i) => t - during[i]);
+  const long = iv.filter(x => x > 1.5 * base);
+  const dropped = long.reduce((a, x) => a + Math.max(1, Math.round(x / base) - 1), 0);
+  return {
+    query, events: r.lat.length, median_ms: median(r.lat), worst_ms: Math.max(...r.lat),
+    frame_interval_ms: base, frames: during.length, long_intervals: long.length, dropped,
+    worst_interval_ms: Math.max(...iv),
+  };
+}
+
+// ---------------------------------------------------------------- memory over 10 000 changes
+async function memory(env) {
+  const { page, context } = await openLab(env);
+  const out = await page.evaluate(async changes => {
+    const m = await import('/www/pkg/tablet_crushing_lab.js');
+    const sim = await window.tabletSim.ready;
+    const fmax = sim.getState().outputs.force_max_n;
+    const frame = () => new Promise(r => requestAnimationFrame(r));
+    const run = async (n, offset) => {
+      for (let i = 0; i < n; i++) {
+        sim.setParams({ F: Number((fmax * (((i + offset) * 0.618034) % 1)).toPrecision(4)) });
+        if (i % 500 === 499) await frame(); // let frames be drawn as in use
+      }
+      await frame();
+    };
+    await run(500, 0); // warm-up
+    const warm = m.wasmMemoryBytes();
+    const t0 = performance.now();
+    await run(changes, 500);
+    const ms = performance.now() - t0;
+    return { warm, after: m.wasmMemoryBytes(), ms_per_change: ms / changes };
+  }, CHANGES);
+  await context.close();
+  return out;
+}
+
+// ---------------------------------------------------------------- table
+const fmt = (x, d = 3) => (x === undefined || Number.isNaN(x)) ? '–' : Number(x).toPrecision(d);
+const ms = (x, dev) => `${fmt(x)} ms${dev !== undefined ? ` ± ${fmt(dev, 2)}` : ''}`;
+const kb = b => `${(b / 1024).toFixed(1)} KB`;
+
+function table(r) {
+  const rows = [];
+  const sec = t => rows.push(['', ''], [`## ${t}`, '']);
+  const row = (k, v) => rows.push([k, v]);
+  sec('Core, native (criterion: median ± median abs. deviation)');
+  for (const c of r.native.compute) row(`compute, res=${c.res} (${c.cells} cells)`, ms(c.median_ms, c.mad_ms));
+  row('update: compute_state + mesh, res=10', ms(r.native.update['state+mesh'].median_ms, r.native.update['state+mesh'].mad_ms));
+  row('  of which compute_state', ms(r.native.update.state.median_ms, r.native.update.state.mad_ms));
+  row('  of which mesh', ms(r.native.update.mesh.median_ms, r.native.update.mesh.mad_ms));
+  sec('Core, wasm in Chromium (20 samples: median ± median abs. deviation; ratio to native)');
+  r.native.compute.forEach((c, i) => {
+    const w = r.wasm.compute[i];
+    row(`compute, res=${c.res} (${c.cells} cells)`, `${ms(w.median_ms, w.mad_ms)}   ×${fmt(w.median_ms / c.median_ms)}`);
+  });
+  row('update: compute_state + mesh, res=10', `${ms(r.wasm.update.median_ms, r.wasm.update.mad_ms)}   ×${fmt(r.wasm.update.median_ms / r.native.update['state+mesh'].median_ms)}`);
+  sec('Page (gzip -9 of each file loaded)');
+  for (const f of r.bytes.files) row(f.path, `${kb(f.gzip)} (raw ${kb(f.raw)})`);
+  row('total', `${kb(r.bytes.total_gzip)} (raw ${kb(r.bytes.total_raw)})`);
+  row(`first tablet frame (median of ${r.first.page.runs.length}, cold)`, ms(r.first.page.median_ms, r.first.page.mad_ms));
+  row(`floor: one three-d mesh (median of ${r.first.floor.runs.length}, cold)`, ms(r.first.floor.median_ms, r.first.floor.mad_ms));
+  row('ratio page / floor', `×${fmt(r.first.page.median_ms / r.first.floor.median_ms)}`);
+  sec('Interaction: 2 s drag of the force, pointer event → next painted frame');
+  for (const d of r.drag) {
+    row(`${d.query || 'default (res=10)'}: median / worst`, `${ms(d.median_ms)} / ${ms(d.worst_ms)} (${d.events} events)`);
+    row(`${d.query || 'default (res=10)'}: frames dropped`, `${d.dropped} (${d.long_intervals} of ${d.frames - 1} intervals > 1.5 × ${fmt(d.frame_interval_ms)} ms; worst ${ms(d.worst_interval_ms)})`);
+  }
+  sec(`Memory: wasm linear memory`);
+  row('after warm-up (500 changes)', kb(r.memory.warm));
+  row(`after ${CHANGES} more setParams({F})`, `${kb(r.memory.after)} (${fmt(r.memory.ms_per_change)} ms per change)`);
+
+  const b = r.budgets;
+  sec('Budgets');
+  for (const x of b) row(`${x.ok ? 'PASS' : 'MISS'}  ${x.name}`, x.value);
+  const w = Math.max(...rows.filter(([k]) => !k.startsWith('## ')).map(([k]) => k.length));
+  return rows.map(([k, v]) => (k.startsWith('## ') || !k ? k : `${k.padEnd(w)}  ${v}`)).join('\n').trim();
+}
+
+function budgets(r) {
+  const upd = r.native.update['state+mesh'].median_ms;
+  const ratios = [...r.native.compute.map((c, i) => r.wasm.compute[i].median_ms / c.median_ms), r.wasm.update.median_ms / upd];
+  const dflt = r.drag[0];
+  const ff = r.first.page.median_ms / r.first.floor.median_ms;
+  return [
+    { name: 'default-resolution update < 0.2 ms native', ok: upd < 0.2, value: ms(upd) },
+    { name: 'wasm within 1.5× of native', ok: Math.max(...ratios) <= 1.5, value: `worst ×${fmt(Math.max(...ratios))}` },
+    { name: 'no dropped frame in the default drag', ok: dflt.dropped === 0, value: `${dflt.dropped} dropped` },
+    { name: `no memory growth over ${CHANGES} changes`, ok: r.memory.after <= r.memory.warm, value: `${kb(r.memory.warm)} → ${kb(r.memory.after)}` },
+    { name: 'total gzipped transfer < 300 KB', ok: r.bytes.total_gzip < 300 * 1024, value: kb(r.bytes.total_gzip) },
+    { name: 'first frame within 1.3× of the floor', ok: ff <= 1.3, value: `×${fmt(ff)}` },
+  ];
+}
+
+// ---------------------------------------------------------------- main
+const r = {};
+if (!existsSync(join(ROOT, 'bench', 'floor', 'pkg', 'floor.js'))) throw new Error('bench/floor is not built: run ./build.sh bench');
+r.native = nativeCore();
+const env = await start();
+try {
+  r.browser = env.browser.version();
+  log('wasm core'); r.wasm = await wasmCore(env);
+  log('page bytes'); r.bytes = await pageBytes(env);
+  const c = r.bytes.canvas;
+  log('first frame: page and floor, alternating');
+  const page = [], floor = [];
+  for (let i = 0; i < 5; i++) {
+    page.push(...(await firstFrame(env, `${env.base}index.html`, 'tablet-first-frame', 1)).runs);
+    floor.push(...(await firstFrame(env, `${env.base}bench/floor/index.html?w=${Math.round(c.width)}&h=${Math.round(c.height)}`, 'floor-first-frame', 1)).runs);
+  }
+  r.first = { page: { median_ms: median(page), mad_ms: mad(page), runs: page }, floor: { median_ms: median(floor), mad_ms: mad(floor), runs: floor } };
+  log('drag, default resolution'); const d0 = await drag(env, '');
+  log(`drag, res=${HIGH_RES}`); const d1 = await drag(env, `?res=${HIGH_RES}`);
+  r.drag = [d0, d1];
+  log(`memory over ${CHANGES} changes`); r.memory = await memory(env);
+} finally {
+  await env.stop();
+}
+r.budgets = budgets(r);
+r.machine = { cpu: os.cpus()[0]?.model, cores: os.cpus().length, os: `${os.type()} ${os.release()}`, node: process.version, chromium: r.browser, date: new Date().toISOString() };
+mkdirSync(join(ROOT, 'bench-results'), { recursive: true });
+writeFileSync(join(ROOT, 'bench-results', 'bench.json'), JSON.stringify(r, null, 2));
+console.log(`Tablet Crushing Lab: performance, ${r.machine.date.slice(0, 10)}, ${r.machine.cpu} (${r.machine.cores} cores), Chromium ${r.machine.chromium}`);
+console.log(table(r));
