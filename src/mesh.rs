@@ -192,9 +192,13 @@ pub fn solid_mesh(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> T
     let (nu, nw, nv) = (g.u_divisions, g.w_divisions, g.v_divisions);
     // With a full turn the last v column is column 0 (shared vertices, no seam).
     let v_nodes = if full { nv } else { nv + 1 };
+    // χ at the nodes from one evaluation of its u and v factors per grid line (not per node).
+    let us: Vec<f64> = (0..=nu).map(|i| g.node(i, 0, 0).0).collect();
+    let vs: Vec<f64> = (0..=nv).map(|k| g.node(0, 0, k).1).collect();
+    let points = solution.point_grid(&us, &vs);
     let at = |i: usize, j: usize, k: usize| {
-        let (u, v, w) = g.node(i, j, k);
-        (solution.point(u, v, w), w)
+        let w = g.node(i, j, k).2;
+        (points.point(i, k, w), w)
     };
 
     let mut patches = Vec::new();

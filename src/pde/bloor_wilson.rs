@@ -158,6 +158,20 @@ pub struct PdeSolution {
     beta: f64,
 }
 
+/// χ on a u × v product grid: [`PdeSolution::point_grid`].
+pub(crate) struct PointGrid {
+    nv: usize,
+    spine: Vec<DVec3>,
+    radial: Vec<DVec3>,
+}
+
+impl PointGrid {
+    /// χ(u_i, v_k, w), w clamped to [0, 1] like [`PdeSolution::point`].
+    pub(crate) fn point(&self, i: usize, k: usize, w: f64) -> DVec3 {
+        self.spine[i] + self.radial[i * self.nv + k] * unit(w)
+    }
+}
+
 fn max_abs(c: &[DVec3; 4]) -> f64 {
     c.iter().map(|v| v.abs().max_element()).fold(0.0, f64::max)
 }
@@ -240,13 +254,23 @@ impl PdeSolution {
         };
 
         // Remainder, Eq. (13) with β = N + 1: the residual of the truncated series at each sample.
+        // The truncated series at each condition's (u_k, order_k), from its u factors (once per
+        // condition) and sin nv, cos nv (once per sample): the same sums as `modes_d`.
         let rows = conditions.map(|c| basis(beta, c.u, c.order));
+        let spine_k = conditions.map(|c| sol.spine_d(c.u, c.order));
+        let profiles_k = conditions.map(|c| sol.mode_factors(c.u, c.order));
+        let mut trig = Vec::with_capacity(modes);
         let mut remainder = Vec::with_capacity(m);
         for j in 0..m {
             let v = TAU * j as f64 / m as f64;
+            trig.clear();
+            trig.extend((1..=modes).map(|n| (n as f64 * v).sin_cos()));
             let delta = [0, 1, 2, 3].map(|k| {
-                let c = conditions[k];
-                curves[k].points[j] - sol.spine_d(c.u, c.order) - sol.modes_d(c.u, v, c.order)
+                let mut acc = DVec3::ZERO;
+                for (&(a, b), &(s, c)) in profiles_k[k].iter().zip(&trig) {
+                    acc += a * c + b * s;
+                }
+                curves[k].points[j] - spine_k[k] - acc
             });
             let r = solve4(rows, delta).ok_or(PdeError::Singular { what: "remainder" })?;
             remainder.push(r);
@@ -306,6 +330,18 @@ impl PdeSolution {
         acc
     }
 
+    /// (A_n^{(order)}(u), B_n^{(order)}(u)) for n = 1..=N: the u factors of [`Self::modes_d`].
+    fn mode_factors(&self, u: f64, order: u32) -> Vec<(DVec3, DVec3)> {
+        self.modes
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                let phi = basis((i + 1) as f64, u, order);
+                (dot4(&phi, &m.a), dot4(&phi, &m.b))
+            })
+            .collect()
+    }
+
     /// ∂/∂v of the mode sum, u-derivative of order `order`.
     pub(crate) fn modes_dv(&self, u: f64, v: f64, order: u32) -> DVec3 {
         let mut acc = DVec3::ZERO;
@@ -360,6 +396,40 @@ impl PdeSolution {
             self.modes_d(u, v, order) + r,
             self.modes_dv(u, v, order) + rv,
         )
+    }
+
+    /// [`Self::point`] on the product grid `us` × `vs` (any w), for meshes: the u-only factors
+    /// (spine, mode profiles, remainder basis) are evaluated once per u and the v-only ones
+    /// (sin nv, cos nv, the interpolated remainder) once per v, instead of once per node. The same
+    /// operations in the same order, so every point equals [`Self::point`] bit for bit (tested).
+    pub(crate) fn point_grid(&self, us: &[f64], vs: &[f64]) -> PointGrid {
+        let vs: Vec<f64> = vs.iter().map(|&v| wrap_v(v)).collect();
+        let trig: Vec<(f64, f64)> = vs
+            .iter()
+            .flat_map(|&v| (1..=self.modes.len()).map(move |n| (n as f64 * v).sin_cos()))
+            .collect();
+        let rem: Vec<[DVec3; 4]> = vs.iter().map(|&v| self.remainder_at(v).0).collect();
+        let mut spine = Vec::with_capacity(us.len());
+        let mut radial = Vec::with_capacity(us.len() * vs.len());
+        for &u in us {
+            let u = unit(u);
+            spine.push(self.spine_d(u, 0));
+            let profiles = self.mode_factors(u, 0);
+            let phi_beta = basis(self.beta, u, 0);
+            for (k, r) in rem.iter().enumerate() {
+                let mut acc = DVec3::ZERO;
+                let t = &trig[k * profiles.len()..(k + 1) * profiles.len()];
+                for (&(a, b), &(s, c)) in profiles.iter().zip(t) {
+                    acc += a * c + b * s;
+                }
+                radial.push(acc + dot4(&phi_beta, r));
+            }
+        }
+        PointGrid {
+            nv: vs.len(),
+            spine,
+            radial,
+        }
     }
 
     /// χ(u, v, w), Eq. (14)/(15), with the remainder multiplied by w (science.md §5.5 note) so that
@@ -465,5 +535,30 @@ impl PdeSolution {
             acc += la * c + lb * s;
         }
         acc
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pde::boundary::fig3_rectangles;
+
+    #[test]
+    fn point_grid_equals_point_bit_for_bit() {
+        // Rectangles: five modes and a non-zero remainder; v past 2π and u, w outside [0, 1] too.
+        let sol = PdeSolution::solve(&BoundaryConditions::FourCurves(fig3_rectangles(64)), 5)
+            .expect("solves");
+        let us: Vec<f64> = (0..=13).map(|i| i as f64 / 12.0 - 0.01).collect();
+        let vs: Vec<f64> = (0..=17)
+            .map(|k| 0.5 * std::f64::consts::PI + k as f64 * 1.5 * std::f64::consts::PI / 16.0)
+            .collect();
+        let grid = sol.point_grid(&us, &vs);
+        for (i, &u) in us.iter().enumerate() {
+            for (k, &v) in vs.iter().enumerate() {
+                for w in [-0.5, 0.0, 0.3, 1.0, 1.5] {
+                    assert_eq!(grid.point(i, k, w), sol.point(u, v, w), "u {u} v {v} w {w}");
+                }
+            }
+        }
     }
 }
