@@ -39,9 +39,11 @@ fn compute(c: &mut Criterion) {
     for res in RESOLUTIONS {
         let p = params_at(res);
         let cells = model::grid(&p).cell_count();
-        g.bench_with_input(BenchmarkId::new("res", format!("{res}-{cells}")), &p, |b, p| {
-            b.iter(|| model::compute(black_box(p)).expect("computes"))
-        });
+        g.bench_with_input(
+            BenchmarkId::new("res", format!("{res}-{cells}")),
+            &p,
+            |b, p| b.iter(|| model::compute(black_box(p)).expect("computes")),
+        );
     }
     g.finish();
 }

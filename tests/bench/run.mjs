@@ -125,6 +125,24 @@ async function firstFrame(env, url, mark, runs) {
   return { median_ms: median(times), mad_ms: mad(times), runs: times };
 }
 
+// ---------------------------------------------------------------- frame cost: page vs floor
+// Median interval between animation frames when every frame redraws: the page turned by 1° per
+// frame (its view-only path, no recompute) and the floor redrawn. What the GL (SwiftShader here)
+// costs per frame at this canvas size, whatever the core does.
+async function frameCost(page, redraw) {
+  return page.evaluate(async redraw => {
+    const step = new Function('i', redraw);
+    const ts = [];
+    await new Promise(done => {
+      let i = 0;
+      const f = t => { ts.push(t); step(i); if (++i < 30) requestAnimationFrame(f); else done(); };
+      requestAnimationFrame(f);
+    });
+    const iv = ts.slice(2).map((t, i) => t - ts[i + 1]).sort((a, b) => a - b);
+    return iv[iv.length >> 1];
+  }, redraw);
+}
+
 // ---------------------------------------------------------------- interaction: drag the force
 async function drag(env, query) {
   const { page, context } = await openLab(env, query);
@@ -233,6 +251,8 @@ function table(r) {
   row(`first tablet frame (median of ${r.first.page.runs.length}, cold)`, ms(r.first.page.median_ms, r.first.page.mad_ms));
   row(`floor: one three-d mesh (median of ${r.first.floor.runs.length}, cold)`, ms(r.first.floor.median_ms, r.first.floor.mad_ms));
   row('ratio page / floor', `×${fmt(r.first.page.median_ms / r.first.floor.median_ms)}`);
+  row(`frame cost, page turned 1° a frame (canvas ${r.frame.canvas.join(' × ')})`, ms(r.frame.page_ms));
+  row('frame cost, floor redrawn each frame', `${ms(r.frame.floor_ms)}   ratio ×${fmt(r.frame.page_ms / r.frame.floor_ms)}`);
   sec('Interaction: 2 s drag of the force, pointer event → next painted frame');
   for (const d of r.drag) {
     row(`${d.query || 'default (res=10)'}: median / worst`, `${ms(d.median_ms)} / ${ms(d.worst_ms)} (${d.events} events)`);
@@ -265,7 +285,7 @@ function budgets(r) {
 }
 
 // ---------------------------------------------------------------- main
-const r = {};
+const r = { load_start: os.loadavg()[0].toFixed(1) };
 if (!existsSync(join(ROOT, 'bench', 'floor', 'pkg', 'floor.js'))) throw new Error('bench/floor is not built: run ./build.sh bench');
 r.native = nativeCore();
 const env = await start();
@@ -281,6 +301,18 @@ try {
     floor.push(...(await firstFrame(env, `${env.base}bench/floor/index.html?w=${Math.round(c.width)}&h=${Math.round(c.height)}`, 'floor-first-frame', 1)).runs);
   }
   r.first = { page: { median_ms: median(page), mad_ms: mad(page), runs: page }, floor: { median_ms: median(floor), mad_ms: mad(floor), runs: floor } };
+  log('frame cost: page and floor');
+  {
+    const { page: p1, context: c1 } = await openLab(env);
+    const pageFrame = await frameCost(p1, 'window.tabletSim.setParams({ az: 30 + (i % 60) })');
+    await c1.close();
+    const { page: p2, context: c2 } = await newPage(env);
+    await p2.goto(`${env.base}bench/floor/index.html?w=${Math.round(c.width)}&h=${Math.round(c.height)}`);
+    await p2.waitForFunction(() => performance.getEntriesByName('floor-first-frame').length > 0, null, { timeout: 60000 });
+    const floorFrame = await frameCost(p2, 'window.floorRedraw()');
+    await c2.close();
+    r.frame = { page_ms: pageFrame, floor_ms: floorFrame, canvas: [Math.round(c.width), Math.round(c.height)] };
+  }
   log('drag, default resolution'); const d0 = await drag(env, '');
   log(`drag, res=${HIGH_RES}`); const d1 = await drag(env, `?res=${HIGH_RES}`);
   r.drag = [d0, d1];
@@ -289,8 +321,8 @@ try {
   await env.stop();
 }
 r.budgets = budgets(r);
-r.machine = { cpu: os.cpus()[0]?.model, cores: os.cpus().length, os: `${os.type()} ${os.release()}`, node: process.version, chromium: r.browser, date: new Date().toISOString() };
+r.machine = { load: os.loadavg().map(x => x.toFixed(1)).join(' '), cpu: os.cpus()[0]?.model, cores: os.cpus().length, os: `${os.type()} ${os.release()}`, node: process.version, chromium: r.browser, date: new Date().toISOString() };
 mkdirSync(join(ROOT, 'bench-results'), { recursive: true });
 writeFileSync(join(ROOT, 'bench-results', 'bench.json'), JSON.stringify(r, null, 2));
-console.log(`Tablet Crushing Lab: performance, ${r.machine.date.slice(0, 10)}, ${r.machine.cpu} (${r.machine.cores} cores), Chromium ${r.machine.chromium}`);
+console.log(`Tablet Crushing Lab: performance, ${r.machine.date.slice(0, 10)}, ${r.machine.cpu} (${r.machine.cores} cores), Chromium ${r.machine.chromium}, load average at start ${r.load_start}, at end ${r.machine.load}`);
 console.log(table(r));

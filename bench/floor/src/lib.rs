@@ -8,6 +8,36 @@ use three_d::{
 use wasm_bindgen::prelude::*;
 use web_sys::{HtmlCanvasElement, WebGl2RenderingContext};
 
+struct Scene {
+    context: Context,
+    camera: Camera,
+    mesh: Gm<Mesh, PhysicalMaterial>,
+    ambient: AmbientLight,
+    key: DirectionalLight,
+    size: (u32, u32),
+}
+
+thread_local! {
+    static SCENE: std::cell::RefCell<Option<Scene>> = const { std::cell::RefCell::new(None) };
+}
+
+fn render(s: &Scene) {
+    RenderTarget::screen(&s.context, s.size.0, s.size.1)
+        .clear(ClearState::color_and_depth(0.96, 0.97, 0.98, 1.0, 1.0))
+        .render(&s.camera, std::iter::once(&s.mesh), &[&s.ambient, &s.key]);
+}
+
+/// Draws the scene again (the benchmark's per-frame cost of the floor).
+#[wasm_bindgen]
+pub fn redraw() {
+    SCENE.with(|s| {
+        if let Some(s) = &*s.borrow() {
+            render(s);
+        }
+    });
+}
+
+/// Sets up the scene on the canvas and draws it once.
 #[wasm_bindgen]
 pub fn draw(canvas: &HtmlCanvasElement) -> Result<(), JsValue> {
     let options = js_sys::Object::new();
@@ -49,8 +79,15 @@ pub fn draw(canvas: &HtmlCanvasElement) -> Result<(), JsValue> {
     );
     let ambient = AmbientLight::new(&context, 0.35, Srgba::WHITE);
     let key = DirectionalLight::new(&context, 2.2, Srgba::WHITE, vec3(-0.6, -0.4, -1.0));
-    RenderTarget::screen(&context, w, h)
-        .clear(ClearState::color_and_depth(0.96, 0.97, 0.98, 1.0, 1.0))
-        .render(&camera, std::iter::once(&mesh), &[&ambient, &key]);
+    let scene = Scene {
+        context,
+        camera,
+        mesh,
+        ambient,
+        key,
+        size: (w, h),
+    };
+    render(&scene);
+    SCENE.with(|s| *s.borrow_mut() = Some(scene));
     Ok(())
 }
