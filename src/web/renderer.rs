@@ -3,9 +3,9 @@
 //! (`three_d::Context::from_gl_context`), with three-d's `window` feature off.
 
 use three_d::{
-    degrees, vec3, vec4, AmbientLight, Camera, ClearState, ColorMaterial, Context, CpuMaterial,
-    CpuMesh, DirectionalLight, Gm, Indices, InnerSpace, InstancedMesh, Instances, Mat4, Mesh,
-    PhysicalMaterial, Positions, RenderTarget, Srgba, Vec3, Viewport,
+    degrees, vec3, AmbientLight, Camera, ClearState, ColorMaterial, Context, CpuMaterial, CpuMesh,
+    DirectionalLight, Gm, Indices, InnerSpace, Mat4, Mesh, PhysicalMaterial, Positions,
+    RenderTarget, Srgba, Vec3, Viewport,
 };
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlCanvasElement, WebGl2RenderingContext};
@@ -19,9 +19,9 @@ pub struct Renderer {
     context: Context,
     camera: Camera,
     tablet: Option<Gm<Mesh, PhysicalMaterial>>,
-    /// The cell edges of Fig. 5/6, as thin instanced cylinders.
-    edges: Option<Gm<InstancedMesh, ColorMaterial>>,
-    platens: [Gm<Mesh, PhysicalMaterial>; 2],
+    /// The cell edges of Fig. 5/6, as thin prisms.
+    edges: Option<Gm<Mesh, ColorMaterial>>,
+    platens: [Gm<Mesh, ColorMaterial>; 2],
     ambient: AmbientLight,
     key_light: DirectionalLight,
     fill_light: DirectionalLight,
@@ -68,17 +68,28 @@ impl Renderer {
             0.01,
             1000.0,
         );
-        // Translucent, so the tablet stays visible between them from any elevation.
+        // Translucent, so the tablet stays visible between them from any elevation; shaded by a
+        // fixed per-face colour instead of lights: large translucent PBR faces cost SwiftShader
+        // ~30 ms a frame.
         let steel = CpuMaterial {
-            albedo: Srgba::new(150, 158, 170, 110),
-            metallic: 0.6,
-            roughness: 0.35,
+            albedo: Srgba::new(255, 255, 255, 110),
             ..Default::default()
         };
         let platen = || {
+            let mut cube = CpuMesh::cube();
+            cube.colors = cube.normals.as_ref().map(|normals| {
+                normals
+                    .iter()
+                    .map(|n| {
+                        let light = 0.55 + 0.45 * n.dot(vec3(0.3, -0.4, 0.87)).max(0.0);
+                        let c = |base: f32| (base * light).round() as u8;
+                        Srgba::new(c(150.0), c(158.0), c(172.0), 255)
+                    })
+                    .collect()
+            });
             Gm::new(
-                Mesh::new(&context, &CpuMesh::cube()),
-                PhysicalMaterial::new_transparent(&context, &steel),
+                Mesh::new(&context, &cube),
+                ColorMaterial::new_transparent(&context, &steel),
             )
         };
         let platens = [platen(), platen()];
@@ -164,50 +175,61 @@ impl Renderer {
         }
     }
 
-    /// Each edge becomes a unit cylinder (three-d's, along x from 0 to 1) mapped onto the segment.
+    /// Each edge becomes a thin triangular prism, all in one plain mesh: as cheap to draw as it
+    /// gets (instanced cylinders cost SwiftShader ~65 ms a frame at 2000 edges; this ~5 ms).
     fn set_edges(&mut self, edges: &[[[f32; 3]; 2]], center_z_mm: f32) {
         let radius = 0.004 * self.scene_radius_mm;
         let shift = vec3(0.0, 0.0, center_z_mm);
-        let transformations: Vec<Mat4> = edges
-            .iter()
-            .filter_map(|[a, b]| {
-                let (a, b) = (Vec3::from(*a) - shift, Vec3::from(*b) - shift);
-                let d = b - a;
-                let len = d.magnitude();
-                if len <= 0.0 || !len.is_finite() {
-                    return None;
+        let mut positions = Vec::with_capacity(edges.len() * 6);
+        let mut indices: Vec<u32> = Vec::with_capacity(edges.len() * 18);
+        for [a, b] in edges {
+            let (a, b) = (Vec3::from(*a) - shift, Vec3::from(*b) - shift);
+            let d = b - a;
+            let len = d.magnitude();
+            if len <= 0.0 || !len.is_finite() {
+                continue;
+            }
+            let x = d / len;
+            let helper = if x.z.abs() < 0.9 {
+                vec3(0.0, 0.0, 1.0)
+            } else {
+                vec3(1.0, 0.0, 0.0)
+            };
+            let y = x.cross(helper).normalize();
+            let z = x.cross(y);
+            let base = positions.len() as u32;
+            for end in [a, b] {
+                for k in 0..3 {
+                    let t = k as f32 * std::f32::consts::TAU / 3.0;
+                    positions.push(end + (y * t.cos() + z * t.sin()) * radius);
                 }
-                let x = d / len;
-                let helper = if x.z.abs() < 0.9 {
-                    vec3(0.0, 0.0, 1.0)
-                } else {
-                    vec3(1.0, 0.0, 0.0)
-                };
-                let y = x.cross(helper).normalize() * radius;
-                let z = x.cross(y).normalize() * radius;
-                Some(Mat4::from_cols(
-                    vec4(d.x, d.y, d.z, 0.0),
-                    vec4(y.x, y.y, y.z, 0.0),
-                    vec4(z.x, z.y, z.z, 0.0),
-                    vec4(a.x, a.y, a.z, 1.0),
-                ))
-            })
-            .collect();
-        let instances = Instances {
-            transformations,
+            }
+            for k in 0..3u32 {
+                let (p, q) = (k, (k + 1) % 3);
+                indices.extend([
+                    base + p,
+                    base + q,
+                    base + 3 + q,
+                    base + p,
+                    base + 3 + q,
+                    base + 3 + p,
+                ]);
+            }
+        }
+        let cpu = CpuMesh {
+            positions: Positions::F32(positions),
+            indices: Indices::U32(indices),
             ..Default::default()
         };
+        let mesh = Mesh::new(&self.context, &cpu);
         match &mut self.edges {
-            Some(gm) => gm.geometry.set_instances(&instances),
+            Some(gm) => gm.geometry = mesh,
             None => {
                 let material = ColorMaterial {
                     color: Srgba::new(90, 60, 40, 255),
                     ..Default::default()
                 };
-                self.edges = Some(Gm::new(
-                    InstancedMesh::new(&self.context, &instances, &CpuMesh::cylinder(6)),
-                    material,
-                ));
+                self.edges = Some(Gm::new(mesh, material));
             }
         }
     }
