@@ -117,5 +117,6 @@ pub fn cylinder_shape(
     Ok(TabletShape {
         solution: solve(d)?,
         mirrored: false,
+        coaxial_radii_mm: Some(radii(c_end, d)),
     })
 }

@@ -28,6 +28,9 @@ use glam::DVec3;
 pub struct TabletShape {
     pub solution: PdeSolution,
     pub mirrored: bool,
+    /// The radii ρ_k of the four coaxial circles at z_k = k·H/3 the solution was solved from
+    /// (sphere, cylinder), which give its volume in closed form; `None` for other curves.
+    pub coaxial_radii_mm: Option<[f64; 4]>,
 }
 
 impl TabletShape {
@@ -41,9 +44,15 @@ impl TabletShape {
         self.solution.contact_radius_mm()
     }
 
-    /// Volume of the whole tablet from the parametric solid (× 2 when mirrored), mm³.
+    /// Volume of the whole tablet from the parametric solid (× 2 when mirrored), mm³: in closed
+    /// form for coaxial circles ([`coaxial_volume_mm3`], the exact integral of the same solid,
+    /// ~50× cheaper), else by quadrature ([`PdeSolution::volume_mm3`]); the two agree to 1e-12.
     pub fn volume_mm3(&self) -> f64 {
-        self.solution.volume_mm3() * if self.mirrored { 2.0 } else { 1.0 }
+        let half = match self.coaxial_radii_mm {
+            Some(radii) => coaxial_volume_mm3(self.solution.height_mm(), radii),
+            None => self.solution.volume_mm3(),
+        };
+        half * if self.mirrored { 2.0 } else { 1.0 }
     }
 
     /// Triangle mesh of the whole tablet on `grid`.
@@ -219,6 +228,7 @@ pub fn oval_shape(
     Ok(TabletShape {
         solution,
         mirrored: false,
+        coaxial_radii_mm: None,
     })
 }
 
@@ -236,6 +246,37 @@ mod tests {
             let solved = coaxial_circles(h, radii, 1, 32).unwrap().volume_mm3();
             let fast = coaxial_volume_mm3(h, radii);
             assert!((fast / solved - 1.0).abs() < 1e-12, "{fast} vs {solved}");
+        }
+    }
+
+    #[test]
+    fn shape_volumes_in_closed_form_equal_the_quadrature_of_the_solid() {
+        for omega in [0.0, 0.02, 0.3, 0.9] {
+            let input = SphereShapeInput {
+                radius_mm: 0.7,
+                displacement_mm: omega,
+                contact_radius_mm: (0.7 * omega).sqrt(),
+            };
+            let s = sphere_shape(&input, 1, 64).unwrap();
+            let quadrature = 2.0 * s.solution.volume_mm3();
+            assert!(
+                (s.volume_mm3() / quadrature - 1.0).abs() < 1e-12,
+                "ω = {omega}"
+            );
+        }
+        for (stroke, friction) in [(0.0, 0.0), (0.4, 0.0), (0.4, 1.0), (1.2, 0.5)] {
+            let input = CylinderShapeInput {
+                radius_mm: 5.0,
+                height_mm: 3.0,
+                stroke_mm: stroke,
+                friction,
+            };
+            let s = cylinder_shape(&input, 1, 64).unwrap();
+            let quadrature = s.solution.volume_mm3();
+            assert!(
+                (s.volume_mm3() / quadrature - 1.0).abs() < 1e-12,
+                "{stroke} {friction}"
+            );
         }
     }
 }

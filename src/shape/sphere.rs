@@ -116,6 +116,7 @@ pub fn sphere_shape(
     Ok(TabletShape {
         solution,
         mirrored: true,
+        coaxial_radii_mm: Some(radii(rb, rc)),
     })
 }
 
