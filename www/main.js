@@ -4,8 +4,9 @@
 
 import init, { Lab } from './pkg/tablet_crushing_lab.js';
 import { Controls, formatNumber } from './controls.js';
-import { Charts } from './charts.js';
-import { initTeach } from './teach.js';
+// uPlot and the teaching layer load while the wasm compiles; the first 3D frame waits for neither.
+const chartsModule = import('./charts.js');
+const teachModule = import('./teach.js');
 
 const $ = id => document.getElementById(id);
 const embed = new URLSearchParams(location.search).get('embed') === '1';
@@ -85,9 +86,30 @@ async function main() {
     return;
   }
   const canvas = $('view');
+  const box = $('canvas-box');
+  // The canvas fills the box's content area (CSS decides the box) in device pixels.
+  const sizeCanvas = () => {
+    const b = box.getBoundingClientRect();
+    const cs = getComputedStyle(box);
+    const width = Math.max(0, b.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth));
+    const height = Math.max(0, b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth));
+    const dpr = window.devicePixelRatio || 1;
+    canvas.width = Math.max(1, Math.round(width * dpr));
+    canvas.height = Math.max(1, Math.round(height * dpr));
+    lab.resize(width, height, dpr);
+  };
   const lab = new Lab(canvas, location.search);
   let state = lab.state();
   let curves = lab.curves();
+  // Draw the tablet at once, before controls and charts are built.
+  let firstFrameMarked = false;
+  sizeCanvas();
+  if (lab.render()) {
+    // The benchmark's "first drawn tablet frame" (tests/bench/run.mjs).
+    performance.mark('tablet-first-frame');
+    firstFrameMarked = true;
+  }
+  const { Charts } = await chartsModule;
 
   const readoutCells = buildDl($('readouts'), READOUTS, 'out');
   const coefficientCells = buildDl($('coefficients'), COEFFICIENTS, 'coef');
@@ -165,7 +187,6 @@ async function main() {
   }
 
   let framePending = false;
-  let firstFrameMarked = false;
   function requestFrame() {
     if (framePending) return;
     framePending = true;
@@ -209,20 +230,8 @@ async function main() {
     return state;
   }
 
-  // Sizing: CSS decides the box, the canvas follows in device pixels.
-  const box = $('canvas-box');
   const resize = () => {
-    // The canvas fills the box's content area: its size without the box's border.
-    const b = box.getBoundingClientRect();
-    const cs = getComputedStyle(box);
-    const r = {
-      width: Math.max(0, b.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth)),
-      height: Math.max(0, b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth)),
-    };
-    const dpr = window.devicePixelRatio || 1;
-    canvas.width = Math.max(1, Math.round(r.width * dpr));
-    canvas.height = Math.max(1, Math.round(r.height * dpr));
-    lab.resize(r.width, r.height, dpr);
+    sizeCanvas();
     charts.resize();
     requestFrame();
   };
@@ -321,6 +330,7 @@ async function main() {
     window.dispatchEvent(new CustomEvent('tablet-sim:change', { detail: state }));
     return state;
   }
+  const { initTeach } = await teachModule;
   initTeach({
     lab, Lab, charts, canvas, embed, shellParams, hooks, apply, setQuery, requestFrame,
     getState: () => state, getCurves: () => curves, refresh: () => refresh(false), syncUrl,
