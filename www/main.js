@@ -153,7 +153,9 @@ async function main() {
     for (const [key, label, unit, labelFor] of READOUTS) {
       const cell = readoutCells.get(key);
       if (labelFor) cell.dt.textContent = labelFor(o);
-      showValue(cell, o[key], unit);
+      // A cylinder's contact radius is the PDE's (Eq. 26) already: one row, not two.
+      const same = key === 'pde_contact_radius_mm' && o.shape !== 'sphere';
+      showValue(cell, same ? null : o[key], unit);
     }
     for (const [key] of COEFFICIENTS) showValue(coefficientCells.get(key), o.coefficients[key], 'mm');
     $('convention').textContent = o.shape === 'sphere' ? `Yield point: ${o.convention_description}` : 'Cylinder: Ahmat law, Eq. 1 (linear, no yield).';

@@ -25,6 +25,16 @@ fn to_js<T: serde::Serialize>(value: &T) -> JsValue {
         .unwrap_or(JsValue::NULL)
 }
 
+/// `{ name: Float64Array, …, key }`: how series cross to the charts.
+fn float_arrays(fields: &[(&str, &[f64])], key: &str) -> Object {
+    let out = Object::new();
+    for &(name, values) in fields {
+        let _ = Reflect::set(&out, &name.into(), &Float64Array::from(values).into());
+    }
+    let _ = Reflect::set(&out, &"key".into(), &key.into());
+    out
+}
+
 /// Reports a panic to the page (`window.__tabletSimPanic`) before the module traps. Installed
 /// once, however many handles are made.
 fn install_panic_hook() {
@@ -172,19 +182,17 @@ impl Lab {
     /// The theory curves as Float64Arrays, sampled at common forces.
     pub fn curves(&self) -> JsValue {
         let c = &self.curves;
-        let out = Object::new();
-        let arrays: [(&str, &[f64]); 6] = [
-            ("force_n", &c.force_n),
-            ("displacement_mm", &c.displacement_mm),
-            ("contact_radius_mm", &c.contact_radius_mm),
-            ("pde_contact_radius_mm", &c.pde_contact_radius_mm),
-            ("height_mm", &c.height_mm),
-            ("hertz_displacement_mm", &c.hertz_displacement_mm),
-        ];
-        for (k, v) in arrays {
-            let _ = Reflect::set(&out, &k.into(), &Float64Array::from(v).into());
-        }
-        let _ = Reflect::set(&out, &"key".into(), &c.key.clone().into());
+        let out = float_arrays(
+            &[
+                ("force_n", &c.force_n),
+                ("displacement_mm", &c.displacement_mm),
+                ("contact_radius_mm", &c.contact_radius_mm),
+                ("pde_contact_radius_mm", &c.pde_contact_radius_mm),
+                ("height_mm", &c.height_mm),
+                ("hertz_displacement_mm", &c.hertz_displacement_mm),
+            ],
+            &c.key,
+        );
         let limit = model::validity_limit_force_n(&self.params, c);
         let _ = Reflect::set(
             &out,
@@ -201,21 +209,17 @@ impl Lab {
     #[wasm_bindgen(js_name = unloadingCurves)]
     pub fn unloading_curves(&mut self) -> JsValue {
         match self.unloading_branch() {
-            Some(c) => {
-                let out = Object::new();
-                let arrays: [(&str, &[f64]); 5] = [
+            Some(c) => float_arrays(
+                &[
                     ("force_n", &c.force_n),
                     ("displacement_mm", &c.displacement_mm),
                     ("contact_radius_mm", &c.contact_radius_mm),
                     ("pde_contact_radius_mm", &c.pde_contact_radius_mm),
                     ("height_mm", &c.height_mm),
-                ];
-                for (k, v) in arrays {
-                    let _ = Reflect::set(&out, &k.into(), &Float64Array::from(v).into());
-                }
-                let _ = Reflect::set(&out, &"key".into(), &c.key.clone().into());
-                out.into()
-            }
+                ],
+                &c.key,
+            )
+            .into(),
             None => JsValue::NULL,
         }
     }

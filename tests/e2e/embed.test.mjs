@@ -71,7 +71,7 @@ test('the Embed button gives an iframe snippet of the current state that fits 80
   const m = snippet.match(/^<iframe src="([^"]+)" width="800" height="600"[^>]* title="Tablet Crushing Lab"[^>]*><\/iframe>$/);
   assert.ok(m, `an iframe snippet: ${snippet}`);
   const src = new URL(m[1].replace(/&amp;/g, '&').replace(/&quot;/g, '"'));
-  assert.equal(src.origin + src.pathname, new URL(page.url()).origin + new URL(page.url()).pathname, 'points at this page');
+  assert.equal(src.origin + src.pathname, new URL(await page.evaluate(() => location.href)).origin + new URL(await page.evaluate(() => location.href)).pathname, 'points at this page');
   assert.equal(src.searchParams.get('embed'), '1');
   const here = await query(page);
   const there = Object.fromEntries(src.searchParams);

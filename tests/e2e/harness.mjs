@@ -106,9 +106,14 @@ export async function getState(page) {
   return page.evaluate(() => window.tabletSim.getState());
 }
 
+/** The page's current URL, read in the page: page.url() learns of history.replaceState late. */
+export async function href(page) {
+  return page.evaluate(() => location.href);
+}
+
 /** The query of the page's current URL as a plain object. */
 export async function query(page) {
-  return Object.fromEntries(new URL(page.url()).searchParams);
+  return Object.fromEntries(new URL(await href(page)).searchParams);
 }
 
 /** Number of frames the page has drawn so far (`#view` data-frames). */

@@ -90,10 +90,10 @@ test('high contrast is a toggle, in the link', async () => {
   await page.click('#contrast-button');
   assert.equal(await page.$eval('body', b => b.classList.contains('contrast')), true);
   assert.equal(await page.$eval('#contrast-button', b => b.getAttribute('aria-pressed')), 'true');
-  assert.match(new URL(page.url()).search, /contrast=1/);
+  assert.match(new URL(await page.evaluate(() => location.href)).search, /contrast=1/);
   await page.screenshot({ path: join(ARTIFACTS, 'teach-contrast.png'), fullPage: true });
   await page.click('#contrast-button');
-  assert.doesNotMatch(new URL(page.url()).search, /contrast=1/);
+  assert.doesNotMatch(new URL(await page.evaluate(() => location.href)).search, /contrast=1/);
   assert.deepEqual(errors, []);
   await context.close();
 });

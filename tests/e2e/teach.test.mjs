@@ -133,9 +133,9 @@ test('the crush reaches its maximum and returns with the residual displacement o
   const legend = await page.$eval('#chart-displacement', e => e.textContent);
   assert.match(legend, /unloading from 5 N/);
   assert.equal(Number(await page.$eval('#energy-line', e => e.dataset.value)), atMax.energy_absorbed_nmm);
-  assert.match(new URL(page.url()).search, /unload=5/);
+  assert.match(new URL(await page.evaluate(() => location.href)).search, /unload=5/);
   // The share link of the end state reopens on the unloading branch.
-  const again = await open(env, new URL(page.url()).search, { context });
+  const again = await open(env, new URL(await page.evaluate(() => location.href)).search, { context });
   assert.equal((await getState(again.page)).outputs.displacement_mm, atMax.residual_displacement_mm);
   await page.screenshot({ path: join(ARTIFACTS, 'teach-loop.png'), fullPage: true });
   // Stepping: one step from the start is 1/40 of F_max, on the loading branch.
@@ -181,7 +181,8 @@ test('explanations follow the state; pin compares; reset returns to the link', a
   assert.match(await topics(), /hertz/);
   assert.doesNotMatch(await topics(), /plastic/);
   assert.equal(await page.$eval('#explain math[data-convention="continuous"]', e => e.hidden), false);
-  assert.match(new URL(page.url()).search, /explain=1/);
+  // The details' toggle event comes a task after the click: wait for the link to follow.
+  await page.waitForFunction(() => /explain=1/.test(location.search), null, { timeout: 5000 });
   await page.evaluate(() => window.tabletSim.setParams({ F: 3, yield: 'paper' }));
   assert.match(await topics(), /plastic/);
   assert.equal(await page.$eval('#explain math[data-convention="paper"]', e => e.hidden), false);
@@ -194,7 +195,7 @@ test('explanations follow the state; pin compares; reset returns to the link', a
   await page.selectOption('#param-preset', 'lactose-sphere');
   const legend = await page.$eval('#chart-displacement', e => e.textContent);
   assert.match(legend, /pinned: Kostrolith/);
-  const url = new URL(page.url());
+  const url = new URL(await page.evaluate(() => location.href));
   const pinQ = new URLSearchParams(url.search).get('pin');
   assert.match(pinQ, /preset=kostrolith-sphere/);
   assert.match(pinQ, /yield=paper/);
@@ -214,7 +215,7 @@ test('explanations follow the state; pin compares; reset returns to the link', a
   assert.equal(s.params.preset, 'kostrolith-sphere');
   assert.equal(s.params.F, 0.01);
   assert.equal(s.params.yield, 'continuous');
-  assert.doesNotMatch(new URL(page.url()).search, /pin=/);
+  assert.doesNotMatch(new URL(await page.evaluate(() => location.href)).search, /pin=/);
   assert.equal(await page.$eval('#pin-label', e => e.textContent), '');
   assert.deepEqual(errors, []);
   await context.close();
