@@ -25,6 +25,9 @@ const WARNING_READOUTS = {
   'cylinder-large-stroke': ['displacement_mm'],
   'cylinder-sign-change': ['displacement_mm'],
 };
+// What the mark beside a readout says: most warnings are a law used past its validity; the paper
+// convention's is a discontinuity of the printed Eq. 5.
+const FLAG_TEXT = { 'paper-yield-jump': '⚠ √2 jump at yield (Eq. 5 as printed)' };
 
 const fmt = (v, unit) => (Number.isFinite(v) ? `${formatNumber(v)}${unit ? ' ' + unit : ''}` : '–');
 
@@ -246,7 +249,7 @@ export function initTeach(ctx) {
         const dd = $(`out-${key}`);
         if (!dd || dd.hidden || dd.classList.contains('flagged')) continue;
         dd.classList.add('flagged');
-        dd.append(el('span', { class: 'flag', title: w.message }, '⚠ outside validity'));
+        dd.append(el('span', { class: 'flag', title: w.message }, FLAG_TEXT[w.id] || '⚠ outside validity'));
       }
     }
     const line = $('energy-line');
