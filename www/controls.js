@@ -69,8 +69,10 @@ export class Controls {
         'aria-describedby': `${id}-help`,
       });
       const field = el('input', {
-        type: 'number', id: `${id}-field`, 'aria-label': `${spec.label}${unit}, typed value`,
-        step: 'any', inputmode: 'decimal',
+        // Text, not type=number: the browser would turn "abc" into "" silently; Rust parses what
+        // was typed and says what it kept.
+        type: 'text', id: `${id}-field`, 'aria-label': `${spec.label}${unit}, typed value`,
+        inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false',
       });
       slider.addEventListener('input', () => {
         const [min, max] = this.range(spec);
@@ -80,8 +82,10 @@ export class Controls {
         this.onChange({ [spec.key]: v });
       });
       // Typed values apply on Enter or leaving the field, so half-typed numbers are not clamped.
+      // While typing, the field keeps what is typed; once committed it shows what Rust used.
+      field.addEventListener('input', () => { entry.editing = true; });
       field.addEventListener('change', () => {
-        if (field.value.trim() === '') return;
+        entry.editing = false;
         this.onChange({ [spec.key]: field.value });
       });
       row.append(label, el('div', { class: 'inputs' }), help);
@@ -118,9 +122,7 @@ export class Controls {
       if (entry.slider) {
         const [min, max] = this.range(entry.spec);
         if (document.activeElement !== entry.slider) entry.slider.value = toSlider(entry.spec, min, max, v);
-        if (document.activeElement !== entry.field) entry.field.value = v;
-        entry.field.min = min;
-        entry.field.max = max;
+        if (!entry.editing) entry.field.value = v;
         entry.slider.setAttribute('aria-valuetext', `${formatNumber(v)} ${entry.spec.unit}`);
       } else if (entry.select) {
         entry.select.value = v;

@@ -97,3 +97,19 @@ test('markup in URL values and keys is shown as text, never inserted as HTML', a
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a malformed typed value keeps what was there and says so', async () => {
+  const { page, errors, context } = await open(env, '?E=900');
+  for (const text of ['abc', '', '1e400', '12,5']) {
+    await page.fill('#param-E-field', text);
+    await page.press('#param-E-field', 'Enter');
+    const list = await notices(page);
+    assert.equal(list.length, 1, `${JSON.stringify(text)}: ${JSON.stringify(list)}`);
+    assert.equal(list[0].key, 'E');
+    assert.match(list[0].text, /kept 900$/);
+    assert.equal((await getState(page)).params.E, 900);
+    assert.equal(await page.$eval('#param-E-field', e => e.value), '900', 'the field shows the kept value');
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
