@@ -241,5 +241,18 @@ pub fn curves_to_csv(
         }
         s.push('\n');
     }
+    if let Some(u) = unloading {
+        // Forces of the branch that are no loading sample (its F_max, usually) get rows of
+        // their own, so the loop's top is in the file.
+        for (j, g) in u.force_n.iter().enumerate() {
+            if !curves.force_n.contains(g) {
+                let _ = writeln!(
+                    s,
+                    "{g},,,,,,{},{},{}",
+                    u.displacement_mm[j], u.contact_radius_mm[j], u.height_mm[j]
+                );
+            }
+        }
+    }
     s
 }

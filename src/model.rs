@@ -174,8 +174,10 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
                 contact.displacement_mm = point.displacement_mm;
                 contact.contact_radius_mm = point.contact_radius_mm;
                 contact.mechanical_contact_radius_mm = point.mechanical_contact_radius_mm;
-                // Unloading is elastic recovery (Hertz on the flattened cap).
+                // Unloading is elastic recovery (Hertz on the flattened cap); the validity
+                // warnings are those of the displacement shown, not of the loading curve.
                 contact.regime = Regime::Elastic;
+                contact.warnings = law.strain_warnings(point.displacement_mm);
                 Some(unl)
             } else {
                 law.unloading_from(params.force_n).ok()

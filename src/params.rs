@@ -505,8 +505,11 @@ pub fn force_max_n(params: &Params) -> f64 {
         Shape::Sphere => match SphereLaw::new(params.sphere_material(), params.yield_convention) {
             Ok(law) => {
                 let by_yield = 10.0 * law.plastic_onset_force_n();
-                let by_geometry = law.force_n(params.radius_mm).unwrap_or(by_yield);
-                nice_ceiling(by_yield.min(by_geometry))
+                match law.force_n(params.radius_mm) {
+                    // Rounded up for a readable slider, but never past ω = r_s.
+                    Ok(by_geometry) => nice_ceiling(by_yield).min(by_geometry),
+                    Err(_) => nice_ceiling(by_yield),
+                }
             }
             Err(_) => fallback,
         },

@@ -195,6 +195,16 @@ fn csv_with_the_unloading_branch_has_its_columns() {
         .unwrap()
         .residual_displacement_mm;
     assert_eq!(cols[6].parse::<f64>().unwrap(), residual);
-    // Above F_max the unloading columns are empty.
-    assert!(csv.lines().last().unwrap().ends_with(",,,"));
+    // Above F_max the unloading columns are empty; F_max has a row of its own at the loop's top.
+    let top = out.curves.force_n.last().unwrap();
+    let top_row = csv
+        .lines()
+        .find(|l| l.starts_with(&format!("{top},")))
+        .unwrap();
+    assert!(top_row.ends_with(",,,"), "{top_row}");
+    let fmax_row = csv.lines().find(|l| l.starts_with("5,")).unwrap();
+    let cols: Vec<&str> = fmax_row.split(',').collect();
+    let w_max = out.state.unloading.as_ref().unwrap().max_displacement_mm;
+    let w = cols[6].parse::<f64>().unwrap();
+    assert!((w / w_max - 1.0).abs() < 1e-12, "{w} vs ω_max {w_max}");
 }

@@ -181,8 +181,8 @@ proptest! {
     }
 
     #[test]
-    fn any_value_of_any_key_is_safe(key_index in 0usize..16, value in ".{0,30}") {
-        let key = PARAMS[key_index % PARAMS.len()].key;
+    fn any_value_of_any_key_is_safe(key_index in 0usize..PARAMS.len(), value in ".{0,30}") {
+        let key = PARAMS[key_index].key;
         let (p, _) = update(&Params::default(), &[(key.to_string(), value)]);
         prop_assert!(p.force_n.is_finite());
         let (back, _) = parse_query(&p.to_query());
@@ -223,4 +223,32 @@ fn a_shape_alone_opens_that_shapes_default_preset() {
         Some("kostrolith-sphere")
     );
     assert_eq!(parse_query("shape=cylinder").0.shape, Shape::Cylinder);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// The whole force range the slider offers computes, for any sphere material of the table's
+    /// ranges (the maximum is rounded up for the slider but never past ω = r_s).
+    #[test]
+    fn the_maximum_force_computes_for_any_sphere(
+        e in 1.0f64..100_000.0, nu in 0.0f64..0.49, sy in 0.1f64..10_000.0, r in 0.01f64..50.0,
+    ) {
+        let q = format!("shape=sphere&E={e}&nu={nu}&sy={sy}&r={r}");
+        let (mut p, _) = parse_query(&q);
+        p.force_n = force_max_n(&p);
+        prop_assert!(tablet_crushing_lab::model::compute(&p).is_ok(), "{}", q);
+    }
+}
+
+#[test]
+fn a_stiff_strong_sphere_computes_at_the_top_of_its_force_range() {
+    // Found in review: rounding the maximum up to 500 N asked for ω ≈ 1.5 mm > 2 r_s.
+    let (mut p, _) = parse_query("shape=sphere&E=2080&nu=0.3&r=0.7&sy=360");
+    p.force_n = force_max_n(&p);
+    assert!(
+        tablet_crushing_lab::model::compute(&p).is_ok(),
+        "F_max = {}",
+        p.force_n
+    );
 }

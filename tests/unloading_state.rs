@@ -98,3 +98,21 @@ fn the_validity_limit_is_where_the_core_starts_warning() {
     let (p, _) = parse_query("preset=lactose-sphere");
     assert!(validity_limit_force_n(&p, &compute(&p).unwrap().curves).is_some());
 }
+
+#[test]
+fn warnings_on_the_unloading_branch_are_those_of_the_displacement_shown() {
+    // Found in review: lactose sphere unloading from 7 N to 0.01 N shows ω/d ≈ 0.15 but had
+    // no large-strain warning (it was taken from the loading curve at 0.01 N).
+    let (p, _) = tablet_crushing_lab::params::parse_query("preset=lactose-sphere&F=0.01&unload=7");
+    let (state, _) = tablet_crushing_lab::model::compute_state(&p).unwrap();
+    let ratio = state.displacement_mm / (2.0 * p.radius_mm);
+    assert!(ratio > 0.1, "ω/d = {ratio}");
+    assert!(
+        state
+            .warnings
+            .iter()
+            .any(|w| w.id() == "sphere-large-strain"),
+        "{:?}",
+        state.warnings
+    );
+}

@@ -132,7 +132,8 @@ export class Charts {
     const setFrom = e => {
       const rect = over.getBoundingClientRect();
       const f = u.posToVal(e.clientX - rect.left, 'x');
-      if (Number.isFinite(f)) this.onForce(Math.max(0, f));
+      // A drag may leave the plot (pointer capture): stay on the chart's force range.
+      if (Number.isFinite(f)) this.onForce(Math.min(Math.max(0, f), u.scales.x.max));
     };
     over.addEventListener('pointerdown', e => { dragging = true; over.setPointerCapture(e.pointerId); setFrom(e); });
     over.addEventListener('pointermove', e => { if (dragging) setFrom(e); });

@@ -182,10 +182,18 @@ async function main() {
 
   // Page keys that are not simulation state (teach.js: pin, explain, contrast), after the state's.
   const shellParams = new Map();
+  // Browsers rate-limit replaceState (Safari throws after 100 calls in 30 s): a refused update
+  // is retried once the limit has passed, and never breaks the update that asked for it.
+  let urlRetry = null;
   function syncUrl() {
     let q = state.query + (embed ? '&embed=1' : '');
     for (const [k, v] of shellParams) q += `&${encodeURIComponent(k)}=${encodeURIComponent(v)}`;
-    history.replaceState(null, '', `${location.pathname}?${q}`);
+    try {
+      history.replaceState(null, '', `${location.pathname}?${q}`);
+    } catch {
+      clearTimeout(urlRetry);
+      urlRetry = setTimeout(syncUrl, 1000);
+    }
   }
 
   let framePending = false;
@@ -226,7 +234,7 @@ async function main() {
   function apply(partial) {
     state = lab.update(partial);
     showNotices(state.notices);
-    const keys = Object.keys(partial);
+    const keys = partial && typeof partial === 'object' ? Object.keys(partial) : [];
     refresh(keys.length > 0 && keys.every(k => VIEW_KEYS.includes(k)));
     window.dispatchEvent(new CustomEvent('tablet-sim:change', { detail: state }));
     return state;
@@ -264,7 +272,12 @@ async function main() {
     orbitBy(-(e.clientX - drag.x) * 0.5, (e.clientY - drag.y) * 0.5, 1);
     drag = { x: e.clientX, y: e.clientY };
   });
-  const endPointer = e => { pointers.delete(e.pointerId); if (!pointers.size) drag = null; };
+  // When one finger of a pinch lifts, the other carries on orbiting from where it is.
+  const endPointer = e => {
+    pointers.delete(e.pointerId);
+    const rest = [...pointers.values()][0];
+    drag = rest ? { ...rest } : null;
+  };
   canvas.addEventListener('pointerup', endPointer);
   canvas.addEventListener('pointercancel', endPointer);
   canvas.addEventListener('wheel', e => {
@@ -308,7 +321,7 @@ async function main() {
   const dialog = $('embed-dialog');
   $('embed-button').addEventListener('click', () => {
     const src = `${location.origin}${location.pathname}?${state.query}&embed=1`;
-    $('embed-snippet').value = `<iframe src="${src.replace(/"/g, '&quot;')}" width="800" height="600" style="border:0;max-width:100%" title="Tablet Crushing Lab" loading="lazy"></iframe>`;
+    $('embed-snippet').value = `<iframe src="${src.replace(/&/g, '&amp;').replace(/"/g, '&quot;')}" width="800" height="600" style="border:0;max-width:100%" title="Tablet Crushing Lab" loading="lazy"></iframe>`;
     dialog.showModal();
   });
   $('embed-close').addEventListener('click', () => dialog.close());
@@ -319,7 +332,8 @@ async function main() {
   // Scripting API for course authors (README: "Scripting API").
   window.tabletSim.getState = () => ({ params: { ...state.params }, outputs: structuredClone(state.outputs) });
   window.tabletSim.setParams = partial => {
-    const s = apply(partial && typeof partial === 'object' ? partial : {});
+    // Rust checks the argument: anything but an object gives a notice and changes nothing.
+    const s = apply(partial);
     return { params: { ...s.params }, outputs: structuredClone(s.outputs), warnings: s.outputs.warnings, notices: s.notices };
   };
   window.tabletSim.getCurves = () => lab.curves();

@@ -62,22 +62,27 @@ export function initTeach(ctx) {
   }
 
   // ---- Compare: pin the current curve ----
-  let pinned = null; // { query, lab, curves, label }
+  let pinned = null; // { query, curves, label }
   function pin(query) {
     unpin(false);
     if (!query) return;
+    // Only its curves are kept: the handle is freed at once.
     const plab = new Lab(undefined, query);
     const s = plab.state();
+    const curves = plab.curves();
+    plab.free();
     const p = s.params;
     const what = p.preset !== 'custom' ? presetLabel(p.preset) : `custom ${p.shape}, E ${formatNumber(p.E)} MPa`;
     const label = `pinned: ${what}, ${p.shape === 'sphere' ? p.yield : 'Eq. 1'}`;
-    pinned = { query: s.query, lab: plab, curves: plab.curves(), label };
+    pinned = { query: s.query, curves, label };
     setShell('pin', s.query);
-    $('pin-label').textContent = `${label} (dotted)`;
+    // A pin link with bad values says what was used, like the page's own link.
+    const adjusted = s.notices.length ? ` — adjusted: ${s.notices.map(n => n.message).join('; ')}` : '';
+    $('pin-label').textContent = `${label} (dotted)${adjusted}`;
     $('unpin-button').hidden = false;
   }
   function unpin(render = true) {
-    if (pinned) { pinned.lab.free(); pinned = null; }
+    pinned = null;
     shellParams.delete('pin');
     $('pin-label').textContent = '';
     $('unpin-button').hidden = true;

@@ -370,7 +370,9 @@ impl SphereLaw {
         )
     }
 
-    pub(crate) fn strain_warnings(&self, displacement_mm: f64) -> Vec<ValidityWarning> {
+    /// The small-strain warnings at a displacement ω (any branch): ω/d past
+    /// [`SPHERE_STRAIN_LIMIT`], and ω ≥ d.
+    pub fn strain_warnings(&self, displacement_mm: f64) -> Vec<ValidityWarning> {
         let ratio = displacement_mm / (2.0 * self.material.radius_mm);
         let mut warnings = Vec::new();
         if ratio > SPHERE_STRAIN_LIMIT {

@@ -76,8 +76,9 @@ test('tabletSim: ready, getState, setParams and the change event', async () => {
   for (const n of bad.notices) assert.match(n.message, /used|ignored|kept/, n.message);
   assert.equal(await page.locator('#notices').isVisible(), true, 'the notices are shown on the page too');
   assert.deepEqual((await page.$$eval('#notices li', l => l.map(e => e.dataset.key))).sort(), keys);
-  const junk = await page.evaluate(() => [window.tabletSim.setParams(null).params.E, window.tabletSim.setParams('F=3').params.E]);
-  assert.deepEqual(junk, [1, 1], 'a non-object changes nothing');
+  const junk = await page.evaluate(() => [null, 'F=3'].map(arg => window.tabletSim.setParams(arg)));
+  assert.deepEqual(junk.map(r => r.params.E), [1, 1], 'a non-object changes nothing');
+  for (const r of junk) assert.match(r.notices.map(n => n.message).join(), /expects an object/, 'and says so');
   assert.ok(fmax > 0);
   assert.deepEqual(errors, []);
   await context.close();

@@ -1,4 +1,4 @@
-// The page's total transfer, gzipped (level 9), stays under 500 KB. Prints the per-file table.
+// The page's total transfer, gzipped (level 9), stays under 300 KB (issue 6's budget; issue 4 asks for 500 KB). Prints the per-file table.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { gzipSync, constants } from 'node:zlib';
@@ -8,9 +8,9 @@ let env;
 before(async () => { env = await start(); });
 after(async () => { await env?.stop(); });
 
-const LIMIT = 500 * 1024;
+const LIMIT = 300 * 1024;
 
-test('every file the page loads, gzipped, totals under 500 KB', async () => {
+test('every file the page loads, gzipped, totals under 300 KB', async () => {
   const context = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
   const responses = [];
   context.on('response', r => responses.push(r));
