@@ -382,7 +382,7 @@ impl Default for Params {
     fn default() -> Self {
         let p = preset(DEFAULT_PRESET).expect("default preset exists");
         let mut params = Params::from_preset(p);
-        params.force_n = default_force_n(&params);
+        params.force_n = default_force_n(&params, force_max_n(&params));
         params
     }
 }
@@ -525,8 +525,8 @@ pub fn force_max_n(params: &Params) -> f64 {
     }
 }
 
-fn default_force_n(params: &Params) -> f64 {
-    let max = force_max_n(params);
+/// The force a material opens with, within its range `max` (= [`force_max_n`]).
+fn default_force_n(params: &Params, max: f64) -> f64 {
     let f = match params.shape {
         Shape::Sphere => SphereLaw::new(params.sphere_material(), params.yield_convention)
             .map(|law| DEFAULT_FORCE_FACTOR * law.plastic_onset_force_n())
@@ -693,27 +693,14 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
     }
 
     // The force range depends on the material, so the force is read last.
-    let default_force = default_force_n(&params);
+    let max = force_max_n(&params);
+    let default_force = default_force_n(&params, max);
     params.force_n = match values.get("F") {
-        Some(text) => parse_number_in(
-            "F",
-            text,
-            default_force,
-            0.0,
-            force_max_n(&params),
-            &mut notices,
-        ),
+        Some(text) => parse_number_in("F", text, default_force, 0.0, max, &mut notices),
         None => default_force,
     };
     params.unload_from_n = match values.get("unload") {
-        Some(text) => parse_number_in(
-            "unload",
-            text,
-            0.0,
-            0.0,
-            force_max_n(&params).min(1.0e6),
-            &mut notices,
-        ),
+        Some(text) => parse_number_in("unload", text, 0.0, 0.0, max.min(1.0e6), &mut notices),
         None => 0.0,
     };
 
