@@ -23,12 +23,20 @@ use crate::pde::{PdeSolution, SolidGrid};
 use glam::{DVec3, Vec3};
 use std::collections::HashMap;
 
-/// Positions (mm), unit normals, a per-vertex scalar in [0, 1] (here w) and CCW triangles.
+/// Positions (mm), unit normals, a per-vertex scalar in [0, 1] (here w), the cell-edge
+/// coordinates and CCW triangles.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct TriangleMesh {
     pub positions: Vec<[f32; 3]>,
     pub normals: Vec<[f32; 3]>,
     pub scalars: Vec<f32>,
+    /// Per vertex, the parity (0 or 1) of its node index along its face's two grid directions.
+    /// Linearly interpolated over a triangle, a component equal to 0 or 1 lies on a cell edge,
+    /// so a renderer draws the grid lines of Fig. 5/6 from it without line geometry; the
+    /// quad diagonals stay unmarked. A wrapping direction with an odd node count cannot be
+    /// two-coloured: it gets 0.5 throughout (no lines across it). Empty if not made by
+    /// [`solid_mesh`].
+    pub cell_parity: Vec<[f32; 2]>,
     pub indices: Vec<u32>,
 }
 
@@ -240,34 +248,6 @@ fn patches(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> Vec<Patc
     patches
 }
 
-/// The edges of the cells on the visible faces of the solid (the grid lines of Fig. 5/6), as
-/// line segments in mm, for a renderer to draw over [`solid_mesh`]. Zero-length segments (at
-/// the spine, at a pole) are left out.
-pub fn cell_edges(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> Vec<[[f32; 3]; 2]> {
-    let mut edges = Vec::new();
-    for p in patches(solution, grid, mirror_z) {
-        let id = |i: usize, k: usize| i * p.nb + (k % p.nb);
-        let b_cells = if p.wrap_b { p.nb } else { p.nb - 1 };
-        let mut push = |a: usize, b: usize| {
-            let (qa, qb) = (p.nodes[a].0, p.nodes[b].0);
-            if qa.is_finite() && qb.is_finite() && qa.distance(qb) > 0.0 {
-                edges.push([qa.as_vec3().to_array(), qb.as_vec3().to_array()]);
-            }
-        };
-        for i in 0..p.na {
-            for k in 0..b_cells {
-                push(id(i, k), id(i, k + 1));
-            }
-        }
-        for i in 0..p.na - 1 {
-            for k in 0..p.nb {
-                push(id(i, k), id(i + 1, k));
-            }
-        }
-    }
-    edges
-}
-
 /// The mesh of the solid χ(u, v, w) on `grid` (sanitized first): outer surface, end faces and,
 /// for a cut-away v range, the two cut planes; with `mirror_z` the solid reflected in
 /// z = A_0z(0) is added and the u = 0 faces are left out, so the mirrored solid is closed.
@@ -293,10 +273,18 @@ pub fn solid_mesh(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> T
     let mut tri: Vec<[u32; 3]> = Vec::new();
     for p in &patches {
         let base = mesh.positions.len() as u32;
-        for (q, s) in &p.nodes {
+        let two_colourable_b = !p.wrap_b || p.nb % 2 == 0;
+        for (n, (q, s)) in p.nodes.iter().enumerate() {
             let q = if q.is_finite() { *q } else { DVec3::ZERO };
             mesh.positions.push(q.as_vec3().to_array());
             mesh.scalars.push(s.clamp(0.0, 1.0) as f32);
+            let (i, k) = (n / p.nb, n % p.nb);
+            let b = if two_colourable_b {
+                (k % 2) as f32
+            } else {
+                0.5
+            };
+            mesh.cell_parity.push([(i % 2) as f32, b]);
         }
         let b_cells = if p.wrap_b { p.nb } else { p.nb - 1 };
         let id = |i: usize, k: usize| i * p.nb + (k % p.nb);

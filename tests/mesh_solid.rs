@@ -169,6 +169,7 @@ fn degenerate_and_invalid_inputs_do_not_panic() {
         positions: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
         normals: vec![[0.0, 0.0, 1.0]; 3],
         scalars: vec![1.0; 3],
+        cell_parity: vec![[0.0; 2]; 3],
         indices: vec![0, 1, 2],
     };
     assert!(!tri.is_closed());
@@ -202,28 +203,55 @@ fn sphere_vertices_move_little_for_a_small_force_step() {
     assert!(d < 1e-4, "{d}");
 }
 
-// Cell edges: the grid lines the renderer draws over the solid lie on the mesh and count as
-// the grid says.
+// Cell edges: the mesh marks the grid lines of Fig. 5/6 per vertex (cell_parity); the renderer
+// draws a line where an interpolated component is 0 or 1. A mesh edge lies on a grid line
+// exactly when its two ends differ in one component (a quad diagonal differs in both).
+
+/// The distinct mesh edges that lie on grid lines, as vertex-index pairs.
+fn grid_line_edges(mesh: &tablet_crushing_lab::mesh::TriangleMesh) -> Vec<(u32, u32)> {
+    let mut edges = std::collections::BTreeSet::new();
+    for t in mesh.indices.chunks_exact(3) {
+        for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+            let (pa, pb) = (mesh.cell_parity[a as usize], mesh.cell_parity[b as usize]);
+            let differ = (0..2).filter(|&c| pa[c] != pb[c]).count();
+            if differ == 1 {
+                edges.insert((a.min(b), a.max(b)));
+            }
+        }
+    }
+    edges.into_iter().collect()
+}
 
 #[test]
-fn edges_are_segments_between_mesh_vertices() {
+fn every_vertex_has_a_cell_parity_of_0_or_1() {
     let shape = cylinder();
-    let grid = SolidGrid {
-        v_start: PI / 2.0,
-        ..SolidGrid::paper()
-    };
-    let mesh = shape.mesh(&grid);
-    let edges = shape.cell_edges(&grid);
-    assert!(!edges.is_empty());
-    let near = |p: [f32; 3]| {
-        mesh.positions
+    for grid in [
+        SolidGrid::paper(),
+        SolidGrid {
+            v_start: PI / 2.0,
+            v_divisions: 15,
+            ..SolidGrid::paper()
+        },
+    ] {
+        let mesh = shape.mesh(&grid);
+        assert_eq!(mesh.cell_parity.len(), mesh.positions.len());
+        assert!(mesh
+            .cell_parity
             .iter()
-            .any(|q| (0..3).all(|i| (p[i] - q[i]).abs() < 1e-5))
-    };
-    for [a, b] in &edges {
-        assert!(near(*a) && near(*b), "{a:?}–{b:?} is not on the mesh");
-        assert!(a != b);
+            .flatten()
+            .all(|&c| c == 0.0 || c == 1.0));
     }
+}
+
+#[test]
+fn a_full_turn_with_an_odd_v_count_draws_no_lines_across_v() {
+    // An odd cycle cannot alternate 0/1: v gets 0.5 everywhere instead of a wrong seam quad.
+    let mesh = cylinder().mesh(&SolidGrid {
+        v_divisions: 15,
+        ..SolidGrid::paper()
+    });
+    assert!(mesh.cell_parity.iter().all(|p| p[1] == 0.5));
+    assert!(mesh.cell_parity.iter().all(|p| p[0] == 0.0 || p[0] == 1.0));
 }
 
 #[test]
@@ -235,25 +263,56 @@ fn the_outer_surface_of_a_full_turn_has_its_grid_lines() {
     let (nu, nw, nv) = (g.u_divisions, g.w_divisions, g.v_divisions);
     let outer = (nu + 1) * nv + nu * nv;
     let disc = nw * nv + nw * nv; // rings at w > 0, radial segments
-    assert_eq!(shape.cell_edges(&g).len(), outer + 2 * disc);
+    assert_eq!(grid_line_edges(&shape.mesh(&g)).len(), outer + 2 * disc);
 }
 
 #[test]
-fn the_mirrored_sphere_has_edges_on_both_halves() {
+fn the_cut_planes_carry_their_u_w_cells() {
+    // The paper's Fig. 5 cut-away: each cut plane shows (nu + 1)·nw + nu·(nw + 1) cell edges,
+    // the spine (w = 0) included: there the v direction collapses, u does not.
+    let shape = cylinder();
+    let full = grid_line_edges(&shape.mesh(&SolidGrid::paper())).len();
+    let g = SolidGrid {
+        v_start: PI / 2.0,
+        ..SolidGrid::paper()
+    };
+    let cut = grid_line_edges(&shape.mesh(&g)).len();
+    assert!(cut > 0 && cut != full);
+    let (nu, nw) = (g.u_divisions, g.w_divisions);
+    let plane = (nu + 1) * nw + nu * (nw + 1);
+    let mesh = shape.mesh(&g);
+    // Cut-plane vertices: the ones whose normal is horizontal and perpendicular to the radius.
+    let on_planes = grid_line_edges(&mesh)
+        .into_iter()
+        .filter(|&(a, b)| {
+            [a, b].iter().all(|&i| {
+                let n = mesh.normals[i as usize];
+                let p = mesh.positions[i as usize];
+                n[2].abs() < 1e-3 && (n[0] * p[0] + n[1] * p[1]).abs() < 1e-4
+            })
+        })
+        .count();
+    assert_eq!(on_planes, 2 * plane);
+}
+
+#[test]
+fn the_mirrored_sphere_has_grid_lines_on_both_halves() {
     let input = SphereShapeInput {
         radius_mm: 0.7,
         displacement_mm: 0.05,
         contact_radius_mm: 0.19,
     };
     let shape = sphere_shape(&input, 1, 64).unwrap();
-    let edges = shape.cell_edges(&SolidGrid::paper());
+    let mesh = shape.mesh(&SolidGrid::paper());
+    let z = |i: u32| mesh.positions[i as usize][2];
+    let edges = grid_line_edges(&mesh);
     let below = edges
         .iter()
-        .filter(|[a, b]| a[2] < -1e-6 || b[2] < -1e-6)
+        .filter(|&&(a, b)| z(a) < -1e-6 || z(b) < -1e-6)
         .count();
     let above = edges
         .iter()
-        .filter(|[a, b]| a[2] > 1e-6 || b[2] > 1e-6)
+        .filter(|&&(a, b)| z(a) > 1e-6 || z(b) > 1e-6)
         .count();
     assert!(below > 0 && below == above, "{below} below, {above} above");
 }

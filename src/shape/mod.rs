@@ -19,7 +19,7 @@ pub mod sphere;
 pub use cylinder::{cylinder_shape, CylinderShapeInput};
 pub use sphere::{sphere_shape, SphereShapeInput};
 
-use crate::mesh::{cell_edges, solid_mesh, TriangleMesh};
+use crate::mesh::{solid_mesh, TriangleMesh};
 use crate::pde::{BoundaryConditions, BoundaryCurve, PdeError, PdeSolution, SolidGrid};
 use glam::DVec3;
 
@@ -58,11 +58,6 @@ impl TabletShape {
     /// Triangle mesh of the whole tablet on `grid`.
     pub fn mesh(&self, grid: &SolidGrid) -> TriangleMesh {
         solid_mesh(&self.solution, grid, self.mirrored)
-    }
-
-    /// The cell edges on the visible faces of the whole tablet on `grid` (segments, mm).
-    pub fn cell_edges(&self, grid: &SolidGrid) -> Vec<[[f32; 3]; 2]> {
-        cell_edges(&self.solution, grid, self.mirrored)
     }
 }
 

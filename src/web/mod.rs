@@ -6,6 +6,7 @@
 mod bench;
 mod dto;
 mod renderer;
+mod scene_material;
 
 use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
@@ -266,7 +267,7 @@ impl Lab {
         self.css_size = (css_width, css_height, device_pixel_ratio);
         if let Some(r) = &mut self.renderer {
             let px = |v: f64| (v * device_pixel_ratio).round().clamp(1.0, 8192.0) as u32;
-            r.resize(px(css_width), px(css_height));
+            r.resize(px(css_width), px(css_height), device_pixel_ratio as f32);
         }
     }
 
@@ -385,7 +386,6 @@ impl Lab {
             };
             r.set_tablet(
                 &mesh,
-                &shape.cell_edges(&grid),
                 center_z as f32,
                 (state.height_mm / 2.0) as f32,
                 scene_radius as f32,

@@ -3,13 +3,13 @@
 //! (`three_d::Context::from_gl_context`), with three-d's `window` feature off.
 
 use three_d::{
-    degrees, vec3, AmbientLight, Camera, ClearState, ColorMaterial, Context, CpuMaterial, CpuMesh,
-    DirectionalLight, Gm, Indices, InnerSpace, Mat4, Mesh, PhysicalMaterial, Positions,
-    RenderTarget, Srgba, Vec3, Viewport,
+    degrees, vec2, vec3, Camera, ClearState, Context, CpuMesh, Gm, Indices, Mat4, Mesh, Positions,
+    RenderTarget, Srgba, TriangleBuffer, Vec3, Viewport,
 };
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlCanvasElement, WebGl2RenderingContext};
 
+use super::scene_material::{SceneMaterial, LINE_WIDTH_CSS_PX};
 use crate::mesh::TriangleMesh;
 
 /// Vertical field of view of the camera.
@@ -18,15 +18,12 @@ const FOV_Y_DEG: f32 = 35.0;
 pub struct Renderer {
     context: Context,
     camera: Camera,
-    tablet: Option<Gm<Mesh, PhysicalMaterial>>,
-    /// The cell edges of Fig. 5/6, as thin prisms.
-    edges: Option<Gm<Mesh, ColorMaterial>>,
-    platens: [Gm<Mesh, ColorMaterial>; 2],
-    ambient: AmbientLight,
-    key_light: DirectionalLight,
-    fill_light: DirectionalLight,
+    tablet: Option<Tablet>,
+    platens: [Gm<Mesh, SceneMaterial>; 2],
     width_px: u32,
     height_px: u32,
+    /// Device pixels per CSS pixel: cell edges keep their width in CSS pixels.
+    pixel_ratio: f32,
     /// Size of the undeformed tablet: sets the camera distance and the platen size, so the
     /// deformation shows against a fixed frame.
     scene_radius_mm: f32,
@@ -68,61 +65,46 @@ impl Renderer {
             0.01,
             1000.0,
         );
-        // Translucent, so the tablet stays visible between them from any elevation; shaded by a
-        // fixed per-face colour instead of lights: large translucent PBR faces cost SwiftShader
-        // ~30 ms a frame.
-        let steel = CpuMaterial {
-            albedo: Srgba::new(255, 255, 255, 110),
-            ..Default::default()
-        };
+        // Translucent, so the tablet stays visible between them from any elevation.
         let platen = || {
             let mut cube = CpuMesh::cube();
-            cube.colors = cube.normals.as_ref().map(|normals| {
-                normals
-                    .iter()
-                    .map(|n| {
-                        let light = 0.55 + 0.45 * n.dot(vec3(0.3, -0.4, 0.87)).max(0.0);
-                        let c = |base: f32| (base * light).round() as u8;
-                        Srgba::new(c(150.0), c(158.0), c(172.0), 255)
-                    })
-                    .collect()
-            });
-            Gm::new(
-                Mesh::new(&context, &cube),
-                ColorMaterial::new_transparent(&context, &steel),
-            )
+            cube.colors = Some(vec![Srgba::WHITE; cube.positions.len()]);
+            Gm::new(Mesh::new(&context, &cube), SceneMaterial::platen())
         };
         let platens = [platen(), platen()];
-        let ambient = AmbientLight::new(&context, 0.35, Srgba::WHITE);
-        let key_light = DirectionalLight::new(&context, 2.2, Srgba::WHITE, vec3(-0.6, -0.4, -1.0));
-        let fill_light = DirectionalLight::new(&context, 0.8, Srgba::WHITE, vec3(0.8, 0.6, 0.3));
         Ok(Renderer {
             context,
             camera,
             tablet: None,
-            edges: None,
             platens,
-            ambient,
-            key_light,
-            fill_light,
             width_px,
             height_px,
+            pixel_ratio: 1.0,
             scene_radius_mm: 1.0,
         })
     }
 
-    pub fn resize(&mut self, width_px: u32, height_px: u32) {
+    pub fn resize(&mut self, width_px: u32, height_px: u32, pixel_ratio: f32) {
         self.width_px = width_px.max(1);
         self.height_px = height_px.max(1);
+        self.pixel_ratio = if pixel_ratio.is_finite() && pixel_ratio > 0.0 {
+            pixel_ratio
+        } else {
+            1.0
+        };
+        if let Some(t) = &mut self.tablet {
+            t.gm.material.line_width_px = LINE_WIDTH_CSS_PX * self.pixel_ratio;
+        }
         self.camera
             .set_viewport(Viewport::new_at_origo(self.width_px, self.height_px));
     }
 
-    /// Replaces the tablet's mesh; `center_z_mm` is moved to the origin, between the platens.
+    /// Shows `mesh` as the tablet, `center_z_mm` moved to the origin between the platens. While
+    /// the grid stays the same (a force change) only positions and normals go to the GPU, into
+    /// the buffers already there; colours, cell parity and, mostly, triangles are kept.
     pub fn set_tablet(
         &mut self,
         mesh: &TriangleMesh,
-        edges: &[[[f32; 3]; 2]],
         center_z_mm: f32,
         half_height_mm: f32,
         scene_radius_mm: f32,
@@ -133,36 +115,45 @@ impl Renderer {
             .iter()
             .map(|p| vec3(p[0], p[1], p[2] - center_z_mm))
             .collect();
-        let normals: Vec<Vec3> = mesh
-            .normals
-            .iter()
-            .map(|n| vec3(n[0], n[1], n[2]))
-            .collect();
-        let colors: Vec<Srgba> = mesh.scalars.iter().map(|&s| colormap(s)).collect();
-        let cpu = CpuMesh {
-            positions: Positions::F32(positions),
-            indices: Indices::U32(mesh.indices.clone()),
-            normals: Some(normals),
-            colors: Some(colors),
-            ..Default::default()
-        };
-        let material = CpuMaterial {
-            albedo: Srgba::WHITE,
-            metallic: 0.0,
-            roughness: 0.7,
-            ..Default::default()
-        };
+        let normals: Vec<Vec3> = mesh.normals.iter().map(|&n| Vec3::from(n)).collect();
+        let same_grid = self
+            .tablet
+            .as_ref()
+            .is_some_and(|t| t.scalars == mesh.scalars && t.cell_parity == mesh.cell_parity);
         match &mut self.tablet {
-            // Reuse the material; three-d's Mesh owns its buffers, so the geometry is new.
-            Some(gm) => gm.geometry = Mesh::new(&self.context, &cpu),
-            None => {
-                self.tablet = Some(Gm::new(
-                    Mesh::new(&self.context, &cpu),
-                    PhysicalMaterial::new_opaque(&self.context, &material),
-                ))
+            Some(t) if same_grid => {
+                // Lengths match (same grid), so these cannot fail; a failure would leave the
+                // old shape on screen, not break the page.
+                let _ = t.gm.geometry.set_positions(&positions);
+                let _ = t.gm.geometry.set_normals(&normals);
+                if t.indices != mesh.indices {
+                    if let TriangleBuffer::IndexedU32(buffer) = t.gm.geometry.indices_mut() {
+                        buffer.fill(&mesh.indices);
+                    }
+                    t.indices.clone_from(&mesh.indices);
+                }
+            }
+            _ => {
+                let cpu = CpuMesh {
+                    positions: Positions::F32(positions),
+                    indices: Indices::U32(mesh.indices.clone()),
+                    normals: Some(normals),
+                    colors: Some(mesh.scalars.iter().map(|&s| colormap(s)).collect()),
+                    uvs: Some(mesh.cell_parity.iter().map(|&[a, b]| vec2(a, b)).collect()),
+                    ..Default::default()
+                };
+                let material = SceneMaterial {
+                    line_width_px: LINE_WIDTH_CSS_PX * self.pixel_ratio,
+                    ..SceneMaterial::tablet()
+                };
+                self.tablet = Some(Tablet {
+                    gm: Gm::new(Mesh::new(&self.context, &cpu), material),
+                    scalars: mesh.scalars.clone(),
+                    cell_parity: mesh.cell_parity.clone(),
+                    indices: mesh.indices.clone(),
+                });
             }
         }
-        self.set_edges(edges, center_z_mm);
         // Platens: square plates touching the tablet's end faces.
         let side = 1.35 * self.scene_radius_mm;
         let thickness = 0.06 * self.scene_radius_mm;
@@ -172,65 +163,6 @@ impl Renderer {
                 Mat4::from_translation(vec3(0.0, 0.0, z))
                     * Mat4::from_nonuniform_scale(side, side, thickness),
             );
-        }
-    }
-
-    /// Each edge becomes a thin triangular prism, all in one plain mesh: as cheap to draw as it
-    /// gets (instanced cylinders cost SwiftShader ~65 ms a frame at 2000 edges; this ~5 ms).
-    fn set_edges(&mut self, edges: &[[[f32; 3]; 2]], center_z_mm: f32) {
-        let radius = 0.004 * self.scene_radius_mm;
-        let shift = vec3(0.0, 0.0, center_z_mm);
-        let mut positions = Vec::with_capacity(edges.len() * 6);
-        let mut indices: Vec<u32> = Vec::with_capacity(edges.len() * 18);
-        for [a, b] in edges {
-            let (a, b) = (Vec3::from(*a) - shift, Vec3::from(*b) - shift);
-            let d = b - a;
-            let len = d.magnitude();
-            if len <= 0.0 || !len.is_finite() {
-                continue;
-            }
-            let x = d / len;
-            let helper = if x.z.abs() < 0.9 {
-                vec3(0.0, 0.0, 1.0)
-            } else {
-                vec3(1.0, 0.0, 0.0)
-            };
-            let y = x.cross(helper).normalize();
-            let z = x.cross(y);
-            let base = positions.len() as u32;
-            for end in [a, b] {
-                for k in 0..3 {
-                    let t = k as f32 * std::f32::consts::TAU / 3.0;
-                    positions.push(end + (y * t.cos() + z * t.sin()) * radius);
-                }
-            }
-            for k in 0..3u32 {
-                let (p, q) = (k, (k + 1) % 3);
-                indices.extend([
-                    base + p,
-                    base + q,
-                    base + 3 + q,
-                    base + p,
-                    base + 3 + q,
-                    base + 3 + p,
-                ]);
-            }
-        }
-        let cpu = CpuMesh {
-            positions: Positions::F32(positions),
-            indices: Indices::U32(indices),
-            ..Default::default()
-        };
-        let mesh = Mesh::new(&self.context, &cpu);
-        match &mut self.edges {
-            Some(gm) => gm.geometry = mesh,
-            None => {
-                let material = ColorMaterial {
-                    color: Srgba::new(90, 60, 40, 255),
-                    ..Default::default()
-                };
-                self.edges = Some(Gm::new(mesh, material));
-            }
         }
     }
 
@@ -261,15 +193,11 @@ impl Renderer {
     pub fn render(&self) {
         let target = RenderTarget::screen(&self.context, self.width_px, self.height_px);
         target.clear(ClearState::color_and_depth(0.96, 0.97, 0.98, 1.0, 1.0));
-        let lights: [&dyn three_d::Light; 3] = [&self.ambient, &self.key_light, &self.fill_light];
         // Opaque first, the translucent platens last so they blend over the tablet.
         if let Some(t) = &self.tablet {
-            target.render(&self.camera, std::iter::once(t), &lights);
+            target.render(&self.camera, std::iter::once(&t.gm), &[]);
         }
-        if let Some(e) = &self.edges {
-            target.render(&self.camera, std::iter::once(e), &[]);
-        }
-        target.render(&self.camera, self.platens.iter(), &lights);
+        target.render(&self.camera, self.platens.iter(), &[]);
     }
 }
 
@@ -284,4 +212,13 @@ fn colormap(s: f32) -> Srgba {
         lerp(64.0, 228.0),
         255,
     )
+}
+
+/// The tablet on the GPU, with what it was built from: a new mesh on the same grid only
+/// needs new positions and normals.
+struct Tablet {
+    gm: Gm<Mesh, SceneMaterial>,
+    scalars: Vec<f32>,
+    cell_parity: Vec<[f32; 2]>,
+    indices: Vec<u32>,
 }
