@@ -1,19 +1,25 @@
-//! The floor: one lit three-d mesh on the given canvas, drawn once. Same WebGL2 context options
-//! and the same kind of material and lights as the page's renderer.
+//! The floor: one lit three-d mesh on the given canvas, drawn once. The same WebGL2 context
+//! options, and the very material and shader the page draws its tablet with (the page's
+//! src/web/scene_material.rs, included as source), so the floor is the least the page's way of
+//! drawing can cost: one mesh, one shader program, no app.
 
 use three_d::{
-    degrees, vec3, AmbientLight, Camera, ClearState, Context, CpuMaterial, CpuMesh,
-    DirectionalLight, Gm, Mesh, PhysicalMaterial, RenderTarget, Srgba, Viewport,
+    degrees, vec2, vec3, Camera, ClearState, Context, CpuMesh, Gm, Mesh, RenderTarget, Srgba,
+    Viewport,
 };
 use wasm_bindgen::prelude::*;
 use web_sys::{HtmlCanvasElement, WebGl2RenderingContext};
 
+// The platen constructor is the page's, unused here.
+#[allow(dead_code)]
+#[path = "../../../src/web/scene_material.rs"]
+mod scene_material;
+use scene_material::SceneMaterial;
+
 struct Scene {
     context: Context,
     camera: Camera,
-    mesh: Gm<Mesh, PhysicalMaterial>,
-    ambient: AmbientLight,
-    key: DirectionalLight,
+    mesh: Gm<Mesh, SceneMaterial>,
     size: (u32, u32),
 }
 
@@ -24,7 +30,7 @@ thread_local! {
 fn render(s: &Scene) {
     RenderTarget::screen(&s.context, s.size.0, s.size.1)
         .clear(ClearState::color_and_depth(0.96, 0.97, 0.98, 1.0, 1.0))
-        .render(&s.camera, std::iter::once(&s.mesh), &[&s.ambient, &s.key]);
+        .render(&s.camera, std::iter::once(&s.mesh), &[]);
 }
 
 /// Draws the scene again (the benchmark's per-frame cost of the floor).
@@ -66,25 +72,17 @@ pub fn draw(canvas: &HtmlCanvasElement) -> Result<(), JsValue> {
         0.01,
         100.0,
     );
-    let mesh = Gm::new(
-        Mesh::new(&context, &CpuMesh::sphere(32)),
-        PhysicalMaterial::new_opaque(
-            &context,
-            &CpuMaterial {
-                albedo: Srgba::new(240, 230, 210, 255),
-                roughness: 0.7,
-                ..Default::default()
-            },
-        ),
-    );
-    let ambient = AmbientLight::new(&context, 0.35, Srgba::WHITE);
-    let key = DirectionalLight::new(&context, 2.2, Srgba::WHITE, vec3(-0.6, -0.4, -1.0));
+    // The attributes of the page's tablet (normals, colours, uvs), so the same program; uvs of
+    // 0.5 draw no cell edges.
+    let mut sphere = CpuMesh::sphere(32);
+    let n = sphere.positions.len();
+    sphere.colors = Some(vec![Srgba::new(240, 230, 210, 255); n]);
+    sphere.uvs = Some(vec![vec2(0.5, 0.5); n]);
+    let mesh = Gm::new(Mesh::new(&context, &sphere), SceneMaterial::tablet());
     let scene = Scene {
         context,
         camera,
         mesh,
-        ambient,
-        key,
         size: (w, h),
     };
     render(&scene);
