@@ -6,27 +6,30 @@ import uPlot from './vendor/uPlot.esm.js';
 // Okabe–Ito colours: distinguishable with the common colour-vision deficiencies.
 const COLOR = { model: '#0072B2', pde: '#D55E00', hertz: '#999999', point: '#000000', yield: '#009E73' };
 
-function drawMarkers(u, points) {
-  const ctx = u.ctx;
+/** Draws one marker (circle or diamond, white rim) at canvas pixel (x, y); `scale` = device pixels per CSS pixel. */
+export function drawMarker(ctx, x, y, p, scale = devicePixelRatio) {
   ctx.save();
+  ctx.beginPath();
+  ctx.fillStyle = p.fill;
+  ctx.strokeStyle = '#ffffff';
+  ctx.lineWidth = 2 * scale;
+  const r = (p.r || 5) * scale;
+  if (p.shape === 'diamond') {
+    ctx.moveTo(x, y - r); ctx.lineTo(x + r, y); ctx.lineTo(x, y + r); ctx.lineTo(x - r, y); ctx.closePath();
+  } else {
+    ctx.arc(x, y, r, 0, 2 * Math.PI);
+  }
+  ctx.fill();
+  ctx.stroke();
+  ctx.restore();
+}
+
+// Markers that change with the curves only (yield points): drawn into the chart canvas.
+function drawMarkers(u, points) {
   for (const p of points) {
     if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) continue;
-    const x = u.valToPos(p.x, 'x', true);
-    const y = u.valToPos(p.y, p.scale || 'y', true);
-    ctx.beginPath();
-    ctx.fillStyle = p.fill;
-    ctx.strokeStyle = '#ffffff';
-    ctx.lineWidth = 2 * devicePixelRatio;
-    const r = (p.r || 5) * devicePixelRatio;
-    if (p.shape === 'diamond') {
-      ctx.moveTo(x, y - r); ctx.lineTo(x + r, y); ctx.lineTo(x, y + r); ctx.lineTo(x - r, y); ctx.closePath();
-    } else {
-      ctx.arc(x, y, r, 0, 2 * Math.PI);
-    }
-    ctx.fill();
-    ctx.stroke();
+    drawMarker(u.ctx, u.valToPos(p.x, 'x', true), u.valToPos(p.y, p.scale || 'y', true), p);
   }
-  ctx.restore();
 }
 
 // y values of `ys` (sampled at increasing `fs`) at the forces `xs`, linear between samples;
@@ -69,7 +72,13 @@ function drawValidity(u, limit) {
 export class Charts {
   constructor(containers, onForce) {
     this.onForce = onForce;
+    // Yield markers (canvas, redrawn with the curves) and current points (DOM elements over the
+    // plot, moved per force change: three chart redraws a change cost 33 ms a frame in
+    // SwiftShader, moving an element costs the compositor almost nothing).
     this.markers = [[], [], []];
+    this.markersKey = '';
+    this.points = [[], [], []];
+    this.pointElements = [[], [], []];
     this.containers = containers;
     this.key = null;
     this.plots = [];
@@ -99,6 +108,9 @@ export class Charts {
       canvas: p.ctx.canvas,
       caption: this.containers[i].closest('figure')?.querySelector('figcaption')?.textContent || '',
       legend: p.series.slice(1).map((s, j) => ({ label: s.label, color: typeof s.stroke === 'function' ? s.stroke(p, j + 1) : s.stroke })),
+      // The current points, in canvas pixels: they are elements over the canvas, not in it.
+      points: this.points[i].filter(q => Number.isFinite(q.x) && Number.isFinite(q.y))
+        .map(q => ({ ...q, px: p.valToPos(q.x, 'x', true), py: p.valToPos(q.y, 'y', true) })),
     }));
   }
 
@@ -193,6 +205,7 @@ export class Charts {
       this.sync.sub(u);
       return u;
     });
+    this.pointElements = [[], [], []];
     this.key = this.fullKey(curves);
   }
 
@@ -200,29 +213,63 @@ export class Charts {
     return `${curves.key}#${this.overlayKey}#${this.contrast ? 'hc' : ''}`;
   }
 
-  // Current point and yield markers; redraws without rebuilding.
+  // Current point and yield markers: the chart canvases are redrawn only when the yield markers
+  // change; the current points move as elements.
   show(state, curves) {
-    if (this.fullKey(curves) !== this.key) this.build(state, curves);
+    const rebuilt = this.fullKey(curves) !== this.key;
+    if (rebuilt) this.build(state, curves);
     const o = state.outputs;
     const F = o.force_n;
-    const m0 = [{ x: F, y: o.displacement_mm, fill: COLOR.point, r: 6 }];
+    const yieldMarkers = [];
     if (o.yield_force_n !== null) {
-      m0.push({ x: o.yield_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond' });
+      yieldMarkers.push({ x: o.yield_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond' });
       if (o.plastic_onset_force_n !== null && o.plastic_onset_force_n > o.yield_force_n * (1 + 1e-9)) {
-        m0.push({ x: o.plastic_onset_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond' });
+        yieldMarkers.push({ x: o.plastic_onset_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond' });
       }
     }
-    this.markers[0] = m0;
-    this.markers[1] = state.params.shape === 'sphere'
-      ? [{ x: F, y: o.contact_radius_mm, fill: COLOR.point, r: 6 }, { x: F, y: o.pde_contact_radius_mm, fill: COLOR.pde, r: 4 }]
-      : [{ x: F, y: o.pde_contact_radius_mm, fill: COLOR.point, r: 6 }];
-    this.markers[2] = [{ x: F, y: o.height_mm, fill: COLOR.point, r: 6 }];
-    for (const p of this.plots) p.redraw(false, false);
+    this.markers = [yieldMarkers, [], []];
+    const markersKey = JSON.stringify(this.markers);
+    if (rebuilt || markersKey !== this.markersKey) {
+      this.markersKey = markersKey;
+      for (const p of this.plots) p.redraw(false, false);
+    }
+    this.points = [
+      [{ x: F, y: o.displacement_mm, fill: COLOR.point, r: 6 }],
+      state.params.shape === 'sphere'
+        ? [{ x: F, y: o.contact_radius_mm, fill: COLOR.point, r: 6 }, { x: F, y: o.pde_contact_radius_mm, fill: COLOR.pde, r: 4 }]
+        : [{ x: F, y: o.pde_contact_radius_mm, fill: COLOR.point, r: 6 }],
+      [{ x: F, y: o.height_mm, fill: COLOR.point, r: 6 }],
+    ];
+    this.placePoints();
     // Machine-readable current point, for tests and assistive tech.
     this.containers.forEach((c, i) => {
-      const mk = this.markers[i][0];
+      const mk = this.points[i][0];
       c.dataset.pointX = String(mk.x);
       c.dataset.pointY = String(mk.y);
+    });
+  }
+
+  // Positions the current-point elements (CSS pixels of the plot area, as uPlot's cursor).
+  placePoints() {
+    this.plots.forEach((u, i) => {
+      const els = this.pointElements[i];
+      this.points[i].forEach((p, k) => {
+        let el = els[k];
+        if (!el) {
+          el = els[k] = document.createElement('div');
+          el.className = 'chart-point';
+          el.setAttribute('aria-hidden', 'true');
+          u.over.append(el);
+        }
+        const ok = Number.isFinite(p.x) && Number.isFinite(p.y);
+        el.hidden = !ok;
+        if (!ok) return;
+        const r = p.r || 5;
+        el.style.width = el.style.height = `${2 * r}px`;
+        el.style.background = p.fill;
+        el.style.transform = `translate(${u.valToPos(p.x, 'x') - r}px, ${u.valToPos(p.y, 'y') - r}px)`;
+      });
+      for (const el of els.splice(this.points[i].length)) el.remove();
     });
   }
 
@@ -231,5 +278,6 @@ export class Charts {
       const w = Math.max(200, this.containers[i].clientWidth);
       p.setSize({ width: w, height: Math.max(140, Math.min(220, w * 0.6)) });
     });
+    this.placePoints();
   }
 }

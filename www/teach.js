@@ -4,7 +4,7 @@
 // Rust params → state → views. Nothing from the URL or the state is inserted as HTML.
 
 import { formatNumber } from './controls.js';
-import { resample } from './charts.js';
+import { resample, drawMarker } from './charts.js';
 
 // The link as opened, before the shell rewrites it: Reset returns here.
 const INITIAL_QUERY = location.search;
@@ -396,6 +396,7 @@ export function initTeach(ctx) {
       for (const p of parts) {
         g.fillText(p.caption, x, pad + 14 * devicePixelRatio);
         g.drawImage(p.canvas, x, pad + titleH);
+        for (const q of p.points) drawMarker(g, x + q.px, pad + titleH + q.py, q);
         g.font = `${12 * devicePixelRatio}px system-ui, sans-serif`;
         p.legend.forEach((l, k) => {
           const y = pad + titleH + p.canvas.height + k * lineH;
