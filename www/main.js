@@ -87,13 +87,15 @@ async function main() {
   }
   const canvas = $('view');
   const box = $('canvas-box');
-  // The canvas fills the box's content area (CSS decides the box) in device pixels.
+  // The canvas fills the box's content area (CSS decides the box) in device pixels, times
+  // `pixelScale` (below 1 only while interacting: see "Interactive resolution").
+  let pixelScale = 1;
   const sizeCanvas = () => {
     const b = box.getBoundingClientRect();
     const cs = getComputedStyle(box);
     const width = Math.max(0, b.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth));
     const height = Math.max(0, b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth));
-    const dpr = window.devicePixelRatio || 1;
+    const dpr = (window.devicePixelRatio || 1) * pixelScale;
     canvas.width = Math.max(1, Math.round(width * dpr));
     canvas.height = Math.max(1, Math.round(height * dpr));
     lab.resize(width, height, dpr);
@@ -182,18 +184,86 @@ async function main() {
 
   // Page keys that are not simulation state (teach.js: pin, explain, contrast), after the state's.
   const shellParams = new Map();
-  // Browsers rate-limit replaceState (Safari throws after 100 calls in 30 s): a refused update
-  // is retried once the limit has passed, and never breaks the update that asked for it.
-  let urlRetry = null;
-  function syncUrl() {
+  // The URL follows the state, at most every URL_INTERVAL_MS while changes come fast (a drag):
+  // each replaceState is a round trip to the browser process, and one per frame cost the drag
+  // about a fifth of its frames (tests/bench). The first change of a burst is written at once,
+  // the last when the burst ends, and a pointer or key release writes what is pending.
+  // Browsers also rate-limit replaceState (Safari throws after 100 calls in 30 s): a refused
+  // update is retried once the limit has passed, and never breaks the update that asked for it.
+  const URL_INTERVAL_MS = 300;
+  let urlWrittenAt = -Infinity;
+  let urlTimer = null;
+  function writeUrl() {
+    clearTimeout(urlTimer);
+    urlTimer = null;
+    delete document.body.dataset.urlPending;
+    urlWrittenAt = performance.now();
     let q = state.query + (embed ? '&embed=1' : '');
     for (const [k, v] of shellParams) q += `&${encodeURIComponent(k)}=${encodeURIComponent(v)}`;
     try {
       history.replaceState(null, '', `${location.pathname}?${q}`);
     } catch {
-      clearTimeout(urlRetry);
-      urlRetry = setTimeout(syncUrl, 1000);
+      urlTimer = setTimeout(writeUrl, 1000);
     }
+  }
+  function syncUrl() {
+    if (urlTimer) return; // the pending write will read the state then
+    const wait = urlWrittenAt + URL_INTERVAL_MS - performance.now();
+    if (wait <= 0) writeUrl();
+    else {
+      urlTimer = setTimeout(writeUrl, wait);
+      document.body.dataset.urlPending = '1'; // tests wait for it to go
+    }
+  }
+  const flushUrl = () => { if (urlTimer) writeUrl(); };
+  for (const type of ['pointerup', 'pointercancel', 'keyup']) addEventListener(type, flushUrl, { passive: true });
+
+  // Interactive resolution. While a slider, a chart or the view is dragged, keys repeat or a
+  // crush plays, each frame must fit in a display frame. Where a full-resolution frame does not
+  // (software WebGL, a weak GPU) those frames are drawn with fewer pixels, and the full picture
+  // follows SETTLE_MS after the last change: dynamic resolution, as game engines and map viewers
+  // do. The scale comes from timing full frames once, when the page is idle: 1 on a real GPU.
+  const GPU_BUDGET_MS = 5; // of a 16.7 ms display frame; the rest is the page's own work
+  const MIN_SCALE = 0.4;
+  const RAPID_MS = 250;
+  const SETTLE_MS = 200;
+  let interactiveScale = 1;
+  let pointerHeld = false;
+  let lastChangeAt = -Infinity;
+  let settleTimer = null;
+  const setPixelScale = s => {
+    if (s === pixelScale) return;
+    pixelScale = s;
+    sizeCanvas();
+  };
+  function noteChange() {
+    const now = performance.now();
+    const rapid = pointerHeld || now - lastChangeAt < RAPID_MS;
+    lastChangeAt = now;
+    if (rapid && interactiveScale < 1) setPixelScale(interactiveScale);
+    if (pixelScale === 1) return;
+    clearTimeout(settleTimer);
+    settleTimer = setTimeout(() => { setPixelScale(1); requestFrame(); }, SETTLE_MS);
+  }
+  const dragsTheView = t => t instanceof Element && (t === canvas || t.matches('input[type="range"]') || !!t.closest('.u-over'));
+  addEventListener('pointerdown', e => { if (dragsTheView(e.target)) pointerHeld = true; }, { capture: true, passive: true });
+  for (const type of ['pointerup', 'pointercancel']) addEventListener(type, () => { pointerHeld = false; }, { capture: true, passive: true });
+  function calibrate() {
+    const gl = lab.webglError ? null : canvas.getContext('webgl2');
+    if (!gl || pixelScale !== 1) return;
+    const pixel = new Uint8Array(4);
+    // readPixels waits for the GPU, so this is the whole cost of a frame, resolve included.
+    const sample = () => {
+      const t0 = performance.now();
+      lab.render();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      return performance.now() - t0;
+    };
+    sample(); // the first draw of a state also builds the driver's routines for it
+    const ms = Math.min(sample(), sample());
+    interactiveScale = ms <= GPU_BUDGET_MS ? 1 : Math.max(MIN_SCALE, Math.sqrt(GPU_BUDGET_MS / ms));
+    canvas.dataset.fullFrameMs = ms.toFixed(1);
+    canvas.dataset.interactiveScale = String(interactiveScale);
   }
 
   let framePending = false;
@@ -203,6 +273,7 @@ async function main() {
     requestAnimationFrame(() => {
       framePending = false;
       try {
+        canvas.dataset.quality = pixelScale === 1 ? 'full' : 'interactive';
         if (lab.render()) {
           showScale();
           // The benchmark's "first drawn tablet frame" (tests/bench/run.mjs).
@@ -228,6 +299,7 @@ async function main() {
       for (const h of hooks.after) h(state, curves);
     }
     syncUrl();
+    noteChange();
     requestFrame();
   }
 
@@ -310,6 +382,7 @@ async function main() {
 
   // Share and embed.
   $('copy-link').addEventListener('click', async () => {
+    flushUrl();
     const url = location.href;
     try {
       await navigator.clipboard.writeText(url);
@@ -349,7 +422,7 @@ async function main() {
   const { initTeach } = await teachModule;
   initTeach({
     lab, Lab, charts, canvas, embed, shellParams, hooks, apply, setQuery, requestFrame,
-    getState: () => state, getCurves: () => curves, refresh: () => refresh(false), syncUrl,
+    getState: () => state, getCurves: () => curves, refresh: () => refresh(false), syncUrl, flushUrl,
   });
 
   showNotices(state.notices);
@@ -357,6 +430,7 @@ async function main() {
   $('app').setAttribute('aria-busy', 'false');
   document.body.dataset.ready = '1';
   resolveReady(window.tabletSim);
+  (window.requestIdleCallback || (f => setTimeout(f, 300)))(() => { calibrate(); requestFrame(); });
 }
 
 window.tabletSim = { ready };

@@ -2,7 +2,7 @@
 // smaller) without horizontal scrolling; the Embed button gives the iframe snippet of the state.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, getState, query } from './harness.mjs';
+import { start, open, getState, query, href } from './harness.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -71,7 +71,7 @@ test('the Embed button gives an iframe snippet of the current state that fits 80
   const m = snippet.match(/^<iframe src="([^"]+)" width="800" height="600"[^>]* title="Tablet Crushing Lab"[^>]*><\/iframe>$/);
   assert.ok(m, `an iframe snippet: ${snippet}`);
   const src = new URL(m[1].replace(/&amp;/g, '&').replace(/&quot;/g, '"'));
-  assert.equal(src.origin + src.pathname, new URL(await page.evaluate(() => location.href)).origin + new URL(await page.evaluate(() => location.href)).pathname, 'points at this page');
+  assert.equal(src.origin + src.pathname, new URL(await href(page)).origin + new URL(await href(page)).pathname, 'points at this page');
   assert.equal(src.searchParams.get('embed'), '1');
   const here = await query(page);
   const there = Object.fromEntries(src.searchParams);

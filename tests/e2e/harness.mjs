@@ -106,8 +106,10 @@ export async function getState(page) {
   return page.evaluate(() => window.tabletSim.getState());
 }
 
-/** The page's current URL, read in the page: page.url() learns of history.replaceState late. */
+/** The page's current URL, read in the page (page.url() learns of history.replaceState late),
+ * once the page has written the last change (it throttles URL writes during fast changes). */
 export async function href(page) {
+  await page.waitForFunction(() => !document.body.dataset.urlPending, null, { timeout: 5000 });
   return page.evaluate(() => location.href);
 }
 
@@ -121,9 +123,13 @@ export async function frames(page) {
   return page.$eval('#view', c => Number(c.dataset.frames || 0));
 }
 
-/** Waits until the page has drawn a frame after `since` (a value of `frames()`). */
+/** Waits until the page has drawn a frame after `since` (a value of `frames()`) at full
+ * resolution (during fast changes it may draw with fewer pixels, then settles). */
 export async function waitForFrameAfter(page, since) {
-  await page.waitForFunction(n => Number(document.getElementById('view').dataset.frames || 0) > n, since, { timeout: 15000 });
+  await page.waitForFunction(n => {
+    const c = document.getElementById('view');
+    return Number(c.dataset.frames || 0) > n && c.dataset.quality !== 'interactive';
+  }, since, { timeout: 15000 });
   // The screenshot must see the frame that was just drawn, not an older composited one.
   await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
 }

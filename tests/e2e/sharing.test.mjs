@@ -4,7 +4,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   start, open, readouts, chartPoints, getState, query, frames, waitForFrameAfter, sliderPoint,
-  canvasStats,
+  canvasStats, href as pageHref,
 } from './harness.mjs';
 
 let env;
@@ -61,7 +61,7 @@ test('a link copied after using the controls reopens with identical outputs', as
   for (const k of ['shape', 'E', 'nu', 'r', 'F', 'yield', 'modes', 'res', 'cut', 'az', 'el', 'zoom']) {
     assert.ok(k in q, `URL has ${k}: ${page.url()}`);
   }
-  const href = await page.evaluate(() => location.href);
+  const href = await pageHref(page);
   const shownA = await readouts(page);
   const pointsA = await chartPoints(page);
   const canvasA = await canvasStats(page);
@@ -89,7 +89,7 @@ test('a link copied after using the controls reopens with identical outputs', as
   for (const k of Object.keys(a.params)) assert.ok(s.params[k] === a.params[k], `params.${k}: ${s.params[k]} !== ${a.params[k]}`);
   assert.deepStrictEqual(await readouts(b.page), shownA, 'the readouts show the same text values');
   assert.deepStrictEqual(await chartPoints(b.page), pointsA, 'the charts mark the same point');
-  assert.equal(await b.page.evaluate(() => location.href), href, 'the reopened page keeps the same URL');
+  assert.equal(await pageHref(b.page), href, 'the reopened page keeps the same URL');
   await waitForFrameAfter(b.page, (await frames(b.page)) - 1);
   const canvasB = await canvasStats(b.page);
   assert.ok(Math.abs(canvasB.differing - canvasA.differing) <= 0.01 * canvasA.differing,

@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { start, open, ROOT, ARTIFACTS } from './harness.mjs';
+import { start, open, href, ROOT, ARTIFACTS } from './harness.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -90,10 +90,10 @@ test('high contrast is a toggle, in the link', async () => {
   await page.click('#contrast-button');
   assert.equal(await page.$eval('body', b => b.classList.contains('contrast')), true);
   assert.equal(await page.$eval('#contrast-button', b => b.getAttribute('aria-pressed')), 'true');
-  assert.match(new URL(await page.evaluate(() => location.href)).search, /contrast=1/);
+  assert.match(new URL(await href(page)).search, /contrast=1/);
   await page.screenshot({ path: join(ARTIFACTS, 'teach-contrast.png'), fullPage: true });
   await page.click('#contrast-button');
-  assert.doesNotMatch(new URL(await page.evaluate(() => location.href)).search, /contrast=1/);
+  assert.doesNotMatch(new URL(await href(page)).search, /contrast=1/);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -5,7 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { start, open, ARTIFACTS } from './harness.mjs';
+import { start, open, href, ARTIFACTS } from './harness.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -133,9 +133,9 @@ test('the crush reaches its maximum and returns with the residual displacement o
   const legend = await page.$eval('#chart-displacement', e => e.textContent);
   assert.match(legend, /unloading from 5 N/);
   assert.equal(Number(await page.$eval('#energy-line', e => e.dataset.value)), atMax.energy_absorbed_nmm);
-  assert.match(new URL(await page.evaluate(() => location.href)).search, /unload=5/);
+  assert.match(new URL(await href(page)).search, /unload=5/);
   // The share link of the end state reopens on the unloading branch.
-  const again = await open(env, new URL(await page.evaluate(() => location.href)).search, { context });
+  const again = await open(env, new URL(await href(page)).search, { context });
   assert.equal((await getState(again.page)).outputs.displacement_mm, atMax.residual_displacement_mm);
   await page.screenshot({ path: join(ARTIFACTS, 'teach-loop.png'), fullPage: true });
   // Stepping: one step from the start is 1/40 of F_max, on the loading branch.
@@ -195,7 +195,7 @@ test('explanations follow the state; pin compares; reset returns to the link', a
   await page.selectOption('#param-preset', 'lactose-sphere');
   const legend = await page.$eval('#chart-displacement', e => e.textContent);
   assert.match(legend, /pinned: Kostrolith/);
-  const url = new URL(await page.evaluate(() => location.href));
+  const url = new URL(await href(page));
   const pinQ = new URLSearchParams(url.search).get('pin');
   assert.match(pinQ, /preset=kostrolith-sphere/);
   assert.match(pinQ, /yield=paper/);
@@ -215,7 +215,7 @@ test('explanations follow the state; pin compares; reset returns to the link', a
   assert.equal(s.params.preset, 'kostrolith-sphere');
   assert.equal(s.params.F, 0.01);
   assert.equal(s.params.yield, 'continuous');
-  assert.doesNotMatch(new URL(await page.evaluate(() => location.href)).search, /pin=/);
+  assert.doesNotMatch(new URL(await href(page)).search, /pin=/);
   assert.equal(await page.$eval('#pin-label', e => e.textContent), '');
   assert.deepEqual(errors, []);
   await context.close();

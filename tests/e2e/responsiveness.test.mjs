@@ -1,0 +1,111 @@
+// What keeps a drag fluid on a slow GPU (tests/bench measures it): the view drops to fewer pixels
+// while the force is dragged and comes back sharp when the drag stops, and the URL is written a
+// few times a second during a burst of changes, never left behind. Timings are not asserted here,
+// only what a user would see: the right picture, the right link.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  start, open, canvasStats, getState, frames, waitForFrameAfter, sliderPoint, query, href,
+} from './harness.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.stop(); });
+
+/** The canvas's drawing-buffer size, its CSS content size × devicePixelRatio, and its quality. */
+async function canvasSize(page) {
+  return page.$eval('#view', c => {
+    const r = c.getBoundingClientRect();
+    return {
+      width: c.width, height: c.height,
+      fullWidth: Math.round(r.width * devicePixelRatio), fullHeight: Math.round(r.height * devicePixelRatio),
+      quality: c.dataset.quality, scale: Number(c.dataset.interactiveScale), fullFrameMs: Number(c.dataset.fullFrameMs),
+    };
+  });
+}
+
+test('a force drag draws with fewer pixels only while it lasts, then the full picture', async () => {
+  const { page, errors, context } = await open(env);
+  // The page times a full frame once it is idle and picks the scale for fast changes from it.
+  await page.waitForFunction(() => document.getElementById('view').dataset.interactiveScale !== undefined, null, { timeout: 15000 });
+  const idle = await canvasSize(page);
+  assert.ok(idle.fullFrameMs > 0, `a full frame was timed (${idle.fullFrameMs} ms)`);
+  assert.ok(idle.scale >= 0.4 && idle.scale <= 1, `interactive scale ${idle.scale} in [0.4, 1]`);
+  assert.equal(idle.width, idle.fullWidth, 'idle: full resolution');
+  assert.equal(idle.height, idle.fullHeight);
+  await waitForFrameAfter(page, (await frames(page)) - 1);
+  const before = await canvasStats(page);
+
+  const F0 = (await getState(page)).params.F;
+  const from = await sliderPoint(page, '#param-F', Number(await page.$eval('#param-F', e => e.value)));
+  const to = await sliderPoint(page, '#param-F', Number(await page.$eval('#param-F', e => e.max)) * 0.8);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  let during;
+  for (let i = 1; i <= 10; i++) {
+    await page.mouse.move(from.x + (to.x - from.x) * i / 10, to.y);
+    // Read right after a move: well within the settle time of the last change.
+    if (i === 6) during = await canvasSize(page);
+  }
+  assert.notEqual((await getState(page)).params.F, F0, 'the drag moved the force');
+  if (idle.scale < 1) {
+    // This machine's GPU cannot draw a full frame in a display frame (SwiftShader can't).
+    assert.equal(during.quality, 'interactive', 'drawn at the interactive scale while held');
+    // ± 1: the page scales the unrounded CSS width by the unrounded scale.
+    assert.ok(Math.abs(during.width - during.fullWidth * idle.scale) <= 1, `width ${during.width} ≈ ${during.fullWidth} × ${idle.scale}`);
+    assert.ok(during.width < during.fullWidth);
+  } else {
+    assert.equal(during.width, during.fullWidth, 'a fast GPU keeps full resolution throughout');
+  }
+  await page.mouse.up();
+
+  // Within the settle time the full picture is back, and it is the picture of the new state:
+  // the same as a page opened on this state's link.
+  await waitForFrameAfter(page, (await frames(page)) - 1);
+  const settled = await canvasSize(page);
+  assert.equal(settled.quality, 'full');
+  assert.equal(settled.width, settled.fullWidth, 'full resolution again');
+  assert.equal(settled.height, settled.fullHeight);
+  const after = await canvasStats(page);
+  assert.notEqual(after.hash, before.hash, 'the tablet changed');
+  const other = await open(env, new URL(await href(page)).search, { context });
+  await waitForFrameAfter(other.page, (await frames(other.page)) - 1);
+  const fresh = await canvasStats(other.page);
+  assert.ok(Math.abs(fresh.differing - after.differing) <= 0.005 * fresh.differing,
+    `settled frame = a fresh full frame (${after.differing} vs ${fresh.differing} pixels)`);
+  assert.deepEqual([...errors, ...other.errors], []);
+  await context.close();
+});
+
+test('a burst of changes writes the URL a few times, and the last state always', async () => {
+  const { page, errors, context } = await open(env);
+  await page.evaluate(() => {
+    window.__urlWrites = 0;
+    const replace = history.replaceState.bind(history);
+    history.replaceState = (...a) => { window.__urlWrites++; return replace(...a); };
+  });
+  // 60 changes within about a second, as a drag makes them.
+  const last = await page.evaluate(async () => {
+    const sim = await window.tabletSim.ready;
+    let F = 0;
+    for (let i = 1; i <= 60; i++) {
+      F = Number((0.5 + i * 0.25).toFixed(2));
+      sim.setParams({ F });
+      await new Promise(r => requestAnimationFrame(r));
+    }
+    return F;
+  });
+  assert.equal((await query(page)).F, String(last), 'the URL ends on the last force');
+  const writes = await page.evaluate(() => window.__urlWrites);
+  assert.ok(writes >= 2 && writes <= 15, `${writes} URL writes for 60 changes`);
+
+  // Copy link during a burst copies the state on screen, not the last written URL.
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: env.base });
+  await page.evaluate(() => { window.tabletSim.setParams({ F: 3 }); window.tabletSim.setParams({ F: 4.25 }); });
+  await page.click('#copy-link');
+  await page.waitForFunction(() => document.getElementById('copy-status').textContent !== '');
+  const copied = new URL(await page.evaluate(() => navigator.clipboard.readText()));
+  assert.equal(copied.searchParams.get('F'), '4.25');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
