@@ -4,7 +4,7 @@
 
 use three_d::{
     degrees, vec2, vec3, Camera, ClearState, Context, CpuMesh, Gm, Indices, Mat4, Mesh, Positions,
-    RenderTarget, Srgba, TriangleBuffer, Vec3, Viewport,
+    RenderTarget, ScissorBox, Srgba, TriangleBuffer, Vec3, Viewport,
 };
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlCanvasElement, WebGl2RenderingContext};
@@ -22,6 +22,8 @@ pub struct Renderer {
     platens: [Gm<Mesh, SceneMaterial>; 2],
     width_px: u32,
     height_px: u32,
+    /// The part of the canvas drawn into, from its lower-left corner (see `set_render_size`).
+    render_size: (u32, u32),
     /// Device pixels per CSS pixel: cell edges keep their width in CSS pixels.
     pixel_ratio: f32,
     /// Size of the undeformed tablet: sets the camera distance and the platen size, so the
@@ -79,6 +81,7 @@ impl Renderer {
             platens,
             width_px,
             height_px,
+            render_size: (width_px, height_px),
             pixel_ratio: 1.0,
             scene_radius_mm: 1.0,
         })
@@ -92,11 +95,24 @@ impl Renderer {
         } else {
             1.0
         };
+        self.set_render_size(self.width_px, self.height_px);
+    }
+
+    /// Draws into the lower-left `width_px × height_px` of the canvas only (clamped to it): the
+    /// shell scales the canvas up with CSS for fast changes, so a frame costs fewer pixels
+    /// without reallocating the drawing buffer (a resize costs SwiftShader ~40 ms).
+    pub fn set_render_size(&mut self, width_px: u32, height_px: u32) {
+        self.render_size = (
+            width_px.clamp(1, self.width_px),
+            height_px.clamp(1, self.height_px),
+        );
+        let (w, h) = self.render_size;
+        self.camera.set_viewport(Viewport::new_at_origo(w, h));
+        // Cell edges keep their width on screen once scaled up.
+        let fraction = w as f32 / self.width_px as f32;
         if let Some(t) = &mut self.tablet {
-            t.gm.material.line_width_px = LINE_WIDTH_CSS_PX * self.pixel_ratio;
+            t.gm.material.line_width_px = LINE_WIDTH_CSS_PX * self.pixel_ratio * fraction;
         }
-        self.camera
-            .set_viewport(Viewport::new_at_origo(self.width_px, self.height_px));
     }
 
     /// Shows `mesh` as the tablet, `center_z_mm` moved to the origin between the platens. While
@@ -120,39 +136,43 @@ impl Renderer {
             .tablet
             .as_ref()
             .is_some_and(|t| t.scalars == mesh.scalars && t.cell_parity == mesh.cell_parity);
-        match &mut self.tablet {
+        // three-d's `set_positions` compares with the index count, so the partial setters (one
+        // bufferSubData each, the bounding box grown) do the refill; if they refuse, rebuild.
+        let refilled = match &mut self.tablet {
             Some(t) if same_grid => {
-                // Lengths match (same grid), so these cannot fail; a failure would leave the
-                // old shape on screen, not break the page.
-                let _ = t.gm.geometry.set_positions(&positions);
-                let _ = t.gm.geometry.set_normals(&normals);
-                if t.indices != mesh.indices {
-                    if let TriangleBuffer::IndexedU32(buffer) = t.gm.geometry.indices_mut() {
+                let mesh_gpu = &mut t.gm.geometry;
+                let ok = mesh_gpu.set_positions_partially(0, &positions).is_ok()
+                    && mesh_gpu.set_normals_partially(0, &normals).is_ok();
+                if ok && t.indices != mesh.indices {
+                    if let TriangleBuffer::IndexedU32(buffer) = mesh_gpu.indices_mut() {
                         buffer.fill(&mesh.indices);
                     }
                     t.indices.clone_from(&mesh.indices);
                 }
+                ok
             }
-            _ => {
-                let cpu = CpuMesh {
-                    positions: Positions::F32(positions),
-                    indices: Indices::U32(mesh.indices.clone()),
-                    normals: Some(normals),
-                    colors: Some(mesh.scalars.iter().map(|&s| colormap(s)).collect()),
-                    uvs: Some(mesh.cell_parity.iter().map(|&[a, b]| vec2(a, b)).collect()),
-                    ..Default::default()
-                };
-                let material = SceneMaterial {
-                    line_width_px: LINE_WIDTH_CSS_PX * self.pixel_ratio,
-                    ..SceneMaterial::tablet()
-                };
-                self.tablet = Some(Tablet {
-                    gm: Gm::new(Mesh::new(&self.context, &cpu), material),
-                    scalars: mesh.scalars.clone(),
-                    cell_parity: mesh.cell_parity.clone(),
-                    indices: mesh.indices.clone(),
-                });
-            }
+            _ => false,
+        };
+        if !refilled {
+            let cpu = CpuMesh {
+                positions: Positions::F32(positions),
+                indices: Indices::U32(mesh.indices.clone()),
+                normals: Some(normals),
+                colors: Some(mesh.scalars.iter().map(|&s| colormap(s)).collect()),
+                uvs: Some(mesh.cell_parity.iter().map(|&[a, b]| vec2(a, b)).collect()),
+                ..Default::default()
+            };
+            let fraction = self.render_size.0 as f32 / self.width_px as f32;
+            let material = SceneMaterial {
+                line_width_px: LINE_WIDTH_CSS_PX * self.pixel_ratio * fraction,
+                ..SceneMaterial::tablet()
+            };
+            self.tablet = Some(Tablet {
+                gm: Gm::new(Mesh::new(&self.context, &cpu), material),
+                scalars: mesh.scalars.clone(),
+                cell_parity: mesh.cell_parity.clone(),
+                indices: mesh.indices.clone(),
+            });
         }
         // Platens: square plates touching the tablet's end faces.
         let side = 1.35 * self.scene_radius_mm;
@@ -192,12 +212,22 @@ impl Renderer {
 
     pub fn render(&self) {
         let target = RenderTarget::screen(&self.context, self.width_px, self.height_px);
-        target.clear(ClearState::color_and_depth(0.96, 0.97, 0.98, 1.0, 1.0));
+        let (width, height) = self.render_size;
+        let part = ScissorBox {
+            x: 0,
+            y: 0,
+            width,
+            height,
+        };
+        target.clear_partially(
+            part,
+            ClearState::color_and_depth(0.96, 0.97, 0.98, 1.0, 1.0),
+        );
         // Opaque first, the translucent platens last so they blend over the tablet.
         if let Some(t) = &self.tablet {
-            target.render(&self.camera, std::iter::once(&t.gm), &[]);
+            target.render_partially(part, &self.camera, std::iter::once(&t.gm), &[]);
         }
-        target.render(&self.camera, self.platens.iter(), &[]);
+        target.render_partially(part, &self.camera, self.platens.iter(), &[]);
     }
 }
 
