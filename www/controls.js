@@ -27,6 +27,12 @@ function fromSlider(spec, min, max, s) {
   return Number(v.toPrecision(4));
 }
 
+// Writes that skip unchanged values: a drag changes a few texts per frame, and each write, even
+// of the same text, costs a style recalculation and a repaint.
+export const setText = (node, text) => { if (node.textContent !== text) node.textContent = text; };
+export const setProp = (node, name, value) => { if (node[name] !== value) node[name] = value; };
+export const setAttr = (node, name, value) => { if (node.getAttribute(name) !== value) node.setAttribute(name, value); };
+
 export function formatNumber(v, digits = 4) {
   if (v === null || v === undefined || !Number.isFinite(v)) return '–';
   if (v === 0) return '0';
@@ -121,13 +127,13 @@ export class Controls {
         (key === 'h' || key === 'fric') ? p.shape !== 'cylinder' : key === 'sy' ? p.shape !== 'sphere' : false);
       if (entry.slider) {
         const [min, max] = this.range(entry.spec);
-        if (document.activeElement !== entry.slider) entry.slider.value = toSlider(entry.spec, min, max, v);
-        if (!entry.editing) entry.field.value = v;
-        entry.slider.setAttribute('aria-valuetext', `${formatNumber(v)} ${entry.spec.unit}`);
+        if (document.activeElement !== entry.slider) setProp(entry.slider, 'value', String(toSlider(entry.spec, min, max, v)));
+        if (!entry.editing) setProp(entry.field, 'value', String(v));
+        setAttr(entry.slider, 'aria-valuetext', `${formatNumber(v)} ${entry.spec.unit}`);
       } else if (entry.select) {
-        entry.select.value = v;
+        setProp(entry.select, 'value', String(v));
       } else if (entry.box) {
-        entry.box.checked = !!v;
+        setProp(entry.box, 'checked', !!v);
       }
     }
   }

@@ -3,7 +3,7 @@
 // It drives the simulation only through the shell's own paths (apply / setQuery): input →
 // Rust params → state → views. Nothing from the URL or the state is inserted as HTML.
 
-import { formatNumber } from './controls.js';
+import { formatNumber, setText, setProp } from './controls.js';
 import { resample, drawMarker } from './charts.js';
 
 // The link as opened, before the shell rewrites it: Reset returns here.
@@ -142,7 +142,7 @@ export function initTeach(ctx) {
     return fmax;
   }
   function syncMaxInput(state) {
-    maxInput.max = String(state.outputs.force_max_n);
+    setProp(maxInput, 'max', String(state.outputs.force_max_n));
     if (!(Number(maxInput.value) > 0) || Number(maxInput.value) > state.outputs.force_max_n) {
       const f = state.params.F > 0 ? state.params.F : state.outputs.force_max_n / 2;
       maxInput.value = String(Number(Math.min(f, state.outputs.force_max_n).toPrecision(4)));
@@ -244,7 +244,21 @@ export function initTeach(ctx) {
     }, 700);
   }
 
+  // Rebuilt only when the flags shown are not the ones wanted (a readout's new text drops its
+  // flag, so a flagged readout is re-flagged whenever its value changes).
   function flagReadouts(state) {
+    const want = new Set();
+    for (const w of state.outputs.warnings) {
+      for (const key of WARNING_READOUTS[w.id] || []) {
+        const dd = $(`out-${key}`);
+        if (dd && !dd.hidden) want.add(dd);
+      }
+    }
+    const shown = new Set([...document.querySelectorAll('#readouts dd.flagged')].filter(dd => dd.querySelector('.flag')));
+    if (shown.size !== want.size || [...want].some(dd => !shown.has(dd))) setFlags(state);
+    showEnergyLine(state);
+  }
+  function setFlags(state) {
     for (const dd of document.querySelectorAll('#readouts dd.flagged')) {
       dd.classList.remove('flagged');
       dd.querySelector('.flag')?.remove();
@@ -257,16 +271,18 @@ export function initTeach(ctx) {
         dd.append(el('span', { class: 'flag', title: w.message }, FLAG_TEXT[w.id] || '⚠ outside validity'));
       }
     }
+  }
+  function showEnergyLine(state) {
     const line = $('energy-line');
     const o = state.outputs;
     if (o.shape === 'sphere' && o.energy_absorbed_nmm !== null) {
-      line.textContent = o.branch === 'unloading'
+      setText(line, o.branch === 'unloading'
         ? `Hysteresis loop (shaded on the first chart): energy absorbed ${fmt(o.energy_absorbed_nmm, 'N·mm')}, residual displacement ${fmt(o.residual_displacement_mm, 'mm')}.`
-        : `Unloading from here would leave ${fmt(o.residual_displacement_mm, 'mm')} and absorb ${fmt(o.energy_absorbed_nmm, 'N·mm')} (Play a crush draws the loop).`;
+        : `Unloading from here would leave ${fmt(o.residual_displacement_mm, 'mm')} and absorb ${fmt(o.energy_absorbed_nmm, 'N·mm')} (Play a crush draws the loop).`);
       line.dataset.value = String(o.energy_absorbed_nmm);
-      line.hidden = false;
+      setProp(line, 'hidden', false);
     } else {
-      line.hidden = true;
+      setProp(line, 'hidden', true);
     }
   }
 
@@ -290,8 +306,8 @@ export function initTeach(ctx) {
       cylinder: !sphere,
       pde: true,
     };
-    for (const sec of document.querySelectorAll('#explain-body section[data-topic]')) sec.hidden = !show[sec.dataset.topic];
-    for (const m of document.querySelectorAll('#explain-body [data-convention]')) m.hidden = m.dataset.convention !== p.yield;
+    for (const sec of document.querySelectorAll('#explain-body section[data-topic]')) setProp(sec, 'hidden', !show[sec.dataset.topic]);
+    for (const m of document.querySelectorAll('#explain-body [data-convention]')) setProp(m, 'hidden', m.dataset.convention !== p.yield);
     const values = {
       force: fmt(o.force_n, 'N'),
       omega: fmt(o.displacement_mm, 'mm'),
@@ -305,8 +321,9 @@ export function initTeach(ctx) {
       height: `H = ${fmt(o.height_mm, 'mm')}`,
       'pde-rc': `r_c = ${fmt(o.pde_contact_radius_mm, 'mm')}`,
     };
-    for (const span of document.querySelectorAll('#explain-body [data-x]')) span.textContent = values[span.dataset.x] ?? '–';
-    explainBox.dataset.topics = Object.keys(show).filter(k => show[k]).join(' ');
+    for (const span of document.querySelectorAll('#explain-body [data-x]')) setText(span, values[span.dataset.x] ?? '–');
+    const topics = Object.keys(show).filter(k => show[k]).join(' ');
+    if (explainBox.dataset.topics !== topics) explainBox.dataset.topics = topics;
   }
 
   // A data table under each chart: every tenth force sample and the exact current point.
