@@ -3,7 +3,7 @@
 // Nothing from the URL or from Rust is ever inserted as HTML: only textContent and attributes.
 
 import init, { Lab } from './pkg/tablet_crushing_lab.js';
-import { Controls, formatNumber } from './controls.js';
+import { Controls, formatNumber, setText } from './controls.js';
 // uPlot and the teaching layer load while the wasm compiles; the first 3D frame waits for neither.
 const chartsModule = import('./charts.js');
 const teachModule = import('./teach.js');
@@ -69,11 +69,12 @@ function buildDl(dl, rows, prefix) {
 
 function showValue(cell, value, unit) {
   const text = typeof value === 'number' ? `${formatNumber(value)}${unit ? ' ' + unit : ''}` : (value ?? '–');
-  cell.dd.textContent = text;
-  cell.dd.dataset.value = value === null || value === undefined ? '' : String(value);
+  setText(cell.dd, text);
+  const data = value === null || value === undefined ? '' : String(value);
+  if (cell.dd.dataset.value !== data) cell.dd.dataset.value = data;
   const na = value === null || value === undefined;
-  cell.dt.hidden = na;
-  cell.dd.hidden = na;
+  if (cell.dt.hidden !== na) cell.dt.hidden = na;
+  if (cell.dd.hidden !== na) cell.dd.hidden = na;
 }
 
 async function main() {
@@ -87,19 +88,36 @@ async function main() {
   }
   const canvas = $('view');
   const box = $('canvas-box');
-  // The canvas fills the box's content area (CSS decides the box) in device pixels, times
-  // `pixelScale` (below 1 only while interacting: see "Interactive resolution").
-  let pixelScale = 1;
-  const sizeCanvas = () => {
+  // The canvas fills the box's content area (CSS decides the box) in device pixels.
+  let cssSize = null;
+  const measureBox = () => {
     const b = box.getBoundingClientRect();
     const cs = getComputedStyle(box);
-    const width = Math.max(0, b.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth));
-    const height = Math.max(0, b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth));
-    const dpr = (window.devicePixelRatio || 1) * pixelScale;
-    canvas.width = Math.max(1, Math.round(width * dpr));
-    canvas.height = Math.max(1, Math.round(height * dpr));
-    lab.resize(width, height, dpr);
+    cssSize = {
+      width: Math.max(0, b.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth)),
+      height: Math.max(0, b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth)),
+    };
   };
+  const sizeCanvas = () => {
+    if (!cssSize) measureBox();
+    const dpr = window.devicePixelRatio || 1;
+    canvas.width = Math.max(1, Math.round(cssSize.width * dpr));
+    canvas.height = Math.max(1, Math.round(cssSize.height * dpr));
+    lab.resize(cssSize.width, cssSize.height, dpr);
+    applyPixelScale();
+  };
+  // Below 1 only while changes come fast (see "Interactive resolution"): frames are drawn into
+  // the lower-left part of the canvas and CSS scales that part up to the box (which clips the
+  // rest), so the drawing buffer is never reallocated (a canvas resize costs SwiftShader ~40 ms).
+  let pixelScale = 1;
+  function applyPixelScale() {
+    const [w, h] = [canvas.width, canvas.height];
+    const [rw, rh] = pixelScale === 1 ? [w, h] : [Math.max(1, Math.round(w * pixelScale)), Math.max(1, Math.round(h * pixelScale))];
+    lab.setRenderSize(rw, rh);
+    canvas.style.transform = pixelScale === 1 ? '' : `scale(${w / rw}, ${h / rh})`;
+    canvas.dataset.renderWidth = String(rw);
+    canvas.dataset.renderHeight = String(rh);
+  }
   const lab = new Lab(canvas, location.search);
   let state = lab.state();
   let curves = lab.curves();
@@ -131,6 +149,7 @@ async function main() {
 
   function showNotices(notices) {
     const box = $('notices');
+    if (!notices.length && box.hidden) return;
     box.replaceChildren();
     if (!notices.length) { box.hidden = true; return; }
     const title = document.createElement('strong');
@@ -154,22 +173,26 @@ async function main() {
     const o = state.outputs;
     for (const [key, label, unit, labelFor] of READOUTS) {
       const cell = readoutCells.get(key);
-      if (labelFor) cell.dt.textContent = labelFor(o);
+      if (labelFor) setText(cell.dt, labelFor(o));
       // A cylinder's contact radius is the PDE's (Eq. 26) already: one row, not two.
       const same = key === 'pde_contact_radius_mm' && o.shape !== 'sphere';
       showValue(cell, same ? null : o[key], unit);
     }
     for (const [key] of COEFFICIENTS) showValue(coefficientCells.get(key), o.coefficients[key], 'mm');
-    $('convention').textContent = o.shape === 'sphere' ? `Yield point: ${o.convention_description}` : 'Cylinder: Ahmat law, Eq. 1 (linear, no yield).';
+    setText($('convention'), o.shape === 'sphere' ? `Yield point: ${o.convention_description}` : 'Cylinder: Ahmat law, Eq. 1 (linear, no yield).');
     const warnings = $('warnings');
-    warnings.replaceChildren();
-    for (const w of o.warnings) {
-      const li = document.createElement('li');
-      li.textContent = w.message;
-      li.dataset.id = w.id;
-      warnings.append(li);
+    const warningsKey = JSON.stringify(o.warnings);
+    if (warnings.dataset.key !== warningsKey) {
+      warnings.dataset.key = warningsKey;
+      warnings.replaceChildren();
+      for (const w of o.warnings) {
+        const li = document.createElement('li');
+        li.textContent = w.message;
+        li.dataset.id = w.id;
+        warnings.append(li);
+      }
     }
-    $('app').dataset.regime = o.regime;
+    if ($('app').dataset.regime !== o.regime) $('app').dataset.regime = o.regime;
   }
 
   function showScale() {
@@ -222,47 +245,71 @@ async function main() {
   // crush plays, each frame must fit in a display frame. Where a full-resolution frame does not
   // (software WebGL, a weak GPU) those frames are drawn with fewer pixels, and the full picture
   // follows SETTLE_MS after the last change: dynamic resolution, as game engines and map viewers
-  // do. The scale comes from timing full frames once, when the page is idle: 1 on a real GPU.
-  const GPU_BUDGET_MS = 5; // of a 16.7 ms display frame; the rest is the page's own work
-  const MIN_SCALE = 0.4;
+  // do. The scale comes from timing frames when the page is idle: 1 on a real GPU.
+  const GPU_BUDGET_MS = 6; // of a 16.7 ms display frame; the rest is the page's and the compositor's
+  const MIN_SCALE = 0.3;
   const RAPID_MS = 250;
   const SETTLE_MS = 200;
   let interactiveScale = 1;
+  let calibratedFor = null;
   let pointerHeld = false;
   let lastChangeAt = -Infinity;
   let settleTimer = null;
   const setPixelScale = s => {
     if (s === pixelScale) return;
     pixelScale = s;
-    sizeCanvas();
+    applyPixelScale();
   };
+  const whenIdle = f => (window.requestIdleCallback || (g => setTimeout(g, 300)))(f);
+  function settle() {
+    setPixelScale(1);
+    requestFrame();
+    if (calibratedFor !== meshKey()) whenIdle(() => { calibrate(); requestFrame(); });
+  }
   function noteChange() {
     const now = performance.now();
     const rapid = pointerHeld || now - lastChangeAt < RAPID_MS;
     lastChangeAt = now;
     if (rapid && interactiveScale < 1) setPixelScale(interactiveScale);
-    if (pixelScale === 1) return;
     clearTimeout(settleTimer);
-    settleTimer = setTimeout(() => { setPixelScale(1); requestFrame(); }, SETTLE_MS);
+    if (pixelScale !== 1 || calibratedFor !== meshKey()) settleTimer = setTimeout(settle, SETTLE_MS);
   }
   const dragsTheView = t => t instanceof Element && (t === canvas || t.matches('input[type="range"]') || !!t.closest('.u-over'));
   addEventListener('pointerdown', e => { if (dragsTheView(e.target)) pointerHeld = true; }, { capture: true, passive: true });
   for (const type of ['pointerup', 'pointercancel']) addEventListener(type, () => { pointerHeld = false; }, { capture: true, passive: true });
+  // What a frame's cost depends on besides pixels: the mesh (resolution, cut-away, shape).
+  const meshKey = () => `${state.params.shape}|${state.params.res}|${state.params.cut}|${canvas.width}x${canvas.height}`;
+  // A frame costs a + b·s² at pixel scale s (a: per-vertex and fixed work, b: per pixel): timed
+  // at s = 1 and s = 1/2, readPixels waiting for the GPU, so the resolve is included.
   function calibrate() {
     const gl = lab.webglError ? null : canvas.getContext('webgl2');
-    if (!gl || pixelScale !== 1) return;
+    if (!gl || pixelScale !== 1 || performance.now() - lastChangeAt < SETTLE_MS) return;
     const pixel = new Uint8Array(4);
-    // readPixels waits for the GPU, so this is the whole cost of a frame, resolve included.
-    const sample = () => {
-      const t0 = performance.now();
-      lab.render();
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-      return performance.now() - t0;
+    const frameMs = size => {
+      lab.setRenderSize(...size);
+      const once = () => {
+        const t0 = performance.now();
+        lab.render();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+        return performance.now() - t0;
+      };
+      once(); // the first draw of a state also builds the driver's routines for it
+      return Math.min(once(), once(), once());
     };
-    sample(); // the first draw of a state also builds the driver's routines for it
-    const ms = Math.min(sample(), sample());
-    interactiveScale = ms <= GPU_BUDGET_MS ? 1 : Math.max(MIN_SCALE, Math.sqrt(GPU_BUDGET_MS / ms));
-    canvas.dataset.fullFrameMs = ms.toFixed(1);
+    const [w, h] = [canvas.width, canvas.height];
+    const full = frameMs([w, h]);
+    const half = frameMs([Math.max(1, Math.round(w / 2)), Math.max(1, Math.round(h / 2))]);
+    // The half-size frame must not stay on screen (the drawing buffer is preserved).
+    lab.setRenderSize(w, h);
+    lab.render();
+    // A noisy pair (the half frame not cheaper) falls back to cost ∝ pixels.
+    const perPixel = full - half > 0.05 * full ? (full - half) / 0.75 : full;
+    const fixed = Math.max(0, full - perPixel);
+    interactiveScale = full <= GPU_BUDGET_MS ? 1
+      : Math.min(1, Math.max(MIN_SCALE, Math.sqrt(Math.max(0, GPU_BUDGET_MS - fixed) / perPixel)));
+    calibratedFor = meshKey();
+    canvas.dataset.fullFrameMs = full.toFixed(1);
+    canvas.dataset.fixedFrameMs = fixed.toFixed(1);
     canvas.dataset.interactiveScale = String(interactiveScale);
   }
 
@@ -313,6 +360,7 @@ async function main() {
   }
 
   const resize = () => {
+    measureBox();
     sizeCanvas();
     charts.resize();
     requestFrame();
@@ -430,7 +478,7 @@ async function main() {
   $('app').setAttribute('aria-busy', 'false');
   document.body.dataset.ready = '1';
   resolveReady(window.tabletSim);
-  (window.requestIdleCallback || (f => setTimeout(f, 300)))(() => { calibrate(); requestFrame(); });
+  whenIdle(() => { calibrate(); requestFrame(); });
 }
 
 window.tabletSim = { ready };

@@ -271,6 +271,16 @@ impl Lab {
         }
     }
 
+    /// Draws the next frames into the lower-left `width × height` device pixels of the canvas
+    /// only (clamped to the canvas; the canvas size after a resize): the shell scales that part
+    /// up while changes come fast.
+    #[wasm_bindgen(js_name = setRenderSize)]
+    pub fn set_render_size(&mut self, width_px: u32, height_px: u32) {
+        if let Some(r) = &mut self.renderer {
+            r.set_render_size(width_px, height_px);
+        }
+    }
+
     /// Draws one frame. Returns false when there is no 3D view.
     pub fn render(&mut self) -> bool {
         let p = &self.params;

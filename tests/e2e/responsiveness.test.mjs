@@ -12,13 +12,16 @@ let env;
 before(async () => { env = await start(); });
 after(async () => { await env?.stop(); });
 
-/** The canvas's drawing-buffer size, its CSS content size × devicePixelRatio, and its quality. */
+/** The canvas's drawing-buffer size, the part drawn into, the box's content size ×
+ * devicePixelRatio, the CSS scaling of the canvas and the quality of the last frame. */
 async function canvasSize(page) {
   return page.$eval('#view', c => {
-    const r = c.getBoundingClientRect();
+    const box = c.parentElement;
     return {
       width: c.width, height: c.height,
-      fullWidth: Math.round(r.width * devicePixelRatio), fullHeight: Math.round(r.height * devicePixelRatio),
+      renderWidth: Number(c.dataset.renderWidth), renderHeight: Number(c.dataset.renderHeight),
+      fullWidth: Math.round(box.clientWidth * devicePixelRatio), fullHeight: Math.round(box.clientHeight * devicePixelRatio),
+      transform: c.style.transform,
       quality: c.dataset.quality, scale: Number(c.dataset.interactiveScale), fullFrameMs: Number(c.dataset.fullFrameMs),
     };
   });
@@ -30,9 +33,10 @@ test('a force drag draws with fewer pixels only while it lasts, then the full pi
   await page.waitForFunction(() => document.getElementById('view').dataset.interactiveScale !== undefined, null, { timeout: 15000 });
   const idle = await canvasSize(page);
   assert.ok(idle.fullFrameMs > 0, `a full frame was timed (${idle.fullFrameMs} ms)`);
-  assert.ok(idle.scale >= 0.4 && idle.scale <= 1, `interactive scale ${idle.scale} in [0.4, 1]`);
+  assert.ok(idle.scale >= 0.3 && idle.scale <= 1, `interactive scale ${idle.scale} in [0.3, 1]`);
   assert.equal(idle.width, idle.fullWidth, 'idle: full resolution');
   assert.equal(idle.height, idle.fullHeight);
+  assert.deepEqual([idle.renderWidth, idle.renderHeight, idle.transform], [idle.width, idle.height, ''], 'idle: the whole canvas drawn, unscaled');
   await waitForFrameAfter(page, (await frames(page)) - 1);
   const before = await canvasStats(page);
 
@@ -51,11 +55,14 @@ test('a force drag draws with fewer pixels only while it lasts, then the full pi
   if (idle.scale < 1) {
     // This machine's GPU cannot draw a full frame in a display frame (SwiftShader can't).
     assert.equal(during.quality, 'interactive', 'drawn at the interactive scale while held');
-    // ± 1: the page scales the unrounded CSS width by the unrounded scale.
-    assert.ok(Math.abs(during.width - during.fullWidth * idle.scale) <= 1, `width ${during.width} ≈ ${during.fullWidth} × ${idle.scale}`);
-    assert.ok(during.width < during.fullWidth);
+    assert.equal(during.width, during.fullWidth, 'the drawing buffer keeps its size (no reallocation)');
+    assert.ok(Math.abs(during.renderWidth - during.width * idle.scale) <= 1, `drawn ${during.renderWidth} ≈ ${during.width} × ${idle.scale}`);
+    assert.ok(Math.abs(during.renderHeight - during.height * idle.scale) <= 1, `drawn ${during.renderHeight} ≈ ${during.height} × ${idle.scale}`);
+    const [sx, sy] = (during.transform.match(/^scale\(([\d.]+), ([\d.]+)\)$/) || []).slice(1).map(Number);
+    assert.ok(Math.abs(sx - during.width / during.renderWidth) < 1e-4 && Math.abs(sy - during.height / during.renderHeight) < 1e-4,
+      `CSS scales the drawn part to the box (${during.transform})`);
   } else {
-    assert.equal(during.width, during.fullWidth, 'a fast GPU keeps full resolution throughout');
+    assert.equal(during.renderWidth, during.width, 'a fast GPU keeps full resolution throughout');
   }
   await page.mouse.up();
 
@@ -66,13 +73,15 @@ test('a force drag draws with fewer pixels only while it lasts, then the full pi
   assert.equal(settled.quality, 'full');
   assert.equal(settled.width, settled.fullWidth, 'full resolution again');
   assert.equal(settled.height, settled.fullHeight);
+  assert.deepEqual([settled.renderWidth, settled.renderHeight, settled.transform], [settled.width, settled.height, '']);
   const after = await canvasStats(page);
   assert.notEqual(after.hash, before.hash, 'the tablet changed');
   const other = await open(env, new URL(await href(page)).search, { context });
   await waitForFrameAfter(other.page, (await frames(other.page)) - 1);
   const fresh = await canvasStats(other.page);
-  assert.ok(Math.abs(fresh.differing - after.differing) <= 0.005 * fresh.differing,
-    `settled frame = a fresh full frame (${after.differing} vs ${fresh.differing} pixels)`);
+  // Pixel for pixel: the GPU buffers refilled during the drag hold what a new mesh would.
+  assert.equal(after.hash, fresh.hash,
+    `settled frame = a fresh full frame (${after.differing} vs ${fresh.differing} pixels off the background)`);
   assert.deepEqual([...errors, ...other.errors], []);
   await context.close();
 });
