@@ -110,8 +110,11 @@ fn the_query_restores_exactly_the_same_outputs() {
 
 #[wasm_bindgen_test]
 fn curves_cross_as_float64_arrays() {
-    let lab = Lab::new(None, "");
+    let mut lab = Lab::new(None, "");
+    // The key is known before the curves are computed (they are computed when first asked).
+    let key_before = lab.curves_key();
     let c = lab.curves();
+    assert_eq!(key_before, lab.curves_key());
     let f: js_sys::Float64Array = get(&c, &["force_n"]).dyn_into().unwrap();
     let w: js_sys::Float64Array = get(&c, &["displacement_mm"]).dyn_into().unwrap();
     assert!(f.length() > 100);

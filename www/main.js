@@ -4,9 +4,9 @@
 
 import init, { Lab } from './pkg/tablet_crushing_lab.js';
 import { Controls, formatNumber, setText } from './controls.js';
-// uPlot and the teaching layer load while the wasm compiles; the first 3D frame waits for neither.
-const chartsModule = import('./charts.js');
-const teachModule = import('./teach.js');
+// uPlot and the teaching layer are imported after the first 3D frame: parsing them before it
+// competed with the context creation on a two-core machine (tests/bench: ~40 ms).
+let chartsModule, teachModule;
 
 const $ = id => document.getElementById(id);
 const embed = new URLSearchParams(location.search).get('embed') === '1';
@@ -18,6 +18,8 @@ function fatal(message) {
   $('app').setAttribute('aria-busy', 'false');
 }
 
+let resolveFirstFrame;
+const firstFrameDrawn = new Promise(r => { resolveFirstFrame = r; });
 let resolveReady, rejectReady;
 const ready = new Promise((res, rej) => { resolveReady = res; rejectReady = rej; });
 ready.catch(() => {});
@@ -80,7 +82,8 @@ function showValue(cell, value, unit) {
 async function main() {
   if (embed) document.body.classList.add('embed');
   try {
-    await init();
+    const compiled = await window.__tabletSimWasm;
+    await init(compiled ? { module_or_path: compiled } : undefined);
   } catch (e) {
     fatal(`The simulation could not be loaded (${e && e.message ? e.message : e}). It needs a browser with WebAssembly.`);
     rejectReady(e);
@@ -98,11 +101,17 @@ async function main() {
       height: Math.max(0, b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth)),
     };
   };
+  // Setting a canvas dimension, even to its value, resets the drawing buffer: only on change.
+  const setCanvasSize = () => {
+    const dpr = window.devicePixelRatio || 1;
+    const [w, h] = [Math.max(1, Math.round(cssSize.width * dpr)), Math.max(1, Math.round(cssSize.height * dpr))];
+    if (canvas.width !== w) canvas.width = w;
+    if (canvas.height !== h) canvas.height = h;
+  };
   const sizeCanvas = () => {
     if (!cssSize) measureBox();
+    setCanvasSize();
     const dpr = window.devicePixelRatio || 1;
-    canvas.width = Math.max(1, Math.round(cssSize.width * dpr));
-    canvas.height = Math.max(1, Math.round(cssSize.height * dpr));
     lab.resize(cssSize.width, cssSize.height, dpr);
     applyPixelScale();
   };
@@ -118,17 +127,25 @@ async function main() {
     canvas.dataset.renderWidth = String(rw);
     canvas.dataset.renderHeight = String(rh);
   }
+  // The drawing buffer gets its size before the WebGL context exists: allocated once, not at
+  // 300 × 150 and again (a reallocation costs SwiftShader tens of ms).
+  measureBox();
+  setCanvasSize();
   const lab = new Lab(canvas, location.search);
-  let state = lab.state();
-  let curves = lab.curves();
-  // Draw the tablet at once, before controls and charts are built.
+  // Draw the tablet at once, before the state crosses to JS and controls and charts are built.
   let firstFrameMarked = false;
+  let state = null;
   sizeCanvas();
   if (lab.render()) {
     // The benchmark's "first drawn tablet frame" (tests/bench/run.mjs).
     performance.mark('tablet-first-frame');
     firstFrameMarked = true;
   }
+  resolveFirstFrame();
+  state = lab.state();
+  chartsModule = import('./charts.js');
+  teachModule = import('./teach.js');
+  let curves = lab.curves();
   const { Charts } = await chartsModule;
 
   const readoutCells = buildDl($('readouts'), READOUTS, 'out');
@@ -482,7 +499,12 @@ async function main() {
 }
 
 window.tabletSim = { ready };
-main().catch(e => {
+const started = main().catch(e => {
   fatal(`The page failed to start: ${e && e.message ? e.message : e}`);
   rejectReady(e);
 });
+// index.html loads this module with blocking="render": the page is first painted with the
+// tablet already drawn (no empty view first), and no compositor frames compete with the
+// context creation and the first draw for the GPU process. Never longer than 1 s: on a slow
+// network the page shows and the tablet follows.
+await Promise.race([firstFrameDrawn, started, new Promise(r => setTimeout(r, 1000))]);

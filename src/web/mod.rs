@@ -61,7 +61,9 @@ pub struct Lab {
     params: Params,
     notices: Vec<Notice>,
     state: State,
-    curves: Curves,
+    /// The theory curves of the current params; `None` until first asked for, so the page's
+    /// first frame does not wait for them.
+    curves: Option<Curves>,
     triangles: usize,
     renderer: Option<Renderer>,
     webgl_error: Option<String>,
@@ -83,7 +85,7 @@ impl Lab {
             None => (None, Some("no canvas".to_string())),
         };
         let (params, mut notices) = params::parse_query(query);
-        let computed = match compute_all(&params) {
+        let computed = match model::compute_state(&params) {
             Ok(c) => (params, c),
             Err(e) => {
                 // A combination the laws refuse: open on the defaults and say so.
@@ -92,17 +94,18 @@ impl Lab {
                     message: format!("{e}; opened with the default tablet instead"),
                 });
                 let p = Params::default();
-                let c = compute_all(&p).expect("the default params compute (tested natively)");
+                let c =
+                    model::compute_state(&p).expect("the default params compute (tested natively)");
                 (p, c)
             }
         };
-        let (params, (state, shape, curves)) = computed;
+        let (params, (state, shape)) = computed;
         let mut lab = Lab {
             params,
             notices,
             triangles: 0,
             state,
-            curves,
+            curves: None,
             renderer,
             webgl_error,
             css_size: (1.0, 1.0, 1.0),
@@ -181,8 +184,10 @@ impl Lab {
     }
 
     /// The theory curves as Float64Arrays, sampled at common forces.
-    pub fn curves(&self) -> JsValue {
-        let c = &self.curves;
+    pub fn curves(&mut self) -> JsValue {
+        self.curves_now();
+        let empty = Curves::default();
+        let c = self.curves.as_ref().unwrap_or(&empty);
         let out = float_arrays(
             &[
                 ("force_n", &c.force_n),
@@ -253,13 +258,16 @@ impl Lab {
     #[wasm_bindgen(js_name = exportCsv)]
     pub fn export_csv(&mut self) -> String {
         let unloading = self.unloading_branch().cloned();
-        export::curves_to_csv(&self.params, &self.state, &self.curves, unloading.as_ref())
+        self.curves_now();
+        let empty = Curves::default();
+        let curves = self.curves.as_ref().unwrap_or(&empty);
+        export::curves_to_csv(&self.params, &self.state, curves, unloading.as_ref())
     }
 
     /// Identifies the current curves: unchanged while only the force or the view moves.
     #[wasm_bindgen(getter, js_name = curvesKey)]
     pub fn curves_key(&self) -> String {
-        self.curves.key.clone()
+        self.current_curves_key()
     }
 
     /// Sets the canvas size: CSS pixels and the device pixel ratio (sharp on high-DPI screens).
@@ -336,13 +344,44 @@ impl Lab {
             .map(|(_, shape)| shape)
     }
 
+    /// The key of the current curves, computed or not.
+    fn current_curves_key(&self) -> String {
+        match &self.curves {
+            Some(c) => c.key.clone(),
+            None => Curves::key_of(&self.params),
+        }
+    }
+
+    /// Computes the curves of the current params if not yet done. The state computed, so the
+    /// curves do too (the same laws over 0..F_max, tested natively); should they not, the
+    /// charts stay empty and a notice says why, instead of a panic.
+    fn curves_now(&mut self) -> &Curves {
+        let (params, notices) = (&self.params, &mut self.notices);
+        self.curves
+            .get_or_insert_with(|| match model::compute_curves(params) {
+                Ok(c) => c,
+                Err(e) => {
+                    notices.push(Notice {
+                        key: "model".into(),
+                        message: format!("{e}; the charts are empty"),
+                    });
+                    Curves {
+                        key: Curves::key_of(params),
+                        ..Curves::default()
+                    }
+                }
+            })
+    }
+
     fn unloading_branch(&mut self) -> Option<&Curves> {
         if self.params.shape != Shape::Sphere || self.params.unload_from_n <= 0.0 {
             return None;
         }
-        let key = format!("{}|unload={}", self.curves.key, self.params.unload_from_n);
+        self.curves_now();
+        let curves = self.curves.as_ref()?;
+        let key = format!("{}|unload={}", curves.key, self.params.unload_from_n);
         if self.unloading.as_ref().map(|c| c.key.as_str()) != Some(key.as_str()) {
-            self.unloading = model::compute_unloading_curves(&self.params, &self.curves)
+            self.unloading = model::compute_unloading_curves(&self.params, curves)
                 .ok()
                 .flatten();
         }
@@ -351,7 +390,7 @@ impl Lab {
 
     /// Computes the new params; on a refusal keeps the last good state and adds a notice.
     fn apply(&mut self, params: Params, mut notices: Vec<Notice>) {
-        let curves_stale = Curves::key_of(&params) != self.curves.key;
+        let curves_stale = Curves::key_of(&params) != self.current_curves_key();
         let view_only = params_differ_only_in_view(&self.params, &params);
         if view_only {
             self.params = params;
@@ -372,7 +411,7 @@ impl Lab {
                 self.state = state;
                 self.upload(&shape);
                 if let Some(c) = curves {
-                    self.curves = c;
+                    self.curves = Some(c);
                 }
             }
             Err(e) => notices.push(Notice {
@@ -422,11 +461,6 @@ impl Lab {
             webgl_error: self.webgl_error.clone(),
         })
     }
-}
-
-fn compute_all(params: &Params) -> Result<(State, TabletShape, Curves), model::ModelError> {
-    let (state, shape) = model::compute_state(params)?;
-    Ok((state, shape, model::compute_curves(params)?))
 }
 
 /// True when only the camera changed: nothing to recompute.
