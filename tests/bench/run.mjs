@@ -24,6 +24,7 @@ const mad = xs => { const m = median(xs); return median(xs.map(x => Math.abs(x -
 const RESOLUTIONS = [10, 22, 46]; // benches/core.rs: cells = res · res · 2 res
 const HIGH_RES = 32;
 const CHANGES = 10000;
+const FIRST_FRAME_RUNS = 11;
 
 // ---------------------------------------------------------------- core, native (criterion)
 function nativeCore() {
@@ -127,8 +128,9 @@ async function firstFrame(env, url, mark, runs) {
 
 // ---------------------------------------------------------------- frame cost: page vs floor
 // Median interval between animation frames when every frame redraws: the page turned by 1° per
-// frame (its view-only path, no recompute) and the floor redrawn. What the GL (SwiftShader here)
-// costs per frame at this canvas size, whatever the core does.
+// frame (its view-only path, no recompute; fast changes, so at its interactive scale) and the
+// floor redrawn. And the GPU time of one full-resolution frame (render + readPixels, which
+// waits for the GPU): the page's own calibration (www/main.js) and the same timing of the floor.
 async function frameCost(page, redraw) {
   return page.evaluate(async redraw => {
     const step = new Function('i', redraw);
@@ -143,9 +145,26 @@ async function frameCost(page, redraw) {
   }, redraw);
 }
 
+async function floorGpuFrame(page) {
+  return page.evaluate(() => {
+    const gl = document.getElementById('view').getContext('webgl2');
+    const px = new Uint8Array(4);
+    const once = () => { const t0 = performance.now(); window.floorRedraw(); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); return performance.now() - t0; };
+    once();
+    return Math.min(once(), once(), once());
+  });
+}
+
+/** The page's calibration of its frame cost (www/main.js, "Interactive resolution"). */
+async function calibration(page) {
+  await page.waitForFunction(() => document.getElementById('view').dataset.interactiveScale !== undefined, null, { timeout: 30000 });
+  return page.$eval('#view', c => ({ full_ms: Number(c.dataset.fullFrameMs), fixed_ms: Number(c.dataset.fixedFrameMs), scale: Number(c.dataset.interactiveScale) }));
+}
+
 // ---------------------------------------------------------------- interaction: drag the force
 async function drag(env, query) {
   const { page, context } = await openLab(env, query);
+  const cal = await calibration(page);
   const slider = page.locator('#param-F');
   await slider.scrollIntoViewIfNeeded();
   const box = await slider.boundingBox();
@@ -193,7 +212,7 @@ async function drag(env, query) {
   const long = iv.filter(x => x > 1.5 * base);
   const dropped = long.reduce((a, x) => a + Math.max(1, Math.round(x / base) - 1), 0);
   return {
-    query, events: r.lat.length, median_ms: median(r.lat), worst_ms: Math.max(...r.lat),
+    query, events: r.lat.length, median_ms: median(r.lat), worst_ms: Math.max(...r.lat), scale: cal.scale,
     frame_interval_ms: base, frames: during.length, long_intervals: long.length, dropped,
     worst_interval_ms: Math.max(...iv),
   };
@@ -251,11 +270,13 @@ function table(r) {
   row(`first tablet frame (median of ${r.first.page.runs.length}, cold)`, ms(r.first.page.median_ms, r.first.page.mad_ms));
   row(`floor: one three-d mesh (median of ${r.first.floor.runs.length}, cold)`, ms(r.first.floor.median_ms, r.first.floor.mad_ms));
   row('ratio page / floor', `×${fmt(r.first.page.median_ms / r.first.floor.median_ms)}`);
-  row(`frame cost, page turned 1° a frame (canvas ${r.frame.canvas.join(' × ')})`, ms(r.frame.page_ms));
-  row('frame cost, floor redrawn each frame', `${ms(r.frame.floor_ms)}   ratio ×${fmt(r.frame.page_ms / r.frame.floor_ms)}`);
+  row(`full frame GPU time, page (canvas ${r.frame.canvas.join(' × ')})`, `${ms(r.frame.calibration.full_ms)} (of which fixed ${ms(r.frame.calibration.fixed_ms)}) → interactive scale ${fmt(r.frame.calibration.scale)}`);
+  row('full frame GPU time, floor', `${ms(r.frame.floor_gpu_ms)}   ratio ×${fmt(r.frame.calibration.full_ms / r.frame.floor_gpu_ms)}`);
+  row('frame interval, page turned 1° a frame (interactive scale)', ms(r.frame.page_ms));
+  row('frame interval, floor redrawn each frame (full)', ms(r.frame.floor_ms));
   sec('Interaction: 2 s drag of the force, pointer event → next painted frame');
   for (const d of r.drag) {
-    row(`${d.query || 'default (res=10)'}: median / worst`, `${ms(d.median_ms)} / ${ms(d.worst_ms)} (${d.events} events)`);
+    row(`${d.query || 'default (res=10)'}: median / worst`, `${ms(d.median_ms)} / ${ms(d.worst_ms)} (${d.events} events, interactive scale ${fmt(d.scale)})`);
     row(`${d.query || 'default (res=10)'}: frames dropped`, `${d.dropped} (${d.long_intervals} of ${d.frames - 1} intervals > 1.5 × ${fmt(d.frame_interval_ms)} ms; worst ${ms(d.worst_interval_ms)})`);
   }
   sec(`Memory: wasm linear memory`);
@@ -296,7 +317,8 @@ try {
   const c = r.bytes.canvas;
   log('first frame: page and floor, alternating');
   const page = [], floor = [];
-  for (let i = 0; i < 5; i++) {
+  // Alternating, many runs: a cold context's first frame in SwiftShader varies by ±30 %.
+  for (let i = 0; i < FIRST_FRAME_RUNS; i++) {
     page.push(...(await firstFrame(env, `${env.base}index.html`, 'tablet-first-frame', 1)).runs);
     floor.push(...(await firstFrame(env, `${env.base}bench/floor/index.html?w=${Math.round(c.width)}&h=${Math.round(c.height)}`, 'floor-first-frame', 1)).runs);
   }
@@ -304,14 +326,16 @@ try {
   log('frame cost: page and floor');
   {
     const { page: p1, context: c1 } = await openLab(env);
+    const cal = await calibration(p1);
     const pageFrame = await frameCost(p1, 'window.tabletSim.setParams({ az: 30 + (i % 60) })');
     await c1.close();
     const { page: p2, context: c2 } = await newPage(env);
     await p2.goto(`${env.base}bench/floor/index.html?w=${Math.round(c.width)}&h=${Math.round(c.height)}`);
     await p2.waitForFunction(() => performance.getEntriesByName('floor-first-frame').length > 0, null, { timeout: 60000 });
     const floorFrame = await frameCost(p2, 'window.floorRedraw()');
+    const floorGpu = await floorGpuFrame(p2);
     await c2.close();
-    r.frame = { page_ms: pageFrame, floor_ms: floorFrame, canvas: [Math.round(c.width), Math.round(c.height)] };
+    r.frame = { page_ms: pageFrame, floor_ms: floorFrame, calibration: cal, floor_gpu_ms: floorGpu, canvas: [Math.round(c.width), Math.round(c.height)] };
   }
   log('drag, default resolution'); const d0 = await drag(env, '');
   log(`drag, res=${HIGH_RES}`); const d1 = await drag(env, `?res=${HIGH_RES}`);
