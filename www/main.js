@@ -18,8 +18,6 @@ function fatal(message) {
   $('app').setAttribute('aria-busy', 'false');
 }
 
-let resolveFirstFrame;
-const firstFrameDrawn = new Promise(r => { resolveFirstFrame = r; });
 let resolveReady, rejectReady;
 const ready = new Promise((res, rej) => { resolveReady = res; rejectReady = rej; });
 ready.catch(() => {});
@@ -141,7 +139,6 @@ async function main() {
     performance.mark('tablet-first-frame');
     firstFrameMarked = true;
   }
-  resolveFirstFrame();
   state = lab.state();
   chartsModule = import('./charts.js');
   teachModule = import('./teach.js');
@@ -499,12 +496,7 @@ async function main() {
 }
 
 window.tabletSim = { ready };
-const started = main().catch(e => {
+main().catch(e => {
   fatal(`The page failed to start: ${e && e.message ? e.message : e}`);
   rejectReady(e);
 });
-// index.html loads this module with blocking="render": the page is first painted with the
-// tablet already drawn (no empty view first), and no compositor frames compete with the
-// context creation and the first draw for the GPU process. Never longer than 1 s: on a slow
-// network the page shows and the tablet follows.
-await Promise.race([firstFrameDrawn, started, new Promise(r => setTimeout(r, 1000))]);
