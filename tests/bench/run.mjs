@@ -164,7 +164,7 @@ async function calibration(page) {
 // ---------------------------------------------------------------- interaction: drag the force
 async function drag(env, query) {
   const { page, context } = await openLab(env, query);
-  const cal = await calibration(page);
+  const cal = env.noWebgl ? { scale: NaN } : await calibration(page);
   const slider = page.locator('#param-F');
   await slider.scrollIntoViewIfNeeded();
   const box = await slider.boundingBox();
@@ -279,6 +279,9 @@ function table(r) {
     row(`${d.query || 'default (res=10)'}: median / worst`, `${ms(d.median_ms)} / ${ms(d.worst_ms)} (${d.events} events, interactive scale ${fmt(d.scale)})`);
     row(`${d.query || 'default (res=10)'}: frames dropped`, `${d.dropped} (${d.long_intervals} of ${d.frames - 1} intervals > 1.5 × ${fmt(d.frame_interval_ms)} ms; worst ${ms(d.worst_interval_ms)})`);
   }
+  const c = r.drag_without_webgl;
+  row('control, WebGL off (no 3D view): median / worst', `${ms(c.median_ms)} / ${ms(c.worst_ms)} (${c.events} events)`);
+  row('control, WebGL off: frames dropped', `${c.dropped} (worst interval ${ms(c.worst_interval_ms)})`);
   sec(`Memory: wasm linear memory`);
   row('after warm-up (500 changes)', kb(r.memory.warm));
   row(`after ${CHANGES} more setParams({F})`, `${kb(r.memory.after)} (${fmt(r.memory.ms_per_change)} ms per change)`);
@@ -343,6 +346,18 @@ try {
   log(`memory over ${CHANGES} changes`); r.memory = await memory(env);
 } finally {
   await env.stop();
+}
+// The same drag with WebGL off: the page's DOM, charts and URL work and this machine's jitter,
+// without the 3D view: what the dropped frames above would be if drawing were free.
+{
+  const control = await start({ extraFlags: ['--disable-webgl'] });
+  control.noWebgl = true;
+  try {
+    log('drag, default resolution, WebGL off (control)');
+    r.drag_without_webgl = await drag(control, '');
+  } finally {
+    await control.stop();
+  }
 }
 r.budgets = budgets(r);
 r.machine = { load: os.loadavg().map(x => x.toFixed(1)).join(' '), cpu: os.cpus()[0]?.model, cores: os.cpus().length, os: `${os.type()} ${os.release()}`, node: process.version, chromium: r.browser, date: new Date().toISOString() };
