@@ -236,7 +236,8 @@ export class Charts {
     this.points = [
       [{ x: F, y: o.displacement_mm, fill: COLOR.point, r: 6 }],
       state.params.shape === 'sphere'
-        ? [{ x: F, y: o.contact_radius_mm, fill: COLOR.point, r: 6 }, { x: F, y: o.pde_contact_radius_mm, fill: COLOR.pde, r: 4 }]
+        // The PDE point sits on the Eq. 6 point: smaller, with a thin rim, so both show.
+        ? [{ x: F, y: o.contact_radius_mm, fill: COLOR.point, r: 6 }, { x: F, y: o.pde_contact_radius_mm, fill: COLOR.pde, r: 4, rim: 1 }]
         : [{ x: F, y: o.pde_contact_radius_mm, fill: COLOR.point, r: 6 }],
       [{ x: F, y: o.height_mm, fill: COLOR.point, r: 6 }],
     ];
@@ -267,6 +268,7 @@ export class Charts {
         const r = p.r || 5;
         el.style.width = el.style.height = `${2 * r}px`;
         el.style.background = p.fill;
+        el.style.boxShadow = `0 0 0 ${p.rim ?? 2}px #fff`;
         el.style.transform = `translate(${u.valToPos(p.x, 'x') - r}px, ${u.valToPos(p.y, 'y') - r}px)`;
       });
       for (const el of els.splice(this.points[i].length)) el.remove();
