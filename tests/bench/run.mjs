@@ -59,7 +59,7 @@ async function openLab(env, query = '') {
   const p = await newPage(env);
   await p.page.goto(`${env.base}index.html${query}`);
   await p.page.waitForFunction(() => document.body.dataset.ready === '1' || !document.getElementById('fatal').hidden, null, { timeout: 60000 });
-  await p.page.waitForFunction(() => performance.getEntriesByName('tablet-first-frame').length > 0, null, { timeout: 60000 });
+  if (!env.noWebgl) await p.page.waitForFunction(() => performance.getEntriesByName('tablet-first-frame').length > 0, null, { timeout: 60000 });
   if (p.errors.length) throw new Error(`page errors: ${p.errors.join('; ')}`);
   return p;
 }
