@@ -185,9 +185,7 @@ impl Lab {
 
     /// The theory curves as Float64Arrays, sampled at common forces.
     pub fn curves(&mut self) -> JsValue {
-        self.curves_now();
-        let empty = Curves::default();
-        let c = self.curves.as_ref().unwrap_or(&empty);
+        let c = curves_now(&mut self.curves, &self.params, &mut self.notices);
         let out = float_arrays(
             &[
                 ("force_n", &c.force_n),
@@ -258,9 +256,7 @@ impl Lab {
     #[wasm_bindgen(js_name = exportCsv)]
     pub fn export_csv(&mut self) -> String {
         let unloading = self.unloading_branch().cloned();
-        self.curves_now();
-        let empty = Curves::default();
-        let curves = self.curves.as_ref().unwrap_or(&empty);
+        let curves = curves_now(&mut self.curves, &self.params, &mut self.notices);
         export::curves_to_csv(&self.params, &self.state, curves, unloading.as_ref())
     }
 
@@ -352,33 +348,11 @@ impl Lab {
         }
     }
 
-    /// Computes the curves of the current params if not yet done. The state computed, so the
-    /// curves do too (the same laws over 0..F_max, tested natively); should they not, the
-    /// charts stay empty and a notice says why, instead of a panic.
-    fn curves_now(&mut self) -> &Curves {
-        let (params, notices) = (&self.params, &mut self.notices);
-        self.curves
-            .get_or_insert_with(|| match model::compute_curves(params) {
-                Ok(c) => c,
-                Err(e) => {
-                    notices.push(Notice {
-                        key: "model".into(),
-                        message: format!("{e}; the charts are empty"),
-                    });
-                    Curves {
-                        key: Curves::key_of(params),
-                        ..Curves::default()
-                    }
-                }
-            })
-    }
-
     fn unloading_branch(&mut self) -> Option<&Curves> {
         if self.params.shape != Shape::Sphere || self.params.unload_from_n <= 0.0 {
             return None;
         }
-        self.curves_now();
-        let curves = self.curves.as_ref()?;
+        let curves = curves_now(&mut self.curves, &self.params, &mut self.notices);
         let key = format!("{}|unload={}", curves.key, self.params.unload_from_n);
         if self.unloading.as_ref().map(|c| c.key.as_str()) != Some(key.as_str()) {
             self.unloading = model::compute_unloading_curves(&self.params, curves)
@@ -461,6 +435,30 @@ impl Lab {
             webgl_error: self.webgl_error.clone(),
         })
     }
+}
+
+/// The curves of `params`, computed into `curves` if not yet there (a free function over the
+/// handle's fields, so callers keep reading the other fields). The state computed, so the curves
+/// do too (the same laws over 0..F_max, tested natively); should they not, the charts stay empty
+/// and a notice says why, instead of a panic.
+fn curves_now<'a>(
+    curves: &'a mut Option<Curves>,
+    params: &Params,
+    notices: &mut Vec<Notice>,
+) -> &'a Curves {
+    curves.get_or_insert_with(|| match model::compute_curves(params) {
+        Ok(c) => c,
+        Err(e) => {
+            notices.push(Notice {
+                key: "model".into(),
+                message: format!("{e}; the charts are empty"),
+            });
+            Curves {
+                key: Curves::key_of(params),
+                ..Curves::default()
+            }
+        }
+    })
 }
 
 /// True when only the camera changed: nothing to recompute.

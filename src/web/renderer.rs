@@ -108,11 +108,16 @@ impl Renderer {
         );
         let (w, h) = self.render_size;
         self.camera.set_viewport(Viewport::new_at_origo(w, h));
-        // Cell edges keep their width on screen once scaled up.
-        let fraction = w as f32 / self.width_px as f32;
+        let line_width_px = self.line_width_px();
         if let Some(t) = &mut self.tablet {
-            t.gm.material.line_width_px = LINE_WIDTH_CSS_PX * self.pixel_ratio * fraction;
+            t.gm.material.line_width_px = line_width_px;
         }
+    }
+
+    /// The cell-edge width in drawn pixels: constant in CSS pixels once a part drawn at
+    /// `render_size` is scaled up to the canvas.
+    fn line_width_px(&self) -> f32 {
+        LINE_WIDTH_CSS_PX * self.pixel_ratio * self.render_size.0 as f32 / self.width_px as f32
     }
 
     /// Shows `mesh` as the tablet, `center_z_mm` moved to the origin between the platens. While
@@ -162,9 +167,8 @@ impl Renderer {
                 uvs: Some(mesh.cell_parity.iter().map(|&[a, b]| vec2(a, b)).collect()),
                 ..Default::default()
             };
-            let fraction = self.render_size.0 as f32 / self.width_px as f32;
             let material = SceneMaterial {
-                line_width_px: LINE_WIDTH_CSS_PX * self.pixel_ratio * fraction,
+                line_width_px: self.line_width_px(),
                 ..SceneMaterial::tablet()
             };
             self.tablet = Some(Tablet {
