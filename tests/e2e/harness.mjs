@@ -89,7 +89,13 @@ export async function canvasStats(page) {
     const g = c.getContext('2d');
     g.drawImage(img, 0, 0);
     const d = g.getImageData(0, 0, img.width, img.height).data;
-    const bg = [d[0], d[1], d[2]];
+    // The background is the clear colour: the commonest exact colour (the shaded tablet has
+    // gradients). Not a corner pixel: a sub-pixel box position can put the border there.
+    const counts = new Map();
+    for (let i = 0; i < d.length; i += 4) { const k = d[i] << 16 | d[i + 1] << 8 | d[i + 2]; counts.set(k, (counts.get(k) || 0) + 1); }
+    let bgKey = 0, most = -1;
+    for (const [k, n] of counts) if (n > most) { most = n; bgKey = k; }
+    const bg = [bgKey >> 16 & 255, bgKey >> 8 & 255, bgKey & 255];
     let differing = 0; let hash = 0;
     for (let i = 0; i < d.length; i += 4) {
       if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 24) differing++;
