@@ -126,7 +126,8 @@ async function main() {
     canvas.dataset.renderHeight = String(rh);
   }
   // The drawing buffer gets its size before the WebGL context exists: allocated once, not at
-  // 300 × 150 and again (a reallocation costs SwiftShader tens of ms).
+  // 300 × 150 and again (a reallocation costs SwiftShader tens of ms). The inline script at the
+  // end of index.html has usually created both already; then this changes nothing.
   measureBox();
   setCanvasSize();
   const lab = new Lab(canvas, location.search);

@@ -76,9 +76,11 @@ test('markup in URL values and keys is shown as text, never inserted as HTML', a
   assert.equal(await page.$$eval('#notices *', es => es.filter(e => !['STRONG', 'UL', 'LI', 'BUTTON'].includes(e.tagName)).length), 0,
     'the notice holds only its own elements');
   assert.equal(await page.locator('img, svg, b, iframe').count(), 0, 'no element created from the URL');
-  // Only the page's own scripts: the inline wasm prefetch and the module.
-  assert.deepEqual(await page.evaluate(() => [...document.scripts].map(s => s.src ? new URL(s.src).pathname : s.textContent.includes('__tabletSimWasm') ? 'inline wasm prefetch' : s.textContent.slice(0, 60))),
-    ['inline wasm prefetch', '/www/main.js'], 'only the page\'s own scripts');
+  // Only the page's own scripts: the inline wasm prefetch, the module and the inline WebGL set-up.
+  assert.deepEqual(await page.evaluate(() => [...document.scripts].map(s => s.src ? new URL(s.src).pathname
+    : s.textContent.includes('__tabletSimWasm') ? 'inline wasm prefetch'
+      : s.textContent.includes('getSupportedExtensions') ? 'inline WebGL set-up' : s.textContent.slice(0, 60))),
+  ['inline wasm prefetch', '/www/main.js', 'inline WebGL set-up'], 'only the page\'s own scripts');
   await page.hover('#notices');
   assert.equal(await page.evaluate(() => window.__xss), undefined, 'no script ran');
   assert.deepEqual(dialogs, [], 'no dialog opened');

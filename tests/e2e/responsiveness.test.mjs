@@ -118,3 +118,33 @@ test('a burst of changes writes the URL a few times, and the last state always',
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the drawing buffer is sized once, before the context, with the renderer\'s attributes', async () => {
+  for (const [query, viewport] of [['', { width: 1280, height: 900 }], ['?embed=1', { width: 640, height: 480 }]]) {
+    const context = await env.browser.newContext({ viewport });
+    // Every change of the canvas's width or height attribute (each one reallocates the buffer).
+    await context.addInitScript(() => {
+      window.__canvasSizes = [];
+      new MutationObserver(records => {
+        for (const r of records) if (r.target.id === 'view') window.__canvasSizes.push(`${r.attributeName}=${r.target.getAttribute(r.attributeName)}`);
+      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['width', 'height'] });
+    });
+    const { page, errors } = await open(env, query, { context });
+    const got = await page.$eval('#view', c => {
+      const box = c.parentElement;
+      const a = c.getContext('webgl2').getContextAttributes();
+      return {
+        sizes: window.__canvasSizes,
+        buffer: [c.width, c.height],
+        box: [Math.round(box.clientWidth * devicePixelRatio), Math.round(box.clientHeight * devicePixelRatio)],
+        attributes: { antialias: a.antialias, depth: a.depth, alpha: a.alpha, preserveDrawingBuffer: a.preserveDrawingBuffer },
+      };
+    });
+    assert.deepEqual(got.buffer, got.box, `${query || 'page'}: the buffer fills the box`);
+    assert.deepEqual(got.sizes, [`width=${got.buffer[0]}`, `height=${got.buffer[1]}`], `${query || 'page'}: one allocation`);
+    // src/web/renderer.rs asks for these; index.html creates the context first, so its must match.
+    assert.deepEqual(got.attributes, { antialias: true, depth: true, alpha: false, preserveDrawingBuffer: true });
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});
