@@ -24,7 +24,7 @@ const mad = xs => { const m = median(xs); return median(xs.map(x => Math.abs(x -
 const RESOLUTIONS = [10, 22, 46]; // benches/core.rs: cells = res · res · 2 res
 const HIGH_RES = 32;
 const CHANGES = 10000;
-const FIRST_FRAME_RUNS = 11;
+const FIRST_FRAME_RUNS = 15;
 
 // ---------------------------------------------------------------- core, native (criterion)
 function nativeCore() {
@@ -113,10 +113,17 @@ async function pageBytes(env) {
   return { files: list, total_gzip: list.reduce((a, f) => a + f.gzip, 0), total_raw: list.reduce((a, f) => a + f.raw, 0), canvas: box };
 }
 
+// A new window's first compositor frames cost SwiftShader up to ~350 ms and land at random inside
+// the measured interval (page and floor alike), so each run first opens about:blank and lets the
+// window settle: what is timed is a navigation, with a cold cache (a fresh context each run).
+const SETTLE_MS = 500;
+
 async function firstFrame(env, url, mark, runs) {
   const times = [];
   for (let i = 0; i < runs; i++) {
     const { page, context, errors } = await newPage(env); // fresh context: cold cache each time
+    await page.goto('about:blank');
+    await page.waitForTimeout(SETTLE_MS);
     await page.goto(url);
     await page.waitForFunction(m => performance.getEntriesByName(m).length > 0, mark, { timeout: 60000 });
     times.push(await page.evaluate(m => performance.getEntriesByName(m)[0].startTime, mark));
@@ -124,6 +131,45 @@ async function firstFrame(env, url, mark, runs) {
     await context.close();
   }
   return { median_ms: median(times), mad_ms: mad(times), runs: times };
+}
+
+// Decomposition of the first-frame ratio: the floor's code inside the page's HTML and CSS (what
+// the page's DOM costs a one-mesh page), and the page's code on a bare page (bench/floor/
+// page-code.html: what our module and Lab cost). Generated from index.html at each run, so it
+// follows the page: the inline wasm pre-compile and main.js are replaced by the floor's script.
+function floorInPage() {
+  const html = readFileSync(join(ROOT, 'index.html'), 'utf8');
+  const floorScript = `<script type="module">
+  import init, { draw } from '/bench/floor/pkg/floor.js';
+  await init();
+  const box = document.getElementById('canvas-box'), canvas = document.getElementById('view');
+  const b = box.getBoundingClientRect(), cs = getComputedStyle(box);
+  canvas.width = Math.round((b.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth)) * devicePixelRatio);
+  canvas.height = Math.round((b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth)) * devicePixelRatio);
+  requestAnimationFrame(() => { draw(canvas); performance.mark('floor-first-frame'); });
+</script>`;
+  const steps = [
+    [/<head>/, '<head>\n<base href="/">'],
+    [/<script>\n\s*\/\/ The simulation's wasm[\s\S]*?<\/script>\n/, ''],
+    [/<script type="module" src="www\/main\.js"><\/script>/, floorScript],
+    [/<link rel="modulepreload"[^>]*>\n/g, ''],
+  ];
+  let out = html;
+  for (const [re, by] of steps) {
+    if (!re.test(out)) throw new Error(`floorInPage: index.html no longer matches ${re}`);
+    out = out.replace(re, by);
+  }
+  writeFileSync(join(ROOT, 'bench', 'floor', 'in-page.html'), out);
+  return 'bench/floor/in-page.html';
+}
+
+/** The floor with one line of text above its canvas: what the first text on a page costs. */
+function floorWithHeading() {
+  const html = readFileSync(join(ROOT, 'bench', 'floor', 'index.html'), 'utf8');
+  const re = /<body><div id="box">/;
+  if (!re.test(html)) throw new Error(`floorWithHeading: bench/floor/index.html no longer matches ${re}`);
+  writeFileSync(join(ROOT, 'bench', 'floor', 'heading.html'), html.replace(re, '<body><h1>Tablet Crushing Lab</h1><div id="box">'));
+  return 'bench/floor/heading.html';
 }
 
 // ---------------------------------------------------------------- frame cost: page vs floor
@@ -267,9 +313,12 @@ function table(r) {
   sec('Page (gzip -9 of each file loaded)');
   for (const f of r.bytes.files) row(f.path, `${kb(f.gzip)} (raw ${kb(f.raw)})`);
   row('total', `${kb(r.bytes.total_gzip)} (raw ${kb(r.bytes.total_raw)})`);
-  row(`first tablet frame (median of ${r.first.page.runs.length}, cold)`, ms(r.first.page.median_ms, r.first.page.mad_ms));
-  row(`floor: one three-d mesh (median of ${r.first.floor.runs.length}, cold)`, ms(r.first.floor.median_ms, r.first.floor.mad_ms));
+  row(`first tablet frame (median of ${r.first.page.runs.length}, cold cache, settled window)`, ms(r.first.page.median_ms, r.first.page.mad_ms));
+  row(`floor: one three-d mesh (median of ${r.first.floor.runs.length}, same)`, ms(r.first.floor.median_ms, r.first.floor.mad_ms));
   row('ratio page / floor', `×${fmt(r.first.page.median_ms / r.first.floor.median_ms)}`);
+  row('  the floor with one heading of text above it', `${ms(r.first.floor_heading.median_ms, r.first.floor_heading.mad_ms)}   ×${fmt(r.first.floor_heading.median_ms / r.first.floor.median_ms)} of the floor`);
+  row('  the floor inside the page\'s HTML and CSS', `${ms(r.first.floor_in_page.median_ms, r.first.floor_in_page.mad_ms)}   ×${fmt(r.first.floor_in_page.median_ms / r.first.floor.median_ms)} of the floor`);
+  row('  the page\'s code on a bare page', `${ms(r.first.page_code.median_ms, r.first.page_code.mad_ms)}   ×${fmt(r.first.page_code.median_ms / r.first.floor.median_ms)} of the floor`);
   row(`full frame GPU time, page (canvas ${r.frame.canvas.join(' × ')})`, `${ms(r.frame.calibration.full_ms)} (of which fixed ${ms(r.frame.calibration.fixed_ms)}) → interactive scale ${fmt(r.frame.calibration.scale)}`);
   row('full frame GPU time, floor', `${ms(r.frame.floor_gpu_ms)}   ratio ×${fmt(r.frame.calibration.full_ms / r.frame.floor_gpu_ms)}`);
   row('frame interval, page turned 1° a frame (interactive scale)', ms(r.frame.page_ms));
@@ -319,13 +368,20 @@ try {
   log('page bytes'); r.bytes = await pageBytes(env);
   const c = r.bytes.canvas;
   log('first frame: page and floor, alternating');
-  const page = [], floor = [];
+  const size = `w=${Math.round(c.width)}&h=${Math.round(c.height)}`;
+  const variants = {
+    page: ['index.html', 'tablet-first-frame'],
+    floor: [`bench/floor/index.html?${size}`, 'floor-first-frame'],
+    floor_heading: [`${floorWithHeading()}?${size}`, 'floor-first-frame'],
+    floor_in_page: [floorInPage(), 'floor-first-frame'],
+    page_code: [`bench/floor/page-code.html?${size}`, 'tablet-first-frame'],
+  };
+  const runs = Object.fromEntries(Object.keys(variants).map(k => [k, []]));
   // Alternating, many runs: a cold context's first frame in SwiftShader varies by ±30 %.
   for (let i = 0; i < FIRST_FRAME_RUNS; i++) {
-    page.push(...(await firstFrame(env, `${env.base}index.html`, 'tablet-first-frame', 1)).runs);
-    floor.push(...(await firstFrame(env, `${env.base}bench/floor/index.html?w=${Math.round(c.width)}&h=${Math.round(c.height)}`, 'floor-first-frame', 1)).runs);
+    for (const [k, [url, mark]] of Object.entries(variants)) runs[k].push(...(await firstFrame(env, `${env.base}${url}`, mark, 1)).runs);
   }
-  r.first = { page: { median_ms: median(page), mad_ms: mad(page), runs: page }, floor: { median_ms: median(floor), mad_ms: mad(floor), runs: floor } };
+  r.first = Object.fromEntries(Object.entries(runs).map(([k, v]) => [k, { median_ms: median(v), mad_ms: mad(v), runs: v }]));
   log('frame cost: page and floor');
   {
     const { page: p1, context: c1 } = await openLab(env);
