@@ -218,6 +218,7 @@ async function main() {
     const len = [1, 2, 5, 10].map(m => m * p).find(l => l * ppm >= 60) || target;
     $('scale-bar').style.width = `${len * ppm}px`;
     $('scale-label').textContent = `${formatNumber(len, 3)} mm`;
+    if ($('scale').hidden) $('scale').hidden = false; // empty until the first frame
   }
 
   // Page keys that are not simulation state (teach.js: pin, explain, contrast), after the state's.

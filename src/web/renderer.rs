@@ -44,8 +44,14 @@ pub fn webgl2_context(canvas: &HtmlCanvasElement) -> Result<WebGl2RenderingConte
         .get_context_with_context_options("webgl2", &options)
         .map_err(|e| format!("WebGL2 could not be created: {e:?}"))?
         .ok_or_else(|| "this browser has no WebGL2".to_string())?;
-    ctx.dyn_into::<WebGl2RenderingContext>()
-        .map_err(|_| "the canvas did not return a WebGL2 context".to_string())
+    let gl = ctx
+        .dyn_into::<WebGl2RenderingContext>()
+        .map_err(|_| "the canvas did not return a WebGL2 context".to_string())?;
+    // A lost context answers every query with null, which glow does not expect (it panics).
+    if gl.is_context_lost() {
+        return Err("the WebGL2 context is lost".to_string());
+    }
+    Ok(gl)
 }
 
 impl Renderer {

@@ -103,7 +103,7 @@ export async function canvasStats(page) {
     }
     const colors = new Set();
     for (let i = 0; i < d.length; i += 4 * 97) colors.add((d[i] >> 4) << 8 | (d[i + 1] >> 4) << 4 | (d[i + 2] >> 4));
-    return { width: img.width, height: img.height, differing, fraction: differing / (img.width * img.height), hash, distinctColors: colors.size };
+    return { width: img.width, height: img.height, background: bg, differing, fraction: differing / (img.width * img.height), hash, distinctColors: colors.size };
   }, shot.toString('base64'))) };
 }
 

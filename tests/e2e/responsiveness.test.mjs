@@ -135,6 +135,7 @@ test('the drawing buffer is sized once, before the context, with the renderer\'s
       const a = c.getContext('webgl2').getContextAttributes();
       return {
         sizes: window.__canvasSizes,
+        setUp: c.dataset.context,
         buffer: [c.width, c.height],
         box: [Math.round(box.clientWidth * devicePixelRatio), Math.round(box.clientHeight * devicePixelRatio)],
         attributes: { antialias: a.antialias, depth: a.depth, alpha: a.alpha, preserveDrawingBuffer: a.preserveDrawingBuffer },
@@ -142,9 +143,32 @@ test('the drawing buffer is sized once, before the context, with the renderer\'s
     });
     assert.deepEqual(got.buffer, got.box, `${query || 'page'}: the buffer fills the box`);
     assert.deepEqual(got.sizes, [`width=${got.buffer[0]}`, `height=${got.buffer[1]}`], `${query || 'page'}: one allocation`);
+    assert.equal(got.setUp, 'early', 'index.html created the context before the first paint');
     // src/web/renderer.rs asks for these; index.html creates the context first, so its must match.
     assert.deepEqual(got.attributes, { antialias: true, depth: true, alpha: false, preserveDrawingBuffer: true });
     assert.deepEqual(errors, []);
     await context.close();
   }
+});
+
+test('while the simulation loads, the view shows its background, not a black box', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
+  let release;
+  const held = new Promise(r => { release = r; });
+  await context.route('**/*.wasm', async route => { await held; await route.continue(); });
+  const page = await context.newPage();
+  await page.goto(`${env.base}index.html`);
+  await page.waitForFunction(() => document.getElementById('view').dataset.context === 'early');
+  await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const loading = await canvasStats(page);
+  assert.equal(await page.$eval('#view', c => c.dataset.frames), undefined, 'no tablet frame yet');
+  // One colour (up to a line of the box's border, which a sub-pixel position puts in the shot).
+  assert.ok(loading.fraction < 0.01, `one colour while loading (${loading.differing} pixels differ)`);
+  const [r, g, b] = loading.background;
+  assert.ok(Math.abs(r - 245) + Math.abs(g - 247) + Math.abs(b - 250) <= 6, `the view's background colour, got ${loading.background}`);
+  assert.equal(await page.$eval('#scale', e => e.hidden), true, 'no empty scale bar');
+  release();
+  await page.waitForFunction(() => Number(document.getElementById('view').dataset.frames || 0) > 0, null, { timeout: 30000 });
+  assert.ok((await canvasStats(page)).fraction > 0.05, 'then the tablet');
+  await context.close();
 });
