@@ -134,9 +134,9 @@ async function firstFrame(env, url, mark, runs) {
 }
 
 // Decomposition of the first-frame ratio: the floor's code inside the page's HTML and CSS (what
-// the page's DOM costs a one-mesh page), and the page's code on a bare page (bench/floor/
-// page-code.html: what our module and Lab cost). Generated from index.html at each run, so it
-// follows the page: the inline wasm pre-compile and main.js are replaced by the floor's script.
+// the page's DOM costs a one-mesh page), and the page's wasm on a bare page (bench/floor/
+// page-code.html: what our module and Lab cost, set up exactly as the floor). Generated from
+// index.html at each run, so it follows the page: all of its scripts give way to the floor's.
 function floorInPage() {
   const html = readFileSync(join(ROOT, 'index.html'), 'utf8');
   const floorScript = `<script type="module">
@@ -148,17 +148,19 @@ function floorInPage() {
   canvas.height = Math.round((b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth)) * devicePixelRatio);
   requestAnimationFrame(() => { draw(canvas); performance.mark('floor-first-frame'); });
 </script>`;
+  // None of the page's own scripts (inline or not) stay: only its markup and styles.
   const steps = [
     [/<head>/, '<head>\n<base href="/">'],
-    [/<script>\n\s*\/\/ The simulation's wasm[\s\S]*?<\/script>\n/, ''],
-    [/<script type="module" src="www\/main\.js"><\/script>/, floorScript],
+    [/<script\b[^>]*>[\s\S]*?<\/script>\n?/g, ''],
     [/<link rel="modulepreload"[^>]*>\n/g, ''],
+    [/<\/head>/, `${floorScript}\n</head>`],
   ];
   let out = html;
   for (const [re, by] of steps) {
     if (!re.test(out)) throw new Error(`floorInPage: index.html no longer matches ${re}`);
     out = out.replace(re, by);
   }
+  if ((out.match(/<script\b/g) || []).length !== 1) throw new Error('floorInPage: a script of the page was left in');
   writeFileSync(join(ROOT, 'bench', 'floor', 'in-page.html'), out);
   return 'bench/floor/in-page.html';
 }
@@ -318,7 +320,7 @@ function table(r) {
   row('ratio page / floor', `×${fmt(r.first.page.median_ms / r.first.floor.median_ms)}`);
   row('  the floor with one heading of text above it', `${ms(r.first.floor_heading.median_ms, r.first.floor_heading.mad_ms)}   ×${fmt(r.first.floor_heading.median_ms / r.first.floor.median_ms)} of the floor`);
   row('  the floor inside the page\'s HTML and CSS', `${ms(r.first.floor_in_page.median_ms, r.first.floor_in_page.mad_ms)}   ×${fmt(r.first.floor_in_page.median_ms / r.first.floor.median_ms)} of the floor`);
-  row('  the page\'s code on a bare page', `${ms(r.first.page_code.median_ms, r.first.page_code.mad_ms)}   ×${fmt(r.first.page_code.median_ms / r.first.floor.median_ms)} of the floor`);
+  row('  the page\'s wasm (Lab) set up as the floor, on a bare page', `${ms(r.first.page_code.median_ms, r.first.page_code.mad_ms)}   ×${fmt(r.first.page_code.median_ms / r.first.floor.median_ms)} of the floor`);
   row(`full frame GPU time, page (canvas ${r.frame.canvas.join(' × ')})`, `${ms(r.frame.calibration.full_ms)} (of which fixed ${ms(r.frame.calibration.fixed_ms)}) → interactive scale ${fmt(r.frame.calibration.scale)}`);
   row('full frame GPU time, floor', `${ms(r.frame.floor_gpu_ms)}   ratio ×${fmt(r.frame.calibration.full_ms / r.frame.floor_gpu_ms)}`);
   row('frame interval, page turned 1° a frame (interactive scale)', ms(r.frame.page_ms));
