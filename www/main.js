@@ -3,7 +3,7 @@
 // Nothing from the URL or from Rust is ever inserted as HTML: only textContent and attributes.
 
 import init, { Lab } from './pkg/tablet_crushing_lab.js';
-import { Controls, formatNumber, setText } from './controls.js';
+import { Controls, formatNumber, setText, setProp } from './controls.js';
 // uPlot and the teaching layer are imported after the first 3D frame: parsing them before it
 // competed with the context creation on a two-core machine (tests/bench: ~40 ms).
 let chartsModule, teachModule;
@@ -218,7 +218,7 @@ async function main() {
     const len = [1, 2, 5, 10].map(m => m * p).find(l => l * ppm >= 60) || target;
     $('scale-bar').style.width = `${len * ppm}px`;
     $('scale-label').textContent = `${formatNumber(len, 3)} mm`;
-    if ($('scale').hidden) $('scale').hidden = false; // empty until the first frame
+    setProp($('scale'), 'hidden', false); // hidden while there was no scale to show
   }
 
   // Page keys that are not simulation state (teach.js: pin, explain, contrast), after the state's.

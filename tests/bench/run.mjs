@@ -133,12 +133,25 @@ async function firstFrame(env, url, mark, runs) {
   return { median_ms: median(times), mad_ms: mad(times), runs: times };
 }
 
-// Decomposition of the first-frame ratio: the floor's code inside the page's HTML and CSS (what
-// the page's DOM costs a one-mesh page), and the page's wasm on a bare page (bench/floor/
-// page-code.html: what our module and Lab cost, set up exactly as the floor). Generated from
-// index.html at each run, so it follows the page: all of its scripts give way to the floor's.
+// Decomposition of the first-frame ratio, three pages generated at each run from the page and
+// the floor, so they follow them: the floor's code inside the page's HTML and CSS (what the
+// page's document costs a one-mesh page), the floor with one heading of text (what the first text
+// costs), and the page's wasm set up exactly as the floor sets up its mesh, on the floor's bare
+// page (what our module and Lab cost).
+
+/** Writes bench/floor/<name>: `source` with each [pattern, replacement] applied. Every pattern
+ * must match, so a changed source stops the bench instead of measuring something else. */
+function variant(source, name, steps) {
+  let out = readFileSync(join(ROOT, source), 'utf8');
+  for (const [re, by] of steps) {
+    if (!re.test(out)) throw new Error(`${name}: ${source} no longer matches ${re}`);
+    out = out.replace(re, by);
+  }
+  writeFileSync(join(ROOT, 'bench', 'floor', name), out);
+  return { path: `bench/floor/${name}`, html: out };
+}
+
 function floorInPage() {
-  const html = readFileSync(join(ROOT, 'index.html'), 'utf8');
   const floorScript = `<script type="module">
   import init, { draw } from '/bench/floor/pkg/floor.js';
   await init();
@@ -149,29 +162,30 @@ function floorInPage() {
   requestAnimationFrame(() => { draw(canvas); performance.mark('floor-first-frame'); });
 </script>`;
   // None of the page's own scripts (inline or not) stay: only its markup and styles.
-  const steps = [
+  const { path, html } = variant('index.html', 'in-page.html', [
     [/<head>/, '<head>\n<base href="/">'],
     [/<script\b[^>]*>[\s\S]*?<\/script>\n?/g, ''],
     [/<link rel="modulepreload"[^>]*>\n/g, ''],
     [/<\/head>/, `${floorScript}\n</head>`],
-  ];
-  let out = html;
-  for (const [re, by] of steps) {
-    if (!re.test(out)) throw new Error(`floorInPage: index.html no longer matches ${re}`);
-    out = out.replace(re, by);
-  }
-  if ((out.match(/<script\b/g) || []).length !== 1) throw new Error('floorInPage: a script of the page was left in');
-  writeFileSync(join(ROOT, 'bench', 'floor', 'in-page.html'), out);
-  return 'bench/floor/in-page.html';
+  ]);
+  if ((html.match(/<script\b/g) || []).length !== 1) throw new Error('in-page.html: a script of the page was left in');
+  return path;
 }
 
-/** The floor with one line of text above its canvas: what the first text on a page costs. */
 function floorWithHeading() {
-  const html = readFileSync(join(ROOT, 'bench', 'floor', 'index.html'), 'utf8');
-  const re = /<body><div id="box">/;
-  if (!re.test(html)) throw new Error(`floorWithHeading: bench/floor/index.html no longer matches ${re}`);
-  writeFileSync(join(ROOT, 'bench', 'floor', 'heading.html'), html.replace(re, '<body><h1>Tablet Crushing Lab</h1><div id="box">'));
-  return 'bench/floor/heading.html';
+  return variant('bench/floor/index.html', 'heading.html', [
+    [/<body><div id="box">/, '<body><h1>Tablet Crushing Lab</h1><div id="box">'],
+  ]).path;
+}
+
+/** No shell, no pre-compile, no early context: the Lab where the floor's draw() stands. */
+function pageWasmAsFloor() {
+  return variant('bench/floor/index.html', 'page-wasm.html', [
+    [/import init, \{ draw, redraw \} from '\.\/pkg\/floor\.js';/, "import init, { Lab } from '../../www/pkg/tablet_crushing_lab.js';"],
+    [/ *window\.floorRedraw = redraw;\n/, ''],
+    [/draw\(canvas\);\n(\s*)performance\.mark\('floor-first-frame'\);/,
+      "const lab = new Lab(canvas, '');\n$1lab.resize(r.width, r.height, devicePixelRatio);\n$1if (lab.render()) performance.mark('tablet-first-frame');"],
+  ]).path;
 }
 
 // ---------------------------------------------------------------- frame cost: page vs floor
@@ -376,7 +390,7 @@ try {
     floor: [`bench/floor/index.html?${size}`, 'floor-first-frame'],
     floor_heading: [`${floorWithHeading()}?${size}`, 'floor-first-frame'],
     floor_in_page: [floorInPage(), 'floor-first-frame'],
-    page_code: [`bench/floor/page-code.html?${size}`, 'tablet-first-frame'],
+    page_code: [`${pageWasmAsFloor()}?${size}`, 'tablet-first-frame'],
   };
   const runs = Object.fromEntries(Object.keys(variants).map(k => [k, []]));
   // Alternating, many runs: a cold context's first frame in SwiftShader varies by ±30 %.
