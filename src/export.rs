@@ -25,6 +25,7 @@ use glam::{DVec3, Vec3};
 
 use crate::mesh::TriangleMesh;
 use crate::model::{Curves, State};
+use crate::outputs::{Out, OUTPUTS};
 use crate::params::{Params, PARAMS};
 use crate::pde::{BoundaryCurve, SolidGrid};
 use crate::shape::TabletShape;
@@ -126,10 +127,6 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-fn opt(v: Option<f64>) -> String {
-    v.map_or(String::new(), |x| x.to_string())
-}
-
 /// The curves and the current state as CSV.
 ///
 /// Header lines start with `#`: the share-link query, every parameter of the table
@@ -147,63 +144,29 @@ pub fn curves_to_csv(
     let _ = writeln!(s, "# query,{}", csv_field(&params.to_query()));
     let _ = writeln!(s, "# param,key,value,unit,label");
     for spec in PARAMS {
-        if let Some(v) = params.value_text(spec.key) {
-            let _ = writeln!(
-                s,
-                "# param,{},{},{},{}",
-                spec.key,
-                csv_field(&v),
-                csv_field(spec.unit),
-                csv_field(spec.label)
-            );
-        }
+        let _ = writeln!(
+            s,
+            "# param,{},{},{},{}",
+            spec.key,
+            csv_field(&spec.text(params)),
+            csv_field(spec.unit),
+            csv_field(spec.label)
+        );
     }
     let _ = writeln!(s, "# output,key,value,unit");
-    let outputs: [(&str, String, &str); 16] = [
-        ("shape", state.shape.id().into(), ""),
-        ("force", state.force_n.to_string(), "N"),
-        (
-            "branch",
-            if state.unloading_branch {
-                "unloading"
-            } else {
-                "loading"
-            }
-            .into(),
-            "",
-        ),
-        ("displacement", state.displacement_mm.to_string(), "mm"),
-        ("contact_radius", state.contact_radius_mm.to_string(), "mm"),
-        (
-            "pde_contact_radius",
-            state.pde_contact_radius_mm.to_string(),
-            "mm",
-        ),
-        ("height", state.height_mm.to_string(), "mm"),
-        ("yield_force", opt(state.yield_force_n), "N"),
-        ("yield_displacement", opt(state.yield_displacement_mm), "mm"),
-        ("regime", state.regime.id().into(), ""),
-        ("convention", state.convention.id().into(), ""),
-        ("volume", state.volume_mm3.to_string(), "mm^3"),
-        (
-            "initial_volume",
-            state.initial_volume_mm3.to_string(),
-            "mm^3",
-        ),
-        (
-            "residual_displacement",
-            opt(state.unloading.as_ref().map(|u| u.residual_displacement_mm)),
-            "mm",
-        ),
-        (
-            "energy_absorbed",
-            opt(state.unloading.as_ref().map(|u| u.energy_absorbed_nmm)),
-            "N*mm",
-        ),
-        ("cells", state.cells.to_string(), ""),
-    ];
-    for (k, v, u) in outputs {
-        let _ = writeln!(s, "# output,{k},{},{u}", csv_field(&v));
+    for o in OUTPUTS.iter().filter(|o| o.csv) {
+        let value = match (o.value)(state) {
+            Out::Number(v) => v.to_string(),
+            Out::Text { id, .. } => id.to_string(),
+            Out::Missing => String::new(),
+        };
+        let _ = writeln!(
+            s,
+            "# output,{},{},{}",
+            o.name,
+            csv_field(&value),
+            o.unit.ascii()
+        );
     }
     for w in &state.warnings {
         let _ = writeln!(s, "# warning,{},{}", w.id(), csv_field(&w.message()));

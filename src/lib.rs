@@ -10,6 +10,8 @@
 //! - [`mesh`]: a render-agnostic triangle mesh of the solid, with closedness and volume checks.
 //! - [`params`]: the one parameter table, validation with notices, and the URL query codec.
 //! - [`model`]: `compute(&Params) -> Output`, the one pure function the page calls.
+//! - [`outputs`]: the one output table (labels, units, formats, places) and the chart table.
+//! - [`session`]: the page's state machine (current params, caches, notices), natively tested.
 //! - `web` (wasm32 only): the wasm handle and the three-d renderer; the only module that names
 //!   web crates.
 
@@ -17,8 +19,10 @@ pub mod contact;
 pub mod export;
 pub mod mesh;
 pub mod model;
+pub mod outputs;
 pub mod params;
 pub mod pde;
+pub mod session;
 pub mod shape;
 pub mod units;
 

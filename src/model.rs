@@ -10,7 +10,7 @@ use crate::contact::{
     Regime, Series, Shape, SphereLaw, SphereUnloading, ValidityWarning, YieldConvention,
 };
 use crate::mesh::TriangleMesh;
-use crate::params::{force_max_n, Params};
+use crate::params::{force_limit_n, force_max_n, Effect, Params};
 use crate::pde::{Coefficients, PdeError, SolidGrid};
 use crate::shape::{
     cylinder_shape, sphere_shape, CylinderShapeInput, SphereShapeInput, TabletShape,
@@ -55,7 +55,12 @@ pub struct State {
     /// [`Params::unload_from_n`]: residual displacement, energy.
     pub unloading: Option<SphereUnloading>,
     pub warnings: Vec<ValidityWarning>,
+    /// The force range of the slider and the charts ([`force_max_n`]).
     pub force_max_n: f64,
+    /// The largest force accepted for this material ([`force_limit_n`]).
+    pub force_limit_n: f64,
+    /// Triangles of the drawn mesh: 0 until the state is meshed ([`crate::session`] does).
+    pub triangles: usize,
 }
 
 /// The theory curves of the current material, sampled at common forces.
@@ -74,20 +79,12 @@ pub struct Curves {
 }
 
 impl Curves {
-    /// What the curves depend on: everything but the force and the view.
+    /// What the curves depend on: the rows that recompute them ([`Effect::Curves`]) and the
+    /// force range they span.
     pub fn key_of(params: &Params) -> String {
-        format!(
-            "{}|{}|{}|{}|{}|{}|{}|{}|{}",
-            params.shape.id(),
-            params.youngs_modulus_mpa,
-            params.poisson_ratio,
-            params.micro_yield_strength_mpa,
-            params.radius_mm,
-            params.height_mm,
-            params.yield_convention.id(),
-            params.modes,
-            params.friction
-        )
+        let mut key = params.texts_of(Effect::Curves).join("|");
+        key.push_str(&format!("|0..{}", force_max_n(params)));
+        key
     }
 }
 
@@ -162,6 +159,7 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
     let grid = grid(params);
     let cells = grid.u_divisions * grid.w_divisions * grid.v_divisions;
     let force_max_n = force_max_n(params);
+    let force_limit_n = force_limit_n(params);
     match params.shape {
         Shape::Sphere => {
             let law = SphereLaw::new(params.sphere_material(), params.yield_convention)?;
@@ -213,6 +211,8 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
                 unloading,
                 warnings: contact.warnings,
                 force_max_n,
+                force_limit_n,
+                triangles: 0,
             };
             Ok((state, shape))
         }
@@ -252,6 +252,8 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
                 unloading: None,
                 warnings: contact.warnings,
                 force_max_n,
+                force_limit_n,
+                triangles: 0,
             };
             Ok((state, shape))
         }

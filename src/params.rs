@@ -1,7 +1,10 @@
 //! The parameter table, presets, validation and the URL query codec.
 //!
-//! One table ([`PARAMS`]) holds key, label, unit, range, step and help of every parameter. The page
-//! builds its controls from it and the URL codec its keys, so nothing is restated in JS.
+//! One table ([`PARAMS`]) holds, per key: label, unit, range, step, help, group, the shapes it
+//! applies to, what a change of it recomputes, its Table 1 preset field and its accessor on
+//! [`Params`]. Everything else follows from the rows: the URL codec, the JSON view the page
+//! reads, the material keys a preset replaces, the curves' cache key, the view-only shortcut and
+//! the page's controls. A new parameter is a field of [`Params`] plus one row.
 //!
 //! Every input path (URL query, slider, typed field, scripting API) ends in [`parse`]: untrusted
 //! text is parsed once into a typed [`Params`]; a value that is malformed or out of range is
@@ -81,6 +84,14 @@ pub enum Group {
 }
 
 impl Group {
+    pub const ALL: [Group; 5] = [
+        Group::Material,
+        Group::Load,
+        Group::Model,
+        Group::View,
+        Group::Play,
+    ];
+
     pub fn id(self) -> &'static str {
         match self {
             Group::Material => "material",
@@ -90,10 +101,55 @@ impl Group {
             Group::Play => "play",
         }
     }
+
+    /// The legend of the group's fieldset.
+    pub fn title(self) -> &'static str {
+        match self {
+            Group::Material => "Material",
+            Group::Load => "Load",
+            Group::Model => "Model",
+            Group::View => "View",
+            Group::Play => "Play a crush",
+        }
+    }
+
+    /// Whether the page builds controls for the group's rows (the play state has its own).
+    pub fn has_controls(self) -> bool {
+        self != Group::Play
+    }
+}
+
+/// What a change of a parameter makes stale.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Effect {
+    /// The theory curves (and so the state): the material and the model.
+    Curves,
+    /// The state at the current force and the mesh, not the curves.
+    State,
+    /// The camera only: nothing is recomputed, the view is redrawn.
+    View,
+}
+
+/// A parameter's value, typed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Number(f64),
+    /// The id of a choice.
+    Choice(&'static str),
+    Toggle(bool),
+}
+
+/// How a row reads and writes its field of [`Params`]. A choice's setter ignores an id that is
+/// not one of the row's choices (the parser has refused it already, with a notice).
+#[derive(Clone, Copy, Debug)]
+pub enum Access {
+    Number(fn(&Params) -> f64, fn(&mut Params, f64)),
+    Choice(fn(&Params) -> &'static str, fn(&mut Params, &str)),
+    Toggle(fn(&Params) -> bool, fn(&mut Params, bool)),
 }
 
 /// One row of the parameter table.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct Spec {
     /// URL query key, also the scripting API key.
     pub key: &'static str,
@@ -104,6 +160,58 @@ pub struct Spec {
     /// Shown in embed mode too.
     pub essential: bool,
     pub help: &'static str,
+    /// The shapes whose model reads it (the page greys it out for the others).
+    pub shapes: &'static [Shape],
+    pub effect: Effect,
+    /// Its value in a Table 1 preset: set for the material rows, which a newly chosen preset or
+    /// shape replaces.
+    pub preset: Option<fn(&Preset) -> Value>,
+    /// A force whose upper limit depends on the material ([`force_limit_n`]): parsed after the
+    /// material and the model, within `0 ..= force_limit_n`.
+    pub force: bool,
+    /// Left out of the share link while 0 (the animation's state: links on the loading curve
+    /// stay as they were).
+    pub omit_zero: bool,
+    pub access: Access,
+}
+
+impl Spec {
+    pub fn get(&self, p: &Params) -> Value {
+        match self.access {
+            Access::Number(get, _) => Value::Number(get(p)),
+            Access::Choice(get, _) => Value::Choice(get(p)),
+            Access::Toggle(get, _) => Value::Toggle(get(p)),
+        }
+    }
+
+    /// Writes a value of the row's own kind (others are ignored).
+    pub fn set(&self, p: &mut Params, v: Value) {
+        match (self.access, v) {
+            (Access::Number(_, set), Value::Number(x)) => set(p, x),
+            (Access::Choice(_, set), Value::Choice(id)) => set(p, id),
+            (Access::Toggle(_, set), Value::Toggle(b)) => set(p, b),
+            _ => {}
+        }
+    }
+
+    /// The value as the query encodes it. Numbers use Rust's shortest round-trip formatting,
+    /// so decoding the query gives back exactly the same `f64`.
+    pub fn text(&self, p: &Params) -> String {
+        match self.get(p) {
+            Value::Number(x) => x.to_string(),
+            Value::Choice(id) => id.to_string(),
+            Value::Toggle(b) => if b { "1" } else { "0" }.to_string(),
+        }
+    }
+
+    /// Whether the row is a material value (a preset supplies it).
+    pub fn is_material(&self) -> bool {
+        self.preset.is_some()
+    }
+
+    pub fn applies_to(&self, shape: Shape) -> bool {
+        self.shapes.contains(&shape)
+    }
 }
 
 const SHAPES: &[(&str, &str)] = &[("sphere", "Sphere"), ("cylinder", "Cylinder")];
@@ -112,252 +220,276 @@ const PRESET_CHOICES: &[(&str, &str)] = &[
     ("lactose-sphere", "Lactose sphere (r 0.1 mm)"),
     ("lactose-cylinder-4mm", "Lactose cylinder (c 4 mm)"),
     ("lactose-cylinder-5mm", "Lactose cylinder (c 5 mm)"),
-    ("custom", "Custom material"),
+    (CUSTOM, "Custom material"),
 ];
+/// The preset id of a material that is no Table 1 entry.
+pub const CUSTOM: &str = "custom";
 const CONVENTIONS: &[(&str, &str)] = &[
     ("continuous", "Corrected Eq. 5 (continuous)"),
     ("paper", "Eq. 5 as printed (paper)"),
 ];
 
-/// The parameter table. Force limits are per material (see [`force_max_n`]); the row's range is
-/// the widest allowed.
+const BOTH: &[Shape] = &[Shape::Sphere, Shape::Cylinder];
+const SPHERE: &[Shape] = &[Shape::Sphere];
+const CYLINDER: &[Shape] = &[Shape::Cylinder];
+
+const fn number(min: f64, max: f64, step: f64, log: bool) -> Kind {
+    Kind::Number {
+        min,
+        max,
+        step,
+        log,
+        integer: false,
+    }
+}
+
+const fn whole(min: f64, max: f64) -> Kind {
+    Kind::Number {
+        min,
+        max,
+        step: 1.0,
+        log: false,
+        integer: true,
+    }
+}
+
+/// A row with the common defaults: both shapes, recomputes the curves, no preset field.
+const fn row(key: &'static str, label: &'static str, unit: &'static str, kind: Kind) -> Spec {
+    Spec {
+        key,
+        label,
+        unit,
+        kind,
+        group: Group::Model,
+        essential: false,
+        help: "",
+        shapes: BOTH,
+        effect: Effect::Curves,
+        preset: None,
+        force: false,
+        omit_zero: false,
+        access: Access::Toggle(|_| false, |_, _| {}),
+    }
+}
+
+/// The accessor of a number field (`as usize` for whole-number fields).
+macro_rules! field {
+    ($f:ident) => {
+        Access::Number(|p| p.$f, |p, v| p.$f = v)
+    };
+    ($f:ident as usize) => {
+        Access::Number(|p| p.$f as f64, |p, v| p.$f = v as usize)
+    };
+}
+
+/// The parameter table. The force rows' upper limit is per material ([`force_limit_n`]); their
+/// row's range is the widest allowed.
 pub const PARAMS: &[Spec] = &[
     Spec {
-        key: "shape",
-        label: "Shape",
-        unit: "",
-        kind: Kind::Choice(SHAPES),
         group: Group::Material,
         essential: true,
         help: "Spherical tablet (Hertz / Antonyuk law) or flat-faced cylinder (Ahmat law, Eq. 1)",
+        preset: Some(|p| Value::Choice(p.shape.id())),
+        access: Access::Choice(
+            |p| p.shape.id(),
+            |p, id| {
+                if let Some(s) = Shape::from_id(id) {
+                    p.shape = s;
+                }
+            },
+        ),
+        ..row("shape", "Shape", "", Kind::Choice(SHAPES))
     },
     Spec {
-        key: "preset",
-        label: "Material",
-        unit: "",
-        kind: Kind::Choice(PRESET_CHOICES),
         group: Group::Material,
         essential: true,
         help: "A material of the paper's Table 1; explicit values below override it",
+        effect: Effect::State,
+        access: Access::Choice(
+            |p| p.preset.unwrap_or(CUSTOM),
+            |p, id| p.preset = preset(id).map(|x| x.id),
+        ),
+        ..row("preset", "Material", "", Kind::Choice(PRESET_CHOICES))
     },
     Spec {
-        key: "E",
-        label: "Young's modulus E",
-        unit: "MPa",
-        kind: Kind::Number {
-            min: 1.0,
-            max: 100_000.0,
-            step: 1.0,
-            log: true,
-            integer: false,
-        },
         group: Group::Material,
-        essential: false,
         help: "Elastic modulus of the tablet material (N/mm²)",
+        preset: Some(|p| Value::Number(p.youngs_modulus_mpa)),
+        access: field!(youngs_modulus_mpa),
+        ..row(
+            "E",
+            "Young's modulus E",
+            "MPa",
+            number(1.0, 100_000.0, 1.0, true),
+        )
     },
     Spec {
-        key: "nu",
-        label: "Poisson ratio γ",
-        unit: "",
-        kind: Kind::Number {
-            min: 0.0,
-            max: 0.49,
-            step: 0.01,
-            log: false,
-            integer: false,
-        },
         group: Group::Material,
-        essential: false,
         help: "Lateral contraction ratio, 0 ≤ γ < 0.5",
+        preset: Some(|p| Value::Number(p.poisson_ratio)),
+        access: field!(poisson_ratio),
+        ..row("nu", "Poisson ratio γ", "", number(0.0, 0.49, 0.01, false))
     },
     Spec {
-        key: "sy",
-        label: "Micro-yield strength s_y",
-        unit: "MPa",
-        kind: Kind::Number {
-            min: 0.1,
-            max: 10_000.0,
-            step: 0.001,
-            log: true,
-            integer: false,
-        },
         group: Group::Material,
-        essential: false,
         help: "Contact pressure at which plastic flow starts (spheres; unused by the cylinder law)",
+        shapes: SPHERE,
+        preset: Some(|p| Value::Number(p.micro_yield_strength_mpa)),
+        access: field!(micro_yield_strength_mpa),
+        ..row(
+            "sy",
+            "Micro-yield strength s_y",
+            "MPa",
+            number(0.1, 10_000.0, 0.001, true),
+        )
     },
     Spec {
-        key: "r",
-        label: "Radius",
-        unit: "mm",
-        kind: Kind::Number {
-            min: 0.01,
-            max: 50.0,
-            step: 0.001,
-            log: true,
-            integer: false,
-        },
         group: Group::Material,
-        essential: false,
         help: "Sphere radius r_s, or tablet radius c of a cylinder",
+        preset: Some(|p| Value::Number(p.radius_mm)),
+        access: field!(radius_mm),
+        ..row("r", "Radius", "mm", number(0.01, 50.0, 0.001, true))
     },
     Spec {
-        key: "h",
-        label: "Height h (cylinder)",
-        unit: "mm",
-        kind: Kind::Number {
-            min: 0.1,
-            max: 50.0,
-            step: 0.01,
-            log: true,
-            integer: false,
-        },
         group: Group::Material,
-        essential: false,
         help: "Initial height of the cylindrical tablet; Table 1 gives none, 3 mm is assumed",
+        shapes: CYLINDER,
+        preset: Some(|p| Value::Number(p.height_mm.unwrap_or(DEFAULT_CYLINDER_HEIGHT_MM))),
+        access: field!(height_mm),
+        ..row(
+            "h",
+            "Height h (cylinder)",
+            "mm",
+            number(0.1, 50.0, 0.01, true),
+        )
     },
     Spec {
-        key: "F",
-        label: "Axial force F",
-        unit: "N",
-        kind: Kind::Number {
-            min: 0.0,
-            max: 1.0e6,
-            step: 0.0,
-            log: false,
-            integer: false,
-        },
         group: Group::Load,
         essential: true,
         help: "Force of the platens on the tablet",
+        effect: Effect::State,
+        force: true,
+        access: field!(force_n),
+        ..row("F", "Axial force F", "N", number(0.0, 1.0e6, 0.0, false))
     },
     Spec {
-        key: "yield",
-        label: "Yield point (Eq. 5)",
-        unit: "",
-        kind: Kind::Choice(CONVENTIONS),
-        group: Group::Model,
         essential: true,
         help: "Eq. 5 as printed breaks continuity at yield by √2; the corrected form is continuous",
+        shapes: SPHERE,
+        access: Access::Choice(
+            |p| p.yield_convention.id(),
+            |p, id| {
+                if let Some(c) = YieldConvention::from_id(id) {
+                    p.yield_convention = c;
+                }
+            },
+        ),
+        ..row(
+            "yield",
+            "Yield point (Eq. 5)",
+            "",
+            Kind::Choice(CONVENTIONS),
+        )
     },
     Spec {
-        key: "modes",
-        label: "Fourier modes N",
-        unit: "",
-        kind: Kind::Number {
-            min: 1.0,
-            max: 16.0,
-            step: 1.0,
-            log: false,
-            integer: true,
-        },
-        group: Group::Model,
-        essential: false,
         help: "Modes of the Bloor–Wilson series (Eq. 9); circles need only n = 1",
+        access: field!(modes as usize),
+        ..row("modes", "Fourier modes N", "", whole(1.0, 16.0))
     },
     Spec {
-        key: "res",
-        label: "Mesh resolution",
-        unit: "cells",
-        kind: Kind::Number {
-            min: 4.0,
-            max: 64.0,
-            step: 1.0,
-            log: false,
-            integer: true,
-        },
-        group: Group::Model,
-        essential: false,
         help: "Divisions of u and w (v gets twice as many); 10 gives the paper's 2000 cells",
+        effect: Effect::State,
+        access: field!(resolution as usize),
+        ..row("res", "Mesh resolution", "cells", whole(4.0, 64.0))
     },
     Spec {
-        key: "fric",
-        label: "Platen friction κ (cylinder)",
-        unit: "",
-        kind: Kind::Number {
-            min: 0.0,
-            max: 1.0,
-            step: 0.01,
-            log: false,
-            integer: false,
-        },
-        group: Group::Model,
-        essential: false,
         help: "0: frictionless platens, uniform radius (the paper); 1: ends held, barrelled",
+        shapes: CYLINDER,
+        access: field!(friction),
+        ..row(
+            "fric",
+            "Platen friction κ (cylinder)",
+            "",
+            number(0.0, 1.0, 0.01, false),
+        )
     },
     Spec {
-        key: "cut",
-        label: "Cut-away (Fig. 5)",
-        unit: "",
-        kind: Kind::Toggle,
         group: Group::View,
         essential: true,
         help: "Show v ∈ [π/2, 2π] so the interior cells of the solid are visible",
+        effect: Effect::State,
+        access: Access::Toggle(|p| p.cutaway, |p, v| p.cutaway = v),
+        ..row("cut", "Cut-away (Fig. 5)", "", Kind::Toggle)
     },
     Spec {
-        key: "az",
-        label: "View azimuth",
-        unit: "°",
-        kind: Kind::Number {
-            min: -180.0,
-            max: 180.0,
-            step: 1.0,
-            log: false,
-            integer: false,
-        },
         group: Group::View,
-        essential: false,
         help: "Camera angle around the tablet's axis",
+        effect: Effect::View,
+        access: field!(view_azimuth_deg),
+        ..row("az", "View azimuth", "°", number(-180.0, 180.0, 1.0, false))
     },
     Spec {
-        key: "el",
-        label: "View elevation",
-        unit: "°",
-        kind: Kind::Number {
-            min: -85.0,
-            max: 85.0,
-            step: 1.0,
-            log: false,
-            integer: false,
-        },
         group: Group::View,
-        essential: false,
         help: "Camera angle above the platen plane",
+        effect: Effect::View,
+        access: field!(view_elevation_deg),
+        ..row("el", "View elevation", "°", number(-85.0, 85.0, 1.0, false))
     },
     Spec {
-        key: "zoom",
-        label: "Zoom",
-        unit: "×",
-        kind: Kind::Number {
-            min: 0.25,
-            max: 8.0,
-            step: 0.01,
-            log: true,
-            integer: false,
-        },
         group: Group::View,
-        essential: false,
         help: "Magnification of the 3D view",
+        effect: Effect::View,
+        access: field!(view_zoom),
+        ..row("zoom", "Zoom", "×", number(0.25, 8.0, 0.01, true))
     },
     Spec {
-        key: "unload",
-        label: "Unloading from F_max",
-        unit: "N",
-        kind: Kind::Number {
-            min: 0.0,
-            max: 1.0e6,
-            step: 0.0,
-            log: false,
-            integer: false,
-        },
         group: Group::Play,
-        essential: false,
         help: "Largest force reached before unloading (0: loading); set by Play a crush",
+        shapes: SPHERE,
+        effect: Effect::State,
+        force: true,
+        omit_zero: true,
+        access: field!(unload_from_n),
+        ..row(
+            "unload",
+            "Unloading from F_max",
+            "N",
+            number(0.0, 1.0e6, 0.0, false),
+        )
     },
 ];
 
 /// Looks up a row of [`PARAMS`].
 pub fn spec(key: &str) -> Option<&'static Spec> {
     PARAMS.iter().find(|s| s.key == key)
+}
+
+/// Keys the page itself uses that are not simulation state (the shell's own link keys): the
+/// parser passes them over without a notice, and the shell reads them from this list.
+pub const SHELL_KEYS: &[ShellKey] = &[
+    ShellKey {
+        key: "embed",
+        help: "1: the page as a component of course material (fewer controls)",
+    },
+    ShellKey {
+        key: "explain",
+        help: "1: the explanation panel opens",
+    },
+    ShellKey {
+        key: "pin",
+        help: "a share-link query whose curves are drawn dotted for comparison",
+    },
+    ShellKey {
+        key: "contrast",
+        help: "1: high contrast (projector); 0: off even when the system asks for more contrast",
+    },
+];
+
+/// A key of the page's own (not simulation state) that a link may carry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ShellKey {
+    pub key: &'static str,
+    pub help: &'static str,
 }
 
 /// A value from the input that was not used as given.
@@ -382,22 +514,24 @@ impl Default for Params {
     fn default() -> Self {
         let p = preset(DEFAULT_PRESET).expect("default preset exists");
         let mut params = Params::from_preset(p);
-        params.force_n = default_force_n(&params, force_max_n(&params));
+        params.force_n = default_force_n(&params);
         params
     }
 }
 
 impl Params {
-    /// The material of a Table 1 preset with the other settings at their defaults (force 0).
+    /// The material of a Table 1 preset (its rows' preset fields) with the other settings at
+    /// their defaults (force 0).
     pub fn from_preset(p: &'static Preset) -> Self {
-        Params {
+        let mut params = Params {
             shape: p.shape,
             preset: Some(p.id),
-            youngs_modulus_mpa: p.youngs_modulus_mpa,
-            poisson_ratio: p.poisson_ratio,
-            micro_yield_strength_mpa: p.micro_yield_strength_mpa,
-            radius_mm: p.radius_mm,
-            height_mm: p.height_mm.unwrap_or(DEFAULT_CYLINDER_HEIGHT_MM),
+            // The material values follow from the rows' preset fields below.
+            youngs_modulus_mpa: 0.0,
+            poisson_ratio: 0.0,
+            micro_yield_strength_mpa: 0.0,
+            radius_mm: 0.0,
+            height_mm: 0.0,
             force_n: 0.0,
             yield_convention: YieldConvention::default(),
             modes: DEFAULT_MODES,
@@ -408,7 +542,13 @@ impl Params {
             view_elevation_deg: DEFAULT_ELEVATION_DEG,
             view_zoom: 1.0,
             unload_from_n: 0.0,
+        };
+        for s in PARAMS {
+            if let Some(value) = s.preset {
+                s.set(&mut params, value(p));
+            }
         }
+        params
     }
 
     pub fn sphere_material(&self) -> SphereMaterial {
@@ -429,30 +569,9 @@ impl Params {
         }
     }
 
-    /// The value of one key as the query encodes it. Numbers use Rust's shortest round-trip
-    /// formatting, so decoding the query gives back exactly the same `f64`.
+    /// The value of one key as the query encodes it ([`Spec::text`]).
     pub fn value_text(&self, key: &str) -> Option<String> {
-        let b = |v: bool| if v { "1" } else { "0" }.to_string();
-        Some(match key {
-            "shape" => self.shape.id().to_string(),
-            "preset" => self.preset.unwrap_or("custom").to_string(),
-            "E" => self.youngs_modulus_mpa.to_string(),
-            "nu" => self.poisson_ratio.to_string(),
-            "sy" => self.micro_yield_strength_mpa.to_string(),
-            "r" => self.radius_mm.to_string(),
-            "h" => self.height_mm.to_string(),
-            "F" => self.force_n.to_string(),
-            "yield" => self.yield_convention.id().to_string(),
-            "modes" => self.modes.to_string(),
-            "res" => self.resolution.to_string(),
-            "fric" => self.friction.to_string(),
-            "cut" => b(self.cutaway),
-            "az" => self.view_azimuth_deg.to_string(),
-            "el" => self.view_elevation_deg.to_string(),
-            "zoom" => self.view_zoom.to_string(),
-            "unload" => self.unload_from_n.to_string(),
-            _ => return None,
-        })
+        spec(key).map(|s| s.text(self))
     }
 
     /// True when the state is on the sphere's unloading branch (science.md §3.7).
@@ -460,16 +579,13 @@ impl Params {
         self.shape == Shape::Sphere && self.unload_from_n > self.force_n
     }
 
-    /// The canonical share-link query: every key of the table, in table order (`unload` only
-    /// while it is set, so links on the loading curve stay as they were).
+    /// The canonical share-link query: every key of the table, in table order.
     pub fn to_query(&self) -> String {
         let mut out = form_urlencoded::Serializer::new(String::new());
-        for s in PARAMS {
-            if s.key == "unload" && self.unload_from_n == 0.0 {
-                continue;
-            }
-            if let Some(v) = self.value_text(s.key) {
-                out.append_pair(s.key, &v);
+        for (k, v) in self.to_pairs() {
+            let omit = spec(&k).is_some_and(|s| s.omit_zero && s.get(self) == Value::Number(0.0));
+            if !omit {
+                out.append_pair(&k, &v);
             }
         }
         out.finish()
@@ -479,44 +595,48 @@ impl Params {
     pub fn to_pairs(&self) -> Vec<(String, String)> {
         PARAMS
             .iter()
-            .filter_map(|s| self.value_text(s.key).map(|v| (s.key.to_string(), v)))
+            .map(|s| (s.key.to_string(), s.text(self)))
             .collect()
     }
 
+    /// The values of the rows of one effect, as text: equal texts, equal values.
+    pub fn texts_of(&self, effect: Effect) -> Vec<String> {
+        PARAMS
+            .iter()
+            .filter(|s| s.effect == effect)
+            .map(|s| s.text(self))
+            .collect()
+    }
+
+    /// True when `other` differs from `self` in the camera at most: nothing to recompute.
+    pub fn same_but_view(&self, other: &Params) -> bool {
+        PARAMS
+            .iter()
+            .filter(|s| s.effect != Effect::View)
+            .all(|s| s.get(self) == s.get(other))
+    }
+
     fn matches_preset(&self, p: &Preset) -> bool {
-        self.shape == p.shape
-            && self.youngs_modulus_mpa == p.youngs_modulus_mpa
-            && self.poisson_ratio == p.poisson_ratio
-            && self.micro_yield_strength_mpa == p.micro_yield_strength_mpa
-            && self.radius_mm == p.radius_mm
-            && self.height_mm == p.height_mm.unwrap_or(DEFAULT_CYLINDER_HEIGHT_MM)
+        PARAMS
+            .iter()
+            .all(|s| s.preset.is_none_or(|value| s.get(self) == value(p)))
     }
 }
 
-/// The largest force the controls offer for this material, in N.
-///
-/// Spheres: ten times the plastic-onset force (the range of the paper's Fig. 7), but never past the
-/// force that flattens the sphere by its radius (ω = r_s), where the drawn shape stops being a
-/// tablet. Cylinders: the force whose Eq. 1 stroke is a quarter of the height, past the law's
-/// 0.2·h validity limit so the warning can be seen.
-pub fn force_max_n(params: &Params) -> f64 {
+/// The largest force a typed, linked or scripted value may have for this material, in N: where
+/// the law stops describing a tablet. Spheres: the force that flattens the sphere by its radius
+/// (ω = r_s), the end of the range the law is defined on. Cylinders: the force whose Eq. 1 stroke
+/// is half the height (2.5 × past the law's 0.2·h validity limit, which the page shades).
+pub fn force_limit_n(params: &Params) -> f64 {
     let fallback = 100.0;
     match params.shape {
-        Shape::Sphere => match SphereLaw::new(params.sphere_material(), params.yield_convention) {
-            Ok(law) => {
-                let by_yield = 10.0 * law.plastic_onset_force_n();
-                match law.force_n(params.radius_mm) {
-                    // Rounded up for a readable slider, but never past ω = r_s.
-                    Ok(by_geometry) => nice_ceiling(by_yield).min(by_geometry),
-                    Err(_) => nice_ceiling(by_yield),
-                }
-            }
-            Err(_) => fallback,
-        },
+        Shape::Sphere => SphereLaw::new(params.sphere_material(), params.yield_convention)
+            .and_then(|law| law.force_n(params.radius_mm))
+            .unwrap_or(fallback),
         Shape::Cylinder => match CylinderLaw::new(params.cylinder_material()) {
             Ok(law) => match law.stroke_mm(1.0) {
                 Ok(per_newton) if per_newton.abs() > 0.0 => {
-                    nice_ceiling(0.25 * params.height_mm / per_newton.abs())
+                    0.5 * params.height_mm / per_newton.abs()
                 }
                 _ => fallback,
             },
@@ -525,8 +645,37 @@ pub fn force_max_n(params: &Params) -> f64 {
     }
 }
 
-/// The force a material opens with, within its range `max` (= [`force_max_n`]).
-fn default_force_n(params: &Params, max: f64) -> f64 {
+/// The force range the slider and the charts offer for this material, in N: a readable range
+/// (see [`force_range_n`]), grown to include the current force when one was typed past it.
+pub fn force_max_n(params: &Params) -> f64 {
+    let range = force_range_n(params);
+    if params.force_n > range {
+        nice_ceiling(params.force_n)
+            .min(force_limit_n(params))
+            .max(params.force_n)
+    } else {
+        range
+    }
+}
+
+/// The slider's range of a material, whatever the force: spheres, ten times the plastic-onset
+/// force (the range of the paper's Fig. 7); cylinders, the force whose Eq. 1 stroke is a quarter
+/// of the height (past the 0.2·h validity limit, so the warning can be seen). Rounded up for a
+/// readable slider, never past [`force_limit_n`].
+pub fn force_range_n(params: &Params) -> f64 {
+    let limit = force_limit_n(params);
+    let readable = match params.shape {
+        Shape::Sphere => SphereLaw::new(params.sphere_material(), params.yield_convention)
+            .map(|law| 10.0 * law.plastic_onset_force_n())
+            .unwrap_or(limit),
+        Shape::Cylinder => 0.5 * limit,
+    };
+    nice_ceiling(readable).min(limit)
+}
+
+/// The force a material opens with, within its slider range.
+fn default_force_n(params: &Params) -> f64 {
+    let max = force_range_n(params);
     let f = match params.shape {
         Shape::Sphere => SphereLaw::new(params.sphere_material(), params.yield_convention)
             .map(|law| DEFAULT_FORCE_FACTOR * law.plastic_onset_force_n())
@@ -558,6 +707,16 @@ fn round_sig(x: f64, digits: i32) -> f64 {
     (x * p).round() / p
 }
 
+/// A number as a notice shows it: as the user would write it, never 300 digits long.
+pub fn notice_number(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && !(1e-6..1e15).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Parses a URL query string (with or without the leading `?`).
 pub fn parse_query(query: &str) -> (Params, Vec<Notice>) {
     let q = query.strip_prefix('?').unwrap_or(query);
@@ -567,15 +726,12 @@ pub fn parse_query(query: &str) -> (Params, Vec<Notice>) {
     parse(&pairs)
 }
 
-/// Keys the page itself uses that are not simulation state.
-const SHELL_KEYS: &[&str] = &["embed", "explain", "pin", "contrast"];
-
 /// Parses key/value pairs into validated params. Later pairs win over earlier ones; a preset
 /// supplies the material, explicit values override it; every value not used as given is noticed.
 pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
     let mut notices = Vec::new();
     let mut values: BTreeMap<&str, &str> = BTreeMap::new();
-    let mut unknown = Vec::new();
+    let mut unknown: Vec<&str> = Vec::new();
     for (k, v) in pairs {
         match spec(k) {
             Some(s) => {
@@ -596,20 +752,21 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
                     }
                 }
             }
-            None if SHELL_KEYS.contains(&k.as_str()) => {}
-            None => unknown.push(k.clone()),
+            None if SHELL_KEYS.iter().any(|s| s.key == k) => {}
+            None if unknown.contains(&k.as_str()) => {}
+            None => unknown.push(k),
         }
     }
     if !unknown.is_empty() {
-        unknown.dedup();
+        let names: Vec<String> = unknown.iter().map(|k| shorten(k)).collect();
         notices.push(Notice {
-            key: unknown.join(", "),
-            message: format!("ignored unknown parameter(s): {}", unknown.join(", ")),
+            key: names.join(", "),
+            message: format!("ignored unknown parameter(s): {}", names.join(", ")),
         });
     }
 
     // Shape and preset first: they decide the defaults of everything else.
-    let mut shape = match values.get("shape") {
+    let shape = match values.get("shape") {
         Some(v) => match Shape::from_id(v) {
             Some(s) => Some(s),
             None => {
@@ -619,8 +776,9 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
         },
         None => None,
     };
-    let mut chosen_preset = match values.get("preset") {
-        Some(&"custom") => None,
+    let custom = values.get("preset") == Some(&CUSTOM);
+    let chosen_preset = match values.get("preset") {
+        Some(&CUSTOM) | None => None,
         Some(v) => match preset(v) {
             Some(p) => Some(p),
             None => {
@@ -629,89 +787,116 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
                 Some(fallback)
             }
         },
-        None => None,
     };
     if let (Some(s), Some(p)) = (shape, chosen_preset) {
-        if p.shape != s {
-            // The explicit shape wins; the preset's material still fills in what is not given.
-            if values.contains_key("preset") {
-                notices.push(Notice {
-                    key: "preset".into(),
-                    message: format!(
-                        "preset {} is a {}; shape={} was asked for, so its material is used for a {}",
-                        p.id,
-                        p.shape.id(),
-                        s.id(),
-                        s.id()
-                    ),
-                });
-            }
+        // The explicit shape wins; the preset's material still fills in what is not given.
+        if p.shape != s && values.contains_key("preset") {
+            notices.push(Notice {
+                key: "preset".into(),
+                message: format!(
+                    "preset {} is a {}; shape={} was asked for, so its material is used for a {}",
+                    p.id,
+                    p.shape.id(),
+                    s.id(),
+                    s.id()
+                ),
+            });
         }
     }
     let base = chosen_preset.unwrap_or_else(|| default_preset_for(shape));
     let mut params = Params::from_preset(base);
-    if let Some(s) = shape.take() {
+    if let Some(s) = shape {
         params.shape = s;
     }
 
-    let number = |key: &'static str, current: f64, notices: &mut Vec<Notice>| -> f64 {
-        match values.get(key) {
-            Some(text) => parse_number(key, text, current, notices),
-            None => current,
-        }
-    };
-    params.youngs_modulus_mpa = number("E", params.youngs_modulus_mpa, &mut notices);
-    params.poisson_ratio = number("nu", params.poisson_ratio, &mut notices);
-    params.micro_yield_strength_mpa = number("sy", params.micro_yield_strength_mpa, &mut notices);
-    params.radius_mm = number("r", params.radius_mm, &mut notices);
-    params.height_mm = number("h", params.height_mm, &mut notices);
-    params.friction = number("fric", params.friction, &mut notices);
-    params.view_azimuth_deg = number("az", params.view_azimuth_deg, &mut notices);
-    params.view_elevation_deg = number("el", params.view_elevation_deg, &mut notices);
-    params.view_zoom = number("zoom", params.view_zoom, &mut notices);
-    params.modes = number("modes", params.modes as f64, &mut notices) as usize;
-    params.resolution = number("res", params.resolution as f64, &mut notices) as usize;
-    if let Some(v) = values.get("yield") {
-        match YieldConvention::from_id(v) {
-            Some(c) => params.yield_convention = c,
-            None => notices.push(choice_notice("yield", v, params.yield_convention.id())),
+    // The rest in table order; the forces last, since their limit depends on all the others.
+    let later = |s: &&Spec| s.key != "shape" && s.key != "preset";
+    for s in PARAMS.iter().filter(later).filter(|s| !s.force) {
+        if let Some(text) = values.get(s.key) {
+            parse_value(s, text, None, &mut params, &mut notices);
         }
     }
-    if let Some(v) = values.get("cut") {
-        match *v {
-            "1" | "true" | "on" | "yes" => params.cutaway = true,
-            "0" | "false" | "off" | "no" => params.cutaway = false,
-            _ => notices.push(Notice {
-                key: "cut".into(),
-                message: format!(
-                    "cut = \"{}\" is not 0 or 1; used {}",
-                    shorten(v),
-                    u8::from(params.cutaway)
-                ),
-            }),
+    let limit = force_limit_n(&params);
+    params.force_n = default_force_n(&params);
+    for s in PARAMS.iter().filter(later).filter(|s| s.force) {
+        if let Some(text) = values.get(s.key) {
+            parse_value(s, text, Some(limit), &mut params, &mut notices);
         }
     }
 
-    // The force range depends on the material, so the force is read last.
-    let max = force_max_n(&params);
-    let default_force = default_force_n(&params, max);
-    params.force_n = match values.get("F") {
-        Some(text) => parse_number_in("F", text, default_force, 0.0, max, &mut notices),
-        None => default_force,
-    };
-    params.unload_from_n = match values.get("unload") {
-        Some(text) => parse_number_in("unload", text, 0.0, 0.0, max.min(1.0e6), &mut notices),
-        None => 0.0,
-    };
-
-    chosen_preset = chosen_preset.filter(|p| params.matches_preset(p));
-    params.preset = chosen_preset.map(|p| p.id).or_else(|| {
-        PRESETS
+    let chosen_preset = chosen_preset.filter(|p| params.matches_preset(p));
+    // An explicit "custom" stays custom, even when the values are those of a preset.
+    params.preset = match (chosen_preset, custom) {
+        (Some(p), _) => Some(p.id),
+        (None, true) => None,
+        (None, false) => PRESETS
             .iter()
             .find(|p| params.matches_preset(p))
-            .map(|p| p.id)
-    });
+            .map(|p| p.id),
+    };
     (params, notices)
+}
+
+/// Parses one row's text into `params`, or keeps its value with a notice. `max`: the upper
+/// limit of a force row, in place of the row's own.
+fn parse_value(
+    s: &Spec,
+    text: &str,
+    max: Option<f64>,
+    params: &mut Params,
+    notices: &mut Vec<Notice>,
+) {
+    match s.kind {
+        Kind::Number {
+            min,
+            max: row_max,
+            integer,
+            ..
+        } => {
+            let current = match s.get(params) {
+                Value::Number(v) => v,
+                _ => return,
+            };
+            let mut v = parse_number_in(s, text, current, min, max.unwrap_or(row_max), notices);
+            if integer && v.fract() != 0.0 {
+                let r = v.round();
+                notices.push(Notice {
+                    key: s.key.into(),
+                    message: format!(
+                        "{} = {} must be a whole number; used {r}",
+                        s.key,
+                        notice_number(v)
+                    ),
+                });
+                v = r;
+            }
+            s.set(params, Value::Number(v));
+        }
+        Kind::Choice(choices) => match choices.iter().find(|(id, _)| *id == text) {
+            Some((id, _)) => s.set(params, Value::Choice(id)),
+            None => notices.push(choice_notice(s.key, text, &s.text(params))),
+        },
+        Kind::Toggle => match parse_toggle(text) {
+            Some(b) => s.set(params, Value::Toggle(b)),
+            None => notices.push(Notice {
+                key: s.key.into(),
+                message: format!(
+                    "{} = \"{}\" is not 0 or 1; used {}",
+                    s.key,
+                    shorten(text),
+                    s.text(params)
+                ),
+            }),
+        },
+    }
+}
+
+fn parse_toggle(text: &str) -> Option<bool> {
+    match text {
+        "1" | "true" | "on" | "yes" => Some(true),
+        "0" | "false" | "off" | "no" => Some(false),
+        _ => None,
+    }
 }
 
 /// The default preset, or for another shape the first preset of that shape.
@@ -728,10 +913,7 @@ fn well_formed(spec: &Spec, text: &str) -> bool {
     match spec.kind {
         Kind::Number { .. } => text.parse::<f64>().is_ok_and(f64::is_finite),
         Kind::Choice(choices) => choices.iter().any(|(id, _)| *id == text),
-        Kind::Toggle => matches!(
-            text,
-            "1" | "0" | "true" | "false" | "on" | "off" | "yes" | "no"
-        ),
+        Kind::Toggle => parse_toggle(text).is_some(),
     }
 }
 
@@ -750,41 +932,21 @@ fn choice_notice(key: &str, given: &str, used: &str) -> Notice {
     }
 }
 
-fn parse_number(key: &'static str, text: &str, current: f64, notices: &mut Vec<Notice>) -> f64 {
-    let Some(Kind::Number {
-        min, max, integer, ..
-    }) = spec(key).map(|s| s.kind)
-    else {
-        return current;
-    };
-    let v = parse_number_in(key, text, current, min, max, notices);
-    if integer && v.fract() != 0.0 {
-        let r = v.round();
-        notices.push(Notice {
-            key: key.into(),
-            message: format!("{key} = {v} must be a whole number; used {r}"),
-        });
-        r
-    } else {
-        v
-    }
-}
-
 /// Parses one number and clamps it to [min, max]; a malformed value gives `fallback`.
 fn parse_number_in(
-    key: &str,
+    s: &Spec,
     text: &str,
     fallback: f64,
     min: f64,
     max: f64,
     notices: &mut Vec<Notice>,
 ) -> f64 {
-    let unit = spec(key).map(|s| s.unit).unwrap_or("");
+    let key = s.key;
     let with_unit = |v: f64| {
-        if unit.is_empty() {
-            format!("{v}")
+        if s.unit.is_empty() {
+            notice_number(v)
         } else {
-            format!("{v} {unit}")
+            format!("{} {}", notice_number(v), s.unit)
         }
     };
     match text.parse::<f64>() {
@@ -833,14 +995,12 @@ fn shorten(s: &str) -> String {
     out
 }
 
-/// Material keys: a new preset or shape replaces them unless the same update gives them.
-const MATERIAL_KEYS: &[&str] = &["shape", "E", "nu", "sy", "r", "h"];
-
 /// Applies a partial update (from a control or the scripting API) over the current state, through
 /// the same [`parse`] as a URL. Choosing a preset or another shape loads that material and resets
 /// the force to its default for it; changing one material value keeps the rest.
 pub fn update(current: &Params, partial: &[(String, String)]) -> (Params, Vec<Notice>) {
     let given = |k: &str| partial.iter().any(|(key, _)| key == k);
+    let material_given = PARAMS.iter().any(|s| s.is_material() && given(s.key));
     let new_preset = partial
         .iter()
         .rev()
@@ -855,23 +1015,21 @@ pub fn update(current: &Params, partial: &[(String, String)]) -> (Params, Vec<No
         .filter(|s| *s != current.shape);
     let reload_material = new_preset.is_some() || new_shape.is_some();
 
-    let mut pairs: Vec<(String, String)> = current
-        .to_pairs()
-        .into_iter()
-        .filter(|(k, _)| {
-            let k = k.as_str();
-            if reload_material
-                && (MATERIAL_KEYS.contains(&k) || k == "F" || k == "preset" || k == "unload")
-            {
+    let mut pairs: Vec<(String, String)> = PARAMS
+        .iter()
+        .filter(|s| {
+            // A new material replaces the old one, its forces and its preset.
+            if reload_material && (s.is_material() || s.force || s.key == "preset") {
                 return false;
             }
             // A force set on its own (slider, chart, API) is a force on the loading curve.
-            if k == "unload" && given("F") && !given("unload") {
+            if s.key == "unload" && given("F") && !given("unload") {
                 return false;
             }
             // A material value given alone turns the preset into a custom material.
-            !(k == "preset" && MATERIAL_KEYS.iter().any(|m| given(m)))
+            !(s.key == "preset" && material_given)
         })
+        .map(|s| (s.key.to_string(), s.text(current)))
         .collect();
     if let (Some(s), None) = (new_shape, new_preset) {
         if !given("preset") {
@@ -881,8 +1039,8 @@ pub fn update(current: &Params, partial: &[(String, String)]) -> (Params, Vec<No
     pairs.extend(partial.iter().cloned());
     let (mut params, notices) = parse(&pairs);
     if !given("F") && !reload_material {
-        // Keep the force, inside the new material's range (the range itself moved).
-        params.force_n = current.force_n.clamp(0.0, force_max_n(&params));
+        // Keep the force, inside the new material's limit (the limit itself moved).
+        params.force_n = current.force_n.clamp(0.0, force_limit_n(&params));
     }
     (params, notices)
 }

@@ -18,3 +18,49 @@
 
 /// Millimetres per metre, for display of SI values only.
 pub const MM_PER_M: f64 = 1000.0;
+
+/// A unit as the page, the CSV and the scripting API name it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unit {
+    /// A count, a ratio or a word.
+    None,
+    Mm,
+    Mm3,
+    N,
+    Nmm,
+}
+
+impl Unit {
+    /// The suffix of a quantity's name in this unit (the table above).
+    pub fn suffix(self) -> &'static str {
+        match self {
+            Unit::None => "",
+            Unit::Mm => "_mm",
+            Unit::Mm3 => "_mm3",
+            Unit::N => "_n",
+            Unit::Nmm => "_nmm",
+        }
+    }
+
+    /// As a reader sees it.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Unit::None => "",
+            Unit::Mm => "mm",
+            Unit::Mm3 => "mm³",
+            Unit::N => "N",
+            Unit::Nmm => "N·mm",
+        }
+    }
+
+    /// In plain ASCII, for CSV headers.
+    pub fn ascii(self) -> &'static str {
+        match self {
+            Unit::None => "",
+            Unit::Mm => "mm",
+            Unit::Mm3 => "mm^3",
+            Unit::N => "N",
+            Unit::Nmm => "N*mm",
+        }
+    }
+}

@@ -34,7 +34,7 @@ fn opens_on_the_default_state_and_draws() {
     assert!(lab.webgl_error().is_none(), "{:?}", lab.webgl_error());
     lab.resize(320.0, 240.0, 1.0);
     assert!(lab.render());
-    let s = lab.state();
+    let s = lab.state().ok().unwrap();
     assert_eq!(
         get(&s, &["params", "preset"]).as_string().unwrap(),
         "kostrolith-sphere"
@@ -53,7 +53,7 @@ fn without_a_canvas_the_numbers_still_work() {
     let mut lab = Lab::new(None, "F=1");
     assert!(lab.webgl_error().is_some());
     assert!(!lab.render());
-    let s = lab.state();
+    let s = lab.state().ok().unwrap();
     assert_eq!(num(&s, &["params", "F"]), 1.0);
     assert_eq!(
         get(&s, &["outputs", "regime"]).as_string().unwrap(),
@@ -67,7 +67,7 @@ fn update_goes_through_validation_and_reports_notices() {
     let partial = js_sys::Object::new();
     js_sys::Reflect::set(&partial, &"nu".into(), &JsValue::from_f64(0.7)).unwrap();
     js_sys::Reflect::set(&partial, &"F".into(), &JsValue::from_str("abc")).unwrap();
-    let s = lab.update(partial.into());
+    let s = lab.update(partial.into()).ok().unwrap();
     let notices: js_sys::Array = get(&s, &["notices"]).dyn_into().unwrap();
     assert_eq!(notices.length(), 2, "one notice per bad value");
     assert_eq!(
@@ -83,7 +83,7 @@ fn update_goes_through_validation_and_reports_notices() {
     assert!(num(&s, &["outputs", "displacement_mm"]).is_finite());
     // Not an object: a notice, nothing changes.
     let before = lab.query();
-    let s = lab.update(JsValue::from_f64(3.0));
+    let s = lab.update(JsValue::from_f64(3.0)).ok().unwrap();
     assert_eq!(lab.query(), before);
     assert_eq!(js_sys::Array::from(&get(&s, &["notices"])).length(), 1);
 }
@@ -92,7 +92,7 @@ fn update_goes_through_validation_and_reports_notices() {
 fn the_query_restores_exactly_the_same_outputs() {
     let mut a = Lab::new(None, "preset=lactose-cylinder-5mm&F=123.456789&fric=0.37");
     let b = Lab::new(None, &a.query());
-    let (sa, sb) = (a.state(), b.state());
+    let (sa, sb) = (a.state().ok().unwrap(), b.state().ok().unwrap());
     for k in [
         "displacement_mm",
         "height_mm",
@@ -103,9 +103,9 @@ fn the_query_restores_exactly_the_same_outputs() {
     }
     let partial = js_sys::Object::new();
     js_sys::Reflect::set(&partial, &"F".into(), &JsValue::from_f64(0.1 + 0.2)).unwrap();
-    a.update(partial.into());
+    a.update(partial.into()).ok().unwrap();
     let c = Lab::new(None, &a.query());
-    assert_eq!(num(&c.state(), &["params", "F"]), 0.1 + 0.2);
+    assert_eq!(num(&c.state().ok().unwrap(), &["params", "F"]), 0.1 + 0.2);
 }
 
 #[wasm_bindgen_test]
@@ -113,7 +113,7 @@ fn curves_cross_as_float64_arrays() {
     let mut lab = Lab::new(None, "");
     // The key is known before the curves are computed (they are computed when first asked).
     let key_before = lab.curves_key();
-    let c = lab.curves();
+    let c = lab.curves().ok().unwrap();
     assert_eq!(key_before, lab.curves_key());
     let f: js_sys::Float64Array = get(&c, &["force_n"]).dyn_into().unwrap();
     let w: js_sys::Float64Array = get(&c, &["displacement_mm"]).dyn_into().unwrap();
@@ -125,7 +125,7 @@ fn curves_cross_as_float64_arrays() {
 #[wasm_bindgen_test]
 fn exports_and_the_unloading_branch_cross_the_boundary() {
     let mut lab = Lab::new(None, "F=0&unload=5");
-    let s = lab.state();
+    let s = lab.state().ok().unwrap();
     assert_eq!(
         get(&s, &["outputs", "branch"]).as_string().unwrap(),
         "unloading"
@@ -144,4 +144,38 @@ fn exports_and_the_unloading_branch_cross_the_boundary() {
     assert!(!get(&lab.unloading_curves(), &["force_n"]).is_undefined());
     let mut loading = Lab::new(None, "F=2");
     assert!(loading.unloading_curves().is_null());
+}
+
+#[wasm_bindgen_test]
+fn a_lost_context_gets_no_gpu_work_and_the_numbers_go_on() {
+    // The context is lost at once (isContextLost() is true before the page sees the
+    // `webglcontextlost` event): a change in the same task must not reach three-d's GL calls,
+    // which panic on a lost context's null answers.
+    let c = canvas();
+    let mut lab = Lab::new(Some(c.clone()), "");
+    lab.resize(320.0, 240.0, 1.0);
+    assert!(lab.render());
+    let gl = c.get_context("webgl2").unwrap().unwrap();
+    let get_extension: js_sys::Function = get(&gl, &["getExtension"]).dyn_into().unwrap();
+    let ext = get_extension
+        .call1(&gl, &JsValue::from_str("WEBGL_lose_context"))
+        .unwrap();
+    assert!(
+        !ext.is_null(),
+        "WEBGL_lose_context is available in Chromium"
+    );
+    let lose: js_sys::Function = get(&ext, &["loseContext"]).dyn_into().unwrap();
+    lose.call0(&ext).unwrap();
+    let partial = js_sys::Object::new();
+    js_sys::Reflect::set(&partial, &"res".into(), &JsValue::from_f64(20.0)).unwrap();
+    js_sys::Reflect::set(&partial, &"shape".into(), &JsValue::from_str("cylinder")).unwrap();
+    let s = lab.update(partial.into()).ok().unwrap();
+    assert_eq!(
+        get(&s, &["params", "shape"]).as_string().unwrap(),
+        "cylinder"
+    );
+    assert!(num(&s, &["outputs", "displacement_mm"]) > 0.0);
+    lab.resize(200.0, 100.0, 1.0);
+    lab.set_render_size(100, 50);
+    assert!(!lab.render(), "no frame while the context is lost");
 }

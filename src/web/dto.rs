@@ -1,11 +1,15 @@
-//! What crosses to JS: plain serialisable views of params, outputs and curves.
+//! What crosses to JS: plain serialisable views of the tables, params, outputs and curves, all
+//! derived from the rows of [`crate::params::PARAMS`] and [`crate::outputs::OUTPUTS`].
 //!
 //! Field names are the scripting API's (`window.tabletSim.getState()`), documented in the README.
 
+use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 
+use crate::contact::Shape;
 use crate::model::State;
-use crate::params::{Kind, Notice, Params, PARAMS};
+use crate::outputs::{self, Out, Section, SpokenPart, OUTPUTS};
+use crate::params::{Group, Kind, Notice, Params, Value, PARAMS, SHELL_KEYS};
 
 #[derive(Serialize)]
 pub struct ParamRow {
@@ -22,6 +26,10 @@ pub struct ParamRow {
     pub log: bool,
     pub integer: bool,
     pub choices: Vec<Choice>,
+    /// The shapes whose model reads it.
+    pub shapes: Vec<&'static str>,
+    /// What a change recomputes: `curves`, `state` or `view` (camera only).
+    pub effect: &'static str,
 }
 
 #[derive(Serialize)]
@@ -75,57 +83,168 @@ pub fn param_table() -> Vec<ParamRow> {
                 log,
                 integer,
                 choices,
+                shapes: s.shapes.iter().map(|sh| sh.id()).collect(),
+                effect: match s.effect {
+                    crate::params::Effect::Curves => "curves",
+                    crate::params::Effect::State => "state",
+                    crate::params::Effect::View => "view",
+                },
             }
         })
         .collect()
 }
 
-/// Params under their URL keys, typed (numbers as numbers).
 #[derive(Serialize)]
-pub struct ParamsView {
-    pub shape: &'static str,
-    pub preset: &'static str,
-    #[serde(rename = "E")]
-    pub e: f64,
-    pub nu: f64,
-    pub sy: f64,
-    pub r: f64,
-    pub h: f64,
-    #[serde(rename = "F")]
-    pub f: f64,
-    #[serde(rename = "yield")]
-    pub yield_convention: &'static str,
-    pub modes: usize,
-    pub res: usize,
-    pub fric: f64,
-    pub cut: bool,
-    pub az: f64,
-    pub el: f64,
-    pub zoom: f64,
-    pub unload: f64,
+pub struct GroupRow {
+    pub id: &'static str,
+    pub title: &'static str,
+    /// Whether the page builds controls for its rows.
+    pub controls: bool,
 }
 
-impl From<&Params> for ParamsView {
-    fn from(p: &Params) -> Self {
-        ParamsView {
-            shape: p.shape.id(),
-            preset: p.preset.unwrap_or("custom"),
-            e: p.youngs_modulus_mpa,
-            nu: p.poisson_ratio,
-            sy: p.micro_yield_strength_mpa,
-            r: p.radius_mm,
-            h: p.height_mm,
-            f: p.force_n,
-            yield_convention: p.yield_convention.id(),
-            modes: p.modes,
-            res: p.resolution,
-            fric: p.friction,
-            cut: p.cutaway,
-            az: p.view_azimuth_deg,
-            el: p.view_elevation_deg,
-            zoom: p.view_zoom,
-            unload: p.unload_from_n,
+#[derive(Serialize)]
+pub struct ShellKeyRow {
+    pub key: &'static str,
+    pub help: &'static str,
+}
+
+#[derive(Serialize)]
+pub struct OutputRow {
+    pub key: String,
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub label_sphere: &'static str,
+    pub label_cylinder: &'static str,
+    pub section: &'static str,
+    pub csv: bool,
+    pub essential: bool,
+    pub digits: u8,
+    pub shapes: Vec<&'static str>,
+}
+
+/// The tables the shell builds its controls, readouts and link handling from.
+#[derive(Serialize)]
+pub struct Schema {
+    pub params: Vec<ParamRow>,
+    pub groups: Vec<GroupRow>,
+    pub shell_keys: Vec<ShellKeyRow>,
+    pub outputs: Vec<OutputRow>,
+}
+
+fn section_id(s: Section) -> &'static str {
+    match s {
+        Section::Readouts => "readouts",
+        Section::Coefficients => "coefficients",
+        Section::Data => "data",
+    }
+}
+
+pub fn schema() -> Schema {
+    Schema {
+        params: param_table(),
+        groups: Group::ALL
+            .iter()
+            .map(|g| GroupRow {
+                id: g.id(),
+                title: g.title(),
+                controls: g.has_controls(),
+            })
+            .collect(),
+        shell_keys: SHELL_KEYS
+            .iter()
+            .map(|k| ShellKeyRow {
+                key: k.key,
+                help: k.help,
+            })
+            .collect(),
+        outputs: OUTPUTS
+            .iter()
+            .map(|o| OutputRow {
+                key: o.key(),
+                name: o.name,
+                unit: o.unit.symbol(),
+                label_sphere: o.label(Shape::Sphere),
+                label_cylinder: o.label(Shape::Cylinder),
+                section: section_id(o.section),
+                csv: o.csv,
+                essential: o.essential,
+                digits: o.digits,
+                shapes: o.shapes.iter().map(|s| s.id()).collect(),
+            })
+            .collect(),
+    }
+}
+
+/// Params under their URL keys, typed (numbers as numbers, toggles as booleans), in table order.
+pub struct ParamsView<'a>(pub &'a Params);
+
+impl Serialize for ParamsView<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(PARAMS.len()))?;
+        for s in PARAMS {
+            match s.get(self.0) {
+                Value::Number(v) => map.serialize_entry(s.key, &v)?,
+                Value::Choice(id) => map.serialize_entry(s.key, id)?,
+                Value::Toggle(b) => map.serialize_entry(s.key, &b)?,
+            }
         }
+        map.end()
+    }
+}
+
+struct OutValue(Out);
+
+impl Serialize for OutValue {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        match self.0 {
+            Out::Number(v) => serializer.serialize_f64(v),
+            Out::Text { id, .. } => serializer.serialize_str(id),
+            Out::Missing => serializer.serialize_none(),
+        }
+    }
+}
+
+/// Every output under its API key; the coefficients nested as `coefficients`; the warnings.
+pub struct OutputsView<'a>(pub &'a State);
+
+struct Coefficients<'a>(&'a State);
+
+impl Serialize for Coefficients<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(None)?;
+        for o in OUTPUTS
+            .iter()
+            .filter(|o| o.section == Section::Coefficients)
+        {
+            map.serialize_entry(&o.key(), &OutValue((o.value)(self.0)))?;
+        }
+        map.end()
+    }
+}
+
+impl Serialize for OutputsView<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let s = self.0;
+        let mut map = serializer.serialize_map(None)?;
+        for o in OUTPUTS
+            .iter()
+            .filter(|o| o.section != Section::Coefficients)
+        {
+            map.serialize_entry(&o.key(), &OutValue((o.value)(s)))?;
+        }
+        map.serialize_entry("coefficients", &Coefficients(s))?;
+        let warnings: Vec<WarningView> = s
+            .warnings
+            .iter()
+            .map(|w| WarningView {
+                id: w.id(),
+                message: w.message(),
+                concerns: w.concerns(),
+                flag: w.flag(),
+            })
+            .collect();
+        map.serialize_entry("warnings", &warnings)?;
+        map.end()
     }
 }
 
@@ -133,6 +252,93 @@ impl From<&Params> for ParamsView {
 pub struct WarningView {
     pub id: &'static str,
     pub message: String,
+    /// The output keys whose readouts it flags.
+    pub concerns: &'static [&'static str],
+    /// The mark beside a flagged readout.
+    pub flag: &'static str,
+}
+
+/// A readout as the page lists it: the row's label for this shape, the value and its format.
+#[derive(Serialize)]
+pub struct ReadoutView {
+    pub key: String,
+    pub label: &'static str,
+    pub unit: &'static str,
+    pub digits: u8,
+    pub section: &'static str,
+    pub essential: bool,
+    /// A number, a text value's id, or `null` where undefined for this state.
+    pub value: OutValueView,
+    /// How a text value reads (`elastic–plastic`); `null` for numbers.
+    pub text: Option<&'static str>,
+}
+
+#[derive(Serialize)]
+#[serde(untagged)]
+pub enum OutValueView {
+    Number(f64),
+    Text(&'static str),
+    Missing(Option<()>),
+}
+
+/// The readouts of a state, in table order: the rows of the readout and coefficient sections
+/// that apply to its shape.
+pub fn readouts(s: &State) -> Vec<ReadoutView> {
+    OUTPUTS
+        .iter()
+        .filter(|o| o.section != Section::Data && o.shapes.contains(&s.shape))
+        .map(|o| {
+            let (value, text) = match (o.value)(s) {
+                Out::Number(v) => (OutValueView::Number(v), None),
+                Out::Text { id, label } => (OutValueView::Text(id), Some(label)),
+                Out::Missing => (OutValueView::Missing(None), None),
+            };
+            ReadoutView {
+                key: o.key(),
+                label: o.label(s.shape),
+                unit: o.unit.symbol(),
+                digits: o.digits,
+                section: section_id(o.section),
+                essential: o.essential,
+                value,
+                text,
+            }
+        })
+        .collect()
+}
+
+/// One part of the spoken sentence: `{ phrase, key, unit }` for a number the page formats,
+/// `{ text }` for words.
+#[derive(Serialize)]
+pub struct SpokenView {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub phrase: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub key: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unit: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub text: Option<&'static str>,
+}
+
+pub fn spoken(s: &State) -> Vec<SpokenView> {
+    outputs::spoken(s)
+        .into_iter()
+        .map(|p| match p {
+            SpokenPart::Number { phrase, key, unit } => SpokenView {
+                phrase: Some(phrase),
+                key: Some(key),
+                unit: Some(unit),
+                text: None,
+            },
+            SpokenPart::Text(t) => SpokenView {
+                phrase: None,
+                key: None,
+                unit: None,
+                text: Some(t),
+            },
+        })
+        .collect()
 }
 
 #[derive(Serialize)]
@@ -151,103 +357,39 @@ impl From<&Notice> for NoticeView {
 }
 
 #[derive(Serialize)]
-pub struct CoefficientsView {
-    pub a_00z_mm: f64,
-    pub a_01z_mm: f64,
-    pub a_02z_mm: f64,
-    pub a_03z_mm: f64,
-    pub a_1x_at_1_mm: f64,
-    pub a_1y_at_1_mm: f64,
-    pub b_1x_at_1_mm: f64,
-    pub b_1y_at_1_mm: f64,
-    pub max_higher_mode_mm: f64,
-    pub max_remainder_mm: f64,
+pub struct SeriesRow {
+    pub curve: &'static str,
+    pub label: &'static str,
+    pub role: &'static str,
+    pub point: bool,
 }
 
 #[derive(Serialize)]
-pub struct OutputsView {
-    pub shape: &'static str,
-    pub force_n: f64,
-    /// `"loading"` or `"unloading"` (the sphere's elastic recovery from `unload`, science.md §3.7).
-    pub branch: &'static str,
-    /// F_max of the unloading branch (N), or `null` on the loading curve.
-    pub unload_from_n: Option<f64>,
-    pub displacement_mm: f64,
-    pub contact_radius_mm: f64,
-    pub mechanical_contact_radius_mm: Option<f64>,
-    pub pde_contact_radius_mm: f64,
-    pub height_mm: f64,
-    pub yield_force_n: Option<f64>,
-    pub yield_displacement_mm: Option<f64>,
-    pub plastic_onset_force_n: Option<f64>,
-    pub regime: &'static str,
-    pub convention: &'static str,
-    pub convention_description: &'static str,
-    pub volume_mm3: f64,
-    pub initial_volume_mm3: f64,
-    pub cells: usize,
-    pub triangles: usize,
-    pub residual_displacement_mm: Option<f64>,
-    pub energy_absorbed_nmm: Option<f64>,
-    pub force_max_n: f64,
-    pub coefficients: CoefficientsView,
-    pub warnings: Vec<WarningView>,
+pub struct ChartRow {
+    pub id: &'static str,
+    pub x_label: &'static str,
+    pub y_label: &'static str,
+    pub series: Vec<SeriesRow>,
 }
 
-impl OutputsView {
-    pub fn new(s: &State, triangles: usize) -> Self {
-        let c = &s.coefficients;
-        OutputsView {
-            shape: s.shape.id(),
-            force_n: s.force_n,
-            branch: if s.unloading_branch {
-                "unloading"
-            } else {
-                "loading"
-            },
-            unload_from_n: if s.unloading_branch {
-                s.unloading.as_ref().map(|u| u.max_force_n)
-            } else {
-                None
-            },
-            displacement_mm: s.displacement_mm,
-            contact_radius_mm: s.contact_radius_mm,
-            mechanical_contact_radius_mm: s.mechanical_contact_radius_mm,
-            pde_contact_radius_mm: s.pde_contact_radius_mm,
-            height_mm: s.height_mm,
-            yield_force_n: s.yield_force_n,
-            yield_displacement_mm: s.yield_displacement_mm,
-            plastic_onset_force_n: s.plastic_onset_force_n,
-            regime: s.regime.id(),
-            convention: s.convention.id(),
-            convention_description: s.convention.description(),
-            volume_mm3: s.volume_mm3,
-            initial_volume_mm3: s.initial_volume_mm3,
-            cells: s.cells,
-            triangles,
-            residual_displacement_mm: s.unloading.as_ref().map(|u| u.residual_displacement_mm),
-            energy_absorbed_nmm: s.unloading.as_ref().map(|u| u.energy_absorbed_nmm),
-            force_max_n: s.force_max_n,
-            coefficients: CoefficientsView {
-                a_00z_mm: c.spine_z[0],
-                a_01z_mm: c.spine_z[1],
-                a_02z_mm: c.spine_z[2],
-                a_03z_mm: c.spine_z[3],
-                a_1x_at_1_mm: c.a_1x_at_1_mm,
-                a_1y_at_1_mm: c.a_1y_at_1_mm,
-                b_1x_at_1_mm: c.b_1x_at_1_mm,
-                b_1y_at_1_mm: c.b_1y_at_1_mm,
-                max_higher_mode_mm: c.max_higher_mode_mm,
-                max_remainder_mm: c.max_remainder_mm,
-            },
-            warnings: s
-                .warnings
-                .iter()
-                .map(|w| WarningView {
-                    id: w.id(),
-                    message: w.message(),
+/// The charts of the current shape and convention, labels resolved ([`outputs::charts`]).
+pub fn charts(p: &Params) -> Vec<ChartRow> {
+    outputs::charts(p.shape, p.yield_convention)
+        .into_iter()
+        .map(|c| ChartRow {
+            id: c.id,
+            x_label: c.x_label,
+            y_label: c.y_label,
+            series: c
+                .series
+                .into_iter()
+                .map(|s| SeriesRow {
+                    curve: s.curve,
+                    label: s.label,
+                    role: s.role,
+                    point: s.point,
                 })
                 .collect(),
-        }
-    }
+        })
+        .collect()
 }

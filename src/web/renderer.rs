@@ -16,6 +16,8 @@ use crate::mesh::TriangleMesh;
 const FOV_Y_DEG: f32 = 35.0;
 
 pub struct Renderer {
+    /// The canvas's own context, to ask whether it is lost (three-d's wrapper cannot tell).
+    gl: WebGl2RenderingContext,
     context: Context,
     camera: Camera,
     tablet: Option<Tablet>,
@@ -56,7 +58,8 @@ pub fn webgl2_context(canvas: &HtmlCanvasElement) -> Result<WebGl2RenderingConte
 
 impl Renderer {
     pub fn new(canvas: &HtmlCanvasElement) -> Result<Self, String> {
-        let gl = webgl2_context(canvas)?;
+        let web_gl = webgl2_context(canvas)?;
+        let gl = web_gl.clone();
         // three-d's API takes an Arc; on wasm there is one thread, so Send/Sync do not matter.
         #[allow(clippy::arc_with_non_send_sync)]
         let gl = std::sync::Arc::new(three_d::context::Context::from_webgl2_context(gl));
@@ -81,6 +84,7 @@ impl Renderer {
         };
         let platens = [platen(), platen()];
         Ok(Renderer {
+            gl: web_gl,
             context,
             camera,
             tablet: None,
@@ -91,6 +95,12 @@ impl Renderer {
             pixel_ratio: 1.0,
             scene_radius_mm: 1.0,
         })
+    }
+
+    /// True from the moment the browser takes the context away (before the page sees the
+    /// `webglcontextlost` event) until a restored renderer replaces this one.
+    pub fn is_context_lost(&self) -> bool {
+        self.gl.is_context_lost()
     }
 
     pub fn resize(&mut self, width_px: u32, height_px: u32, pixel_ratio: f32) {

@@ -1,0 +1,579 @@
+//! The output table: one row per quantity the page reports, with its label, unit, number format
+//! and where it appears (readouts, CSV, the spoken sentence); and the chart table, one row per
+//! chart with its axis and series labels. The scripting API's `outputs`, the CSV header, the
+//! readouts, the aria-live sentence and the chart labels all follow from these rows. A new output
+//! is a field of [`State`] plus one row.
+
+use crate::contact::{Regime, Shape, ValidityWarning, YieldConvention};
+use crate::model::State;
+use crate::units::Unit;
+
+/// A value of an output.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Out {
+    Number(f64),
+    /// A stable id (the API's value) and how a reader sees it.
+    Text {
+        id: &'static str,
+        label: &'static str,
+    },
+    /// Not defined for this state (a cylinder's yield force, the loading curve's F_max).
+    Missing,
+}
+
+impl Out {
+    fn maybe(v: Option<f64>) -> Out {
+        v.map_or(Out::Missing, Out::Number)
+    }
+
+    fn count(n: usize) -> Out {
+        Out::Number(n as f64)
+    }
+
+    fn same(id: &'static str) -> Out {
+        Out::Text { id, label: id }
+    }
+}
+
+/// Where a row's value is listed on the page.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Section {
+    /// The readouts beside the view.
+    Readouts,
+    /// The PDE coefficients (a details panel); nested as `coefficients` in the API.
+    Coefficients,
+    /// The API and the CSV only.
+    Data,
+}
+
+/// How a row enters the spoken (aria-live) sentence.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Spoken {
+    No,
+    /// "phrase value unit", with the phrase for a sphere and for a cylinder.
+    Phrase(&'static str, &'static str),
+    /// The value's label alone, unless it is the given id.
+    Label {
+        unless: Option<&'static str>,
+    },
+}
+
+/// One row of the output table.
+#[derive(Clone, Copy, Debug)]
+pub struct OutputSpec {
+    /// The quantity's name: the CSV key; the API key is the name with the unit's suffix.
+    pub name: &'static str,
+    pub unit: Unit,
+    /// The readout's label, for a sphere and for a cylinder.
+    pub label: (&'static str, &'static str),
+    pub section: Section,
+    /// In the CSV header.
+    pub csv: bool,
+    /// Kept in embed mode.
+    pub essential: bool,
+    pub spoken: Spoken,
+    /// The shapes whose readouts list it (the API has every row, `null` where undefined).
+    pub shapes: &'static [Shape],
+    /// Significant digits shown.
+    pub digits: u8,
+    pub value: fn(&State) -> Out,
+}
+
+impl OutputSpec {
+    /// The API key: the name with the unit suffix of [`crate::units`].
+    pub fn key(&self) -> String {
+        format!("{}{}", self.name, self.unit.suffix())
+    }
+
+    pub fn label(&self, shape: Shape) -> &'static str {
+        match shape {
+            Shape::Sphere => self.label.0,
+            Shape::Cylinder => self.label.1,
+        }
+    }
+}
+
+const BOTH: &[Shape] = &[Shape::Sphere, Shape::Cylinder];
+const SPHERE: &[Shape] = &[Shape::Sphere];
+
+/// A row with the common defaults: a readout for both shapes, in the CSV, 4 digits, not spoken.
+const fn row(
+    name: &'static str,
+    unit: Unit,
+    label: &'static str,
+    value: fn(&State) -> Out,
+) -> OutputSpec {
+    OutputSpec {
+        name,
+        unit,
+        label: (label, label),
+        section: Section::Readouts,
+        csv: true,
+        essential: false,
+        spoken: Spoken::No,
+        shapes: BOTH,
+        digits: 4,
+        value,
+    }
+}
+
+const fn data(
+    name: &'static str,
+    unit: Unit,
+    label: &'static str,
+    value: fn(&State) -> Out,
+) -> OutputSpec {
+    OutputSpec {
+        section: Section::Data,
+        ..row(name, unit, label, value)
+    }
+}
+
+const fn coefficient(
+    name: &'static str,
+    label: &'static str,
+    value: fn(&State) -> Out,
+) -> OutputSpec {
+    OutputSpec {
+        section: Section::Coefficients,
+        csv: false,
+        ..row(name, Unit::Mm, label, value)
+    }
+}
+
+fn regime_label(r: Regime) -> &'static str {
+    match r {
+        Regime::Elastic => "elastic",
+        Regime::ElasticPlastic => "elastic–plastic",
+        Regime::Linear => "linear",
+    }
+}
+
+/// The output table, in the order the readouts and the CSV list it.
+pub const OUTPUTS: &[OutputSpec] = &[
+    data("shape", Unit::None, "Shape", |s| Out::same(s.shape.id())),
+    OutputSpec {
+        spoken: Spoken::Phrase("Force", "Force"),
+        ..data("force", Unit::N, "Force F", |s| Out::Number(s.force_n))
+    },
+    OutputSpec {
+        label: (
+            "Displacement ω (both platens)",
+            "Platen stroke (shortening)",
+        ),
+        essential: true,
+        spoken: Spoken::Phrase("displacement", "stroke"),
+        ..row("displacement", Unit::Mm, "", |s| {
+            Out::Number(s.displacement_mm)
+        })
+    },
+    OutputSpec {
+        label: ("Contact radius r_c (Eq. 6)", "Top-face radius (Eq. 26)"),
+        essential: true,
+        spoken: Spoken::Phrase("contact radius", "contact radius"),
+        ..row("contact_radius", Unit::Mm, "", |s| {
+            Out::Number(s.contact_radius_mm)
+        })
+    },
+    // A cylinder's contact radius is the PDE's (Eq. 26) already: one readout, not two.
+    OutputSpec {
+        shapes: SPHERE,
+        ..row(
+            "pde_contact_radius",
+            Unit::Mm,
+            "Contact radius, PDE (Eq. 26)",
+            |s| Out::Number(s.pde_contact_radius_mm),
+        )
+    },
+    OutputSpec {
+        shapes: SPHERE,
+        csv: false,
+        ..row(
+            "mechanical_contact_radius",
+            Unit::Mm,
+            "Mechanical contact radius √(r_s ω/2)",
+            |s| Out::maybe(s.mechanical_contact_radius_mm),
+        )
+    },
+    OutputSpec {
+        essential: true,
+        ..row("height", Unit::Mm, "Height (PDE spine, Eq. 25)", |s| {
+            Out::Number(s.height_mm)
+        })
+    },
+    OutputSpec {
+        essential: true,
+        shapes: SPHERE,
+        ..row("yield_force", Unit::N, "Yield force F_y", |s| {
+            Out::maybe(s.yield_force_n)
+        })
+    },
+    OutputSpec {
+        shapes: SPHERE,
+        ..row(
+            "yield_displacement",
+            Unit::Mm,
+            "Yield displacement ω′",
+            |s| Out::maybe(s.yield_displacement_mm),
+        )
+    },
+    OutputSpec {
+        shapes: SPHERE,
+        csv: false,
+        ..row("plastic_onset_force", Unit::N, "Eq. 3 starts at", |s| {
+            Out::maybe(s.plastic_onset_force_n)
+        })
+    },
+    OutputSpec {
+        essential: true,
+        spoken: Spoken::Label { unless: None },
+        ..row("regime", Unit::None, "Regime", |s| Out::Text {
+            id: s.regime.id(),
+            label: regime_label(s.regime),
+        })
+    },
+    OutputSpec {
+        spoken: Spoken::Label {
+            unless: Some("loading"),
+        },
+        ..row("branch", Unit::None, "Branch (loading / unloading)", |s| {
+            Out::same(if s.unloading_branch {
+                "unloading"
+            } else {
+                "loading"
+            })
+        })
+    },
+    OutputSpec {
+        csv: false,
+        ..data("unload_from", Unit::N, "Unloading from F_max", |s| {
+            Out::maybe(
+                s.unloading
+                    .as_ref()
+                    .filter(|_| s.unloading_branch)
+                    .map(|u| u.max_force_n),
+            )
+        })
+    },
+    data("convention", Unit::None, "Yield point convention", |s| {
+        Out::same(s.convention.id())
+    }),
+    OutputSpec {
+        csv: false,
+        ..data("convention_description", Unit::None, "Yield point", |s| {
+            Out::same(s.convention.description())
+        })
+    },
+    row("volume", Unit::Mm3, "Volume (PDE solid)", |s| {
+        Out::Number(s.volume_mm3)
+    }),
+    data("initial_volume", Unit::Mm3, "Volume before loading", |s| {
+        Out::Number(s.initial_volume_mm3)
+    }),
+    OutputSpec {
+        shapes: SPHERE,
+        ..row(
+            "residual_displacement",
+            Unit::Mm,
+            "Residual ω after unloading",
+            |s| Out::maybe(s.unloading.as_ref().map(|u| u.residual_displacement_mm)),
+        )
+    },
+    OutputSpec {
+        shapes: SPHERE,
+        ..row("energy_absorbed", Unit::Nmm, "Energy absorbed", |s| {
+            Out::maybe(s.unloading.as_ref().map(|u| u.energy_absorbed_nmm))
+        })
+    },
+    row("cells", Unit::None, "Cells (u × w × v)", |s| {
+        Out::count(s.cells)
+    }),
+    OutputSpec {
+        csv: false,
+        ..data("triangles", Unit::None, "Triangles drawn", |s| {
+            Out::count(s.triangles)
+        })
+    },
+    OutputSpec {
+        csv: false,
+        ..data("force_max", Unit::N, "Force range of the controls", |s| {
+            Out::Number(s.force_max_n)
+        })
+    },
+    OutputSpec {
+        csv: false,
+        ..data("force_limit", Unit::N, "Largest force accepted", |s| {
+            Out::Number(s.force_limit_n)
+        })
+    },
+    coefficient("a_00z", "a₀₀z", |s| {
+        Out::Number(s.coefficients.spine_z[0])
+    }),
+    coefficient("a_01z", "a₀₁z", |s| {
+        Out::Number(s.coefficients.spine_z[1])
+    }),
+    coefficient("a_02z", "a₀₂z", |s| {
+        Out::Number(s.coefficients.spine_z[2])
+    }),
+    coefficient("a_03z", "a₀₃z", |s| {
+        Out::Number(s.coefficients.spine_z[3])
+    }),
+    coefficient("a_1x_at_1", "A₁x(1)", |s| {
+        Out::Number(s.coefficients.a_1x_at_1_mm)
+    }),
+    coefficient("a_1y_at_1", "A₁y(1)", |s| {
+        Out::Number(s.coefficients.a_1y_at_1_mm)
+    }),
+    coefficient("b_1x_at_1", "B₁x(1)", |s| {
+        Out::Number(s.coefficients.b_1x_at_1_mm)
+    }),
+    coefficient("b_1y_at_1", "B₁y(1)", |s| {
+        Out::Number(s.coefficients.b_1y_at_1_mm)
+    }),
+    coefficient("max_higher_mode", "max |n ≥ 2 coefficient|", |s| {
+        Out::Number(s.coefficients.max_higher_mode_mm)
+    }),
+    coefficient("max_remainder", "max |R|", |s| {
+        Out::Number(s.coefficients.max_remainder_mm)
+    }),
+];
+
+/// Looks up a row by its API key.
+pub fn output(key: &str) -> Option<&'static OutputSpec> {
+    OUTPUTS.iter().find(|o| o.key() == key)
+}
+
+impl ValidityWarning {
+    /// The API keys of the outputs the warning is about: the page flags their readouts.
+    pub fn concerns(&self) -> &'static [&'static str] {
+        match self {
+            ValidityWarning::SphereLargeStrain { .. } => &["displacement_mm", "contact_radius_mm"],
+            ValidityWarning::SphereBeyondDiameter { .. } => &["displacement_mm", "height_mm"],
+            ValidityWarning::PaperYieldJump => &["yield_force_n", "plastic_onset_force_n"],
+            ValidityWarning::CylinderLargeStroke { .. } => &["displacement_mm"],
+            ValidityWarning::CylinderSignChange { .. } => &["displacement_mm"],
+        }
+    }
+
+    /// The mark beside a flagged readout: most warnings are a law used past its validity; the
+    /// paper convention's is a discontinuity of the printed Eq. 5.
+    pub fn flag(&self) -> &'static str {
+        match self {
+            ValidityWarning::PaperYieldJump => "⚠ √2 jump at yield (Eq. 5 as printed)",
+            _ => "⚠ outside validity",
+        }
+    }
+
+    /// What the spoken sentence adds when the warning concerns a spoken output.
+    pub fn spoken(&self) -> &'static str {
+        match self {
+            ValidityWarning::SphereLargeStrain { .. }
+            | ValidityWarning::CylinderLargeStroke { .. } => {
+                "outside the small-strain range of the law"
+            }
+            ValidityWarning::SphereBeyondDiameter { .. } => "beyond the diameter, not physical",
+            ValidityWarning::CylinderSignChange { .. } => {
+                "past the sign change of Eq. 1, not physical"
+            }
+            ValidityWarning::PaperYieldJump => "at the √2 jump of Eq. 5 as printed",
+        }
+    }
+}
+
+/// One part of the spoken sentence: a number the page formats (`key` of `outputs`, with its
+/// phrase before it) or a text said as it is.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SpokenPart {
+    Number {
+        phrase: &'static str,
+        key: String,
+        unit: &'static str,
+    },
+    Text(&'static str),
+}
+
+/// The spoken sentence of a state, as parts (the page formats the numbers and joins them).
+pub fn spoken(state: &State) -> Vec<SpokenPart> {
+    let mut parts = Vec::new();
+    let mut spoken_keys = Vec::new();
+    for o in OUTPUTS {
+        match (o.spoken, (o.value)(state)) {
+            (Spoken::Phrase(sphere, cylinder), Out::Number(_)) => {
+                let phrase = if state.shape == Shape::Sphere {
+                    sphere
+                } else {
+                    cylinder
+                };
+                parts.push(SpokenPart::Number {
+                    phrase,
+                    key: o.key(),
+                    unit: o.unit.symbol(),
+                });
+                spoken_keys.push(o.key());
+            }
+            (Spoken::Label { unless }, Out::Text { id, label }) if unless != Some(id) => {
+                parts.push(SpokenPart::Text(label));
+            }
+            _ => {}
+        }
+    }
+    for w in &state.warnings {
+        let text = w.spoken();
+        let concerns_spoken = w
+            .concerns()
+            .iter()
+            .any(|k| spoken_keys.iter().any(|s| s == k));
+        if concerns_spoken && !parts.contains(&SpokenPart::Text(text)) {
+            parts.push(SpokenPart::Text(text));
+        }
+    }
+    parts
+}
+
+/// How a chart draws a series (the page picks colours and widths from it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// The contact law.
+    Model,
+    /// A read-out of the PDE solid.
+    Pde,
+    /// Pure Hertz continued past yield, a reference line.
+    Reference,
+}
+
+impl Role {
+    pub fn id(self) -> &'static str {
+        match self {
+            Role::Model => "model",
+            Role::Pde => "pde",
+            Role::Reference => "reference",
+        }
+    }
+}
+
+/// One series of a chart: a column of [`crate::model::Curves`] against the force.
+#[derive(Clone, Copy, Debug)]
+pub struct SeriesSpec {
+    /// The curve's name in the curves object; where it is also an output key, the chart's
+    /// current point is that output.
+    pub curve: &'static str,
+    /// Legend label, for a sphere and for a cylinder.
+    pub label: (&'static str, &'static str),
+    pub role: Role,
+    pub shapes: &'static [Shape],
+    /// Drawn only in this yield convention.
+    pub convention: Option<YieldConvention>,
+    /// The chart's current point sits on it.
+    pub point: bool,
+}
+
+/// One chart: the force on x, its series on y.
+#[derive(Clone, Copy, Debug)]
+pub struct ChartSpec {
+    pub id: &'static str,
+    /// Short y-axis labels (the figure caption says the rest), for a sphere and a cylinder.
+    pub y_label: (&'static str, &'static str),
+    pub series: &'static [SeriesSpec],
+}
+
+/// The x axis of every chart.
+pub const FORCE_AXIS_LABEL: &str = "Force F (N)";
+
+const fn series(curve: &'static str, label: &'static str, role: Role) -> SeriesSpec {
+    SeriesSpec {
+        curve,
+        label: (label, label),
+        role,
+        shapes: BOTH,
+        convention: None,
+        point: true,
+    }
+}
+
+/// The chart table: displacement, contact radius and height against force.
+pub const CHARTS: &[ChartSpec] = &[
+    ChartSpec {
+        id: "displacement",
+        y_label: ("ω (mm)", "stroke (mm)"),
+        series: &[
+            SeriesSpec {
+                label: ("ω, Eqs. 2–3 (mm)", "stroke, Eq. 1 (mm)"),
+                ..series("displacement_mm", "", Role::Model)
+            },
+            SeriesSpec {
+                shapes: SPHERE,
+                convention: Some(YieldConvention::Paper),
+                point: false,
+                ..series(
+                    "hertz_displacement_mm",
+                    "Hertz, Eq. 2 continued (mm)",
+                    Role::Reference,
+                )
+            },
+        ],
+    },
+    ChartSpec {
+        id: "radius",
+        y_label: ("radius (mm)", "radius (mm)"),
+        series: &[
+            SeriesSpec {
+                shapes: SPHERE,
+                ..series("contact_radius_mm", "r_c, Eq. 6 (mm)", Role::Model)
+            },
+            SeriesSpec {
+                label: ("PDE, Eq. 26 (mm)", "top radius, PDE Eq. 26 (mm)"),
+                ..series("pde_contact_radius_mm", "", Role::Pde)
+            },
+        ],
+    },
+    ChartSpec {
+        id: "height",
+        y_label: ("height (mm)", "height (mm)"),
+        series: &[series("height_mm", "height, Eq. 25 (mm)", Role::Pde)],
+    },
+];
+
+/// A chart as drawn for one shape and convention: only the series that apply, labels resolved.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChartView {
+    pub id: &'static str,
+    pub x_label: &'static str,
+    pub y_label: &'static str,
+    pub series: Vec<SeriesView>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeriesView {
+    pub curve: &'static str,
+    pub label: &'static str,
+    pub role: &'static str,
+    pub point: bool,
+}
+
+/// The charts for a shape and yield convention.
+pub fn charts(shape: Shape, convention: YieldConvention) -> Vec<ChartView> {
+    let pick = |pair: (&'static str, &'static str)| match shape {
+        Shape::Sphere => pair.0,
+        Shape::Cylinder => pair.1,
+    };
+    CHARTS
+        .iter()
+        .map(|c| ChartView {
+            id: c.id,
+            x_label: FORCE_AXIS_LABEL,
+            y_label: pick(c.y_label),
+            series: c
+                .series
+                .iter()
+                .filter(|s| s.shapes.contains(&shape))
+                .filter(|s| s.convention.is_none_or(|k| k == convention))
+                .map(|s| SeriesView {
+                    curve: s.curve,
+                    label: pick(s.label),
+                    role: s.role.id(),
+                    point: s.point,
+                })
+                .collect(),
+        })
+        .collect()
+}

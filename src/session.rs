@@ -1,0 +1,253 @@
+//! The page's state machine, natively tested: the current params and their state, the notices of
+//! the last change, the theory curves and the unloading branch (cached by key), and the mesh to
+//! draw. `src/web/` only converts between JS and these calls and hands the mesh to the renderer.
+//!
+//! Every change goes through [`Session::update`] or [`Session::set_query`], which parse with
+//! [`params`]: a change the laws refuse keeps the last good state and says so in a notice; a
+//! camera-only change recomputes nothing.
+
+use crate::contact::Shape;
+use crate::export;
+use crate::mesh::TriangleMesh;
+use crate::model::{self, Curves, ModelError, State};
+use crate::params::{self, Notice, Params};
+use crate::shape::TabletShape;
+
+/// Where the tablet sits in the scene and how big the frame around it is (mm).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scene {
+    pub center_z_mm: f64,
+    pub half_height_mm: f64,
+    /// Size of the undeformed tablet: the camera distance and the platens' size.
+    pub radius_mm: f64,
+}
+
+pub struct Session {
+    params: Params,
+    notices: Vec<Notice>,
+    state: State,
+    shape: TabletShape,
+    mesh: TriangleMesh,
+    /// Counts the meshes made: the renderer uploads when it changes.
+    mesh_revision: u64,
+    /// The curves of the current params; `None` until first asked for, so the page's first
+    /// frame does not wait for them.
+    curves: Option<Curves>,
+    /// The hysteresis branch of the current `unload`, computed when first asked for.
+    unloading: Option<Curves>,
+    /// Why the curves are empty, if they are.
+    curves_notice: Option<Notice>,
+}
+
+impl Session {
+    /// Opens on a URL query; a combination the laws refuse opens on the defaults, with a notice.
+    pub fn open(query: &str) -> Session {
+        let (params, mut notices) = params::parse_query(query);
+        let (params, (state, shape)) = match model::compute_state(&params) {
+            Ok(c) => (params, c),
+            Err(e) => {
+                notices.push(Notice {
+                    key: "query".into(),
+                    message: format!("{e}; opened with the default tablet instead"),
+                });
+                let p = Params::default();
+                let c =
+                    model::compute_state(&p).expect("the default params compute (tested natively)");
+                (p, c)
+            }
+        };
+        let mut session = Session {
+            mesh: TriangleMesh::default(),
+            mesh_revision: 0,
+            params,
+            notices,
+            state,
+            shape,
+            curves: None,
+            unloading: None,
+            curves_notice: None,
+        };
+        session.remesh();
+        session
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// The notices of the last change (and of the curves computed since).
+    pub fn notices(&self) -> &[Notice] {
+        &self.notices
+    }
+
+    pub fn mesh(&self) -> &TriangleMesh {
+        &self.mesh
+    }
+
+    pub fn mesh_revision(&self) -> u64 {
+        self.mesh_revision
+    }
+
+    pub fn scene(&self) -> Scene {
+        let (p, s) = (&self.params, &self.state);
+        match p.shape {
+            Shape::Sphere => Scene {
+                center_z_mm: 0.0,
+                half_height_mm: s.height_mm / 2.0,
+                radius_mm: p.radius_mm,
+            },
+            Shape::Cylinder => Scene {
+                center_z_mm: s.height_mm / 2.0,
+                half_height_mm: s.height_mm / 2.0,
+                radius_mm: p.radius_mm.max(p.height_mm / 2.0),
+            },
+        }
+    }
+
+    /// Replaces the whole state from a URL query.
+    pub fn set_query(&mut self, query: &str) {
+        let (params, notices) = params::parse_query(query);
+        self.apply(params, notices);
+    }
+
+    /// Applies a partial update over the current state; `notices` are the caller's own (e.g. a
+    /// value of the wrong type), shown with those of the update.
+    pub fn update(&mut self, partial: &[(String, String)], mut notices: Vec<Notice>) {
+        let (params, mut more) = params::update(&self.params, partial);
+        notices.append(&mut more);
+        self.apply(params, notices);
+    }
+
+    /// The key of the current curves, computed or not.
+    pub fn curves_key(&self) -> String {
+        match &self.curves {
+            Some(c) => c.key.clone(),
+            None => Curves::key_of(&self.params),
+        }
+    }
+
+    /// The theory curves of the current params, computed if not yet there. The state computed,
+    /// so the curves do too (the same laws over 0..F_max, tested natively); should they not,
+    /// they are empty and a notice says why, instead of a panic.
+    pub fn curves(&mut self) -> &Curves {
+        if self.curves.is_none() {
+            let curves = match model::compute_curves(&self.params) {
+                Ok(c) => c,
+                Err(e) => {
+                    let notice = Notice {
+                        key: "model".into(),
+                        message: format!("{e}; the charts are empty"),
+                    };
+                    self.notices.push(notice.clone());
+                    self.curves_notice = Some(notice);
+                    Curves {
+                        key: Curves::key_of(&self.params),
+                        ..Curves::default()
+                    }
+                }
+            };
+            self.curves = Some(curves);
+        }
+        self.curves.get_or_insert_with(Curves::default)
+    }
+
+    /// Why the current curves are empty, if they are.
+    pub fn curves_notice(&self) -> Option<&Notice> {
+        self.curves_notice.as_ref()
+    }
+
+    /// The key the unloading branch of the current params has, or `None` where there is none.
+    pub fn unloading_key(&self) -> Option<String> {
+        let p = &self.params;
+        (p.shape == Shape::Sphere && p.unload_from_n > 0.0)
+            .then(|| format!("{}|unload={}", self.curves_key(), p.unload_from_n))
+    }
+
+    /// The sphere's unloading branch from `unload` = F_max (science.md §3.7), or `None` on the
+    /// loading curve and for a cylinder (Eq. 1 retraces loading).
+    pub fn unloading_curves(&mut self) -> Option<&Curves> {
+        let key = self.unloading_key()?;
+        if self.unloading.as_ref().map(|c| c.key.as_str()) != Some(key.as_str()) {
+            self.curves();
+            let loading = self.curves.as_ref()?;
+            self.unloading = model::compute_unloading_curves(&self.params, loading)
+                .ok()
+                .flatten();
+        }
+        self.unloading.as_ref()
+    }
+
+    /// The whole tablet, closed, as Wavefront OBJ (mm).
+    pub fn export_obj(&self) -> String {
+        export::mesh_to_obj(&export::export_mesh(&self.shape, &self.params))
+    }
+
+    /// The whole tablet, closed, as binary STL (mm).
+    pub fn export_stl(&self) -> Vec<u8> {
+        export::mesh_to_stl(&export::export_mesh(&self.shape, &self.params))
+    }
+
+    /// The four boundary curves of the PDE solution as OBJ polylines.
+    pub fn export_curves_obj(&self) -> String {
+        export::boundary_curves_obj(&self.shape, model::CURVE_SAMPLES)
+    }
+
+    /// The curves and the state as CSV.
+    pub fn export_csv(&mut self) -> String {
+        let unloading = self.unloading_curves().cloned();
+        let curves = self.curves().clone();
+        export::curves_to_csv(&self.params, &self.state, &curves, unloading.as_ref())
+    }
+
+    /// Computes the new params; on a refusal keeps the last good state and adds a notice.
+    fn apply(&mut self, params: Params, mut notices: Vec<Notice>) {
+        if self.params.same_but_view(&params) {
+            self.params = params;
+            self.notices = notices;
+            return;
+        }
+        let curves_stale = Curves::key_of(&params) != self.curves_key();
+        match self.compute(&params, curves_stale) {
+            Ok((state, shape, curves)) => {
+                self.params = params;
+                self.state = state;
+                self.shape = shape;
+                if curves_stale {
+                    self.curves = curves;
+                    self.curves_notice = None;
+                }
+                self.remesh();
+            }
+            Err(e) => notices.push(Notice {
+                key: "model".into(),
+                message: format!("{e}; kept the previous state"),
+            }),
+        }
+        self.notices = notices;
+    }
+
+    /// The state, the shape and (when stale) the curves of `params`, all or nothing.
+    fn compute(
+        &self,
+        params: &Params,
+        curves_stale: bool,
+    ) -> Result<(State, TabletShape, Option<Curves>), ModelError> {
+        let (state, shape) = model::compute_state(params)?;
+        let curves = if curves_stale {
+            Some(model::compute_curves(params)?)
+        } else {
+            None
+        };
+        Ok((state, shape, curves))
+    }
+
+    fn remesh(&mut self) {
+        self.mesh = self.shape.mesh(&model::grid(&self.params));
+        self.state.triangles = self.mesh.triangle_count();
+        self.mesh_revision += 1;
+    }
+}

@@ -1,0 +1,262 @@
+//! The parameter and output tables: every key round-trips through every path that derives from
+//! the rows, and every output row is where its row says.
+
+use tablet_crushing_lab::contact::{Shape, YieldConvention};
+use tablet_crushing_lab::model::{compute_state, Curves};
+use tablet_crushing_lab::outputs::{self, output, Section, SpokenPart, CHARTS, OUTPUTS};
+use tablet_crushing_lab::params::{
+    parse_query, spec, update, Effect, Params, Value, CUSTOM, PARAMS, SHELL_KEYS,
+};
+
+/// Every field of [`Params`] at a value none of the defaults has. A struct literal: a new field
+/// does not compile until it is listed here, and a field no row reads or writes fails the
+/// round trip below.
+fn every_field_changed() -> Params {
+    Params {
+        shape: Shape::Sphere,
+        preset: None,
+        youngs_modulus_mpa: 1234.5,
+        poisson_ratio: 0.3125,
+        micro_yield_strength_mpa: 55.25,
+        radius_mm: 0.8125,
+        height_mm: 3.5,
+        force_n: 0.75,
+        yield_convention: YieldConvention::Paper,
+        modes: 3,
+        resolution: 17,
+        cutaway: false,
+        friction: 0.375,
+        view_azimuth_deg: -12.5,
+        view_elevation_deg: 33.25,
+        view_zoom: 1.75,
+        unload_from_n: 1.5,
+    }
+}
+
+#[test]
+fn every_field_round_trips_through_the_query_with_no_notice() {
+    let p = every_field_changed();
+    let d = Params::default();
+    for s in PARAMS {
+        if s.key != "shape" {
+            assert_ne!(s.get(&p), s.get(&d), "{}: pick a non-default value", s.key);
+        }
+    }
+    let (back, notices) = parse_query(&p.to_query());
+    assert!(notices.is_empty(), "{notices:?}");
+    assert_eq!(back, p);
+    // And as an update over the defaults, as the controls and the scripting API send it.
+    let (back, notices) = update(&d, &p.to_pairs());
+    assert!(notices.is_empty(), "{notices:?}");
+    assert_eq!(back, p);
+}
+
+#[test]
+fn every_row_writes_what_it_reads() {
+    let p = every_field_changed();
+    for s in PARAMS {
+        let mut q = Params::default();
+        s.set(&mut q, s.get(&p));
+        assert_eq!(s.get(&q), s.get(&p), "{}", s.key);
+        assert_eq!(q.value_text(s.key), Some(s.text(&p)), "{}", s.key);
+        // The other rows are untouched.
+        for t in PARAMS
+            .iter()
+            .filter(|t| t.key != s.key && t.key != "preset")
+        {
+            assert_eq!(
+                t.get(&q),
+                t.get(&Params::default()),
+                "{} wrote {}",
+                s.key,
+                t.key
+            );
+        }
+    }
+}
+
+#[test]
+fn each_row_that_changes_the_curves_changes_their_key_and_no_other_does() {
+    let base = Params::default();
+    let changed = every_field_changed();
+    for s in PARAMS {
+        let mut p = base.clone();
+        s.set(&mut p, s.get(&changed));
+        if s.key == "shape" {
+            s.set(&mut p, Value::Choice("cylinder"));
+        }
+        let differs = Curves::key_of(&p) != Curves::key_of(&base);
+        match s.effect {
+            Effect::Curves => assert!(differs, "{} must change the curves' key", s.key),
+            Effect::State | Effect::View if s.key != "F" => {
+                assert!(!differs, "{} must not change the curves' key", s.key)
+            }
+            _ => {}
+        }
+        assert_eq!(
+            base.same_but_view(&p),
+            s.effect == Effect::View,
+            "{}: view-only is the View rows",
+            s.key
+        );
+    }
+}
+
+#[test]
+fn a_new_preset_replaces_exactly_the_material_rows() {
+    let mut p = every_field_changed();
+    p.shape = Shape::Sphere;
+    let (q, _) = update(&p, &[("preset".into(), "lactose-sphere".into())]);
+    for s in PARAMS {
+        let kept = s.get(&q) == s.get(&p);
+        if s.is_material() && s.key != "shape" {
+            assert!(!kept, "{} must come from the preset", s.key);
+        } else if !s.force && s.key != "preset" && s.key != "shape" {
+            assert!(kept, "{} must be kept", s.key);
+        }
+    }
+}
+
+#[test]
+fn shell_keys_are_no_parameters_and_pass_without_notice() {
+    for k in SHELL_KEYS {
+        assert!(spec(k.key).is_none(), "{}", k.key);
+        let (_, notices) = parse_query(&format!("{}=1", k.key));
+        assert!(notices.is_empty(), "{}: {notices:?}", k.key);
+    }
+}
+
+#[test]
+fn rows_state_their_shapes_and_choices_consistently() {
+    for s in PARAMS {
+        assert!(!s.shapes.is_empty(), "{}", s.key);
+        assert!(!s.help.is_empty() && !s.label.is_empty(), "{}", s.key);
+    }
+    assert_eq!(spec("preset").unwrap().text(&every_field_changed()), CUSTOM);
+    assert!(!spec("sy").unwrap().applies_to(Shape::Cylinder));
+    assert!(!spec("h").unwrap().applies_to(Shape::Sphere));
+}
+
+#[test]
+fn output_keys_are_unique_and_carry_their_unit_suffix() {
+    let mut keys: Vec<String> = OUTPUTS.iter().map(|o| o.key()).collect();
+    let n = keys.len();
+    keys.sort();
+    keys.dedup();
+    assert_eq!(keys.len(), n);
+    for o in OUTPUTS {
+        assert!(o.key().ends_with(o.unit.suffix()));
+        assert!(output(&o.key()).is_some());
+        assert!(!o.label.0.is_empty() && !o.label.1.is_empty(), "{}", o.name);
+    }
+}
+
+#[test]
+fn every_output_is_defined_where_its_row_says() {
+    for q in [
+        "",
+        "preset=lactose-cylinder-4mm",
+        "F=0.2&unload=0.5",
+        "yield=paper&F=2",
+    ] {
+        let (p, _) = parse_query(q);
+        let (state, _) = compute_state(&p).unwrap();
+        for o in OUTPUTS {
+            let v = (o.value)(&state);
+            if o.section != Section::Data
+                && o.shapes.contains(&state.shape)
+                && o.name != "residual_displacement"
+                && o.name != "energy_absorbed"
+            {
+                assert!(v != outputs::Out::Missing, "{q}: {} missing", o.name);
+            }
+            if let outputs::Out::Number(x) = v {
+                assert!(x.is_finite(), "{q}: {} = {x}", o.name);
+            }
+        }
+    }
+}
+
+#[test]
+fn warnings_concern_outputs_that_exist() {
+    for q in [
+        "preset=lactose-sphere&F=100",
+        "yield=paper&F=2",
+        "preset=lactose-cylinder-4mm&h=40&F=1000",
+    ] {
+        let (p, _) = parse_query(q);
+        let (state, _) = compute_state(&p).unwrap();
+        assert!(!state.warnings.is_empty(), "{q}");
+        for w in &state.warnings {
+            assert!(!w.concerns().is_empty());
+            for k in w.concerns() {
+                assert!(output(k).is_some(), "{}: {k}", w.id());
+            }
+        }
+    }
+}
+
+#[test]
+fn the_spoken_sentence_follows_the_rows() {
+    let (p, _) = parse_query("");
+    let (state, _) = compute_state(&p).unwrap();
+    let parts = outputs::spoken(&state);
+    let keys: Vec<&str> = parts
+        .iter()
+        .filter_map(|x| match x {
+            SpokenPart::Number { key, .. } => Some(key.as_str()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(keys, ["force_n", "displacement_mm", "contact_radius_mm"]);
+    assert_eq!(parts.last(), Some(&SpokenPart::Text("elastic–plastic")));
+    // A cylinder's stroke; a sphere past small strain says so, once.
+    let (p, _) = parse_query("preset=lactose-cylinder-4mm");
+    let (state, _) = compute_state(&p).unwrap();
+    assert!(matches!(
+        outputs::spoken(&state)[1],
+        SpokenPart::Number {
+            phrase: "stroke",
+            ..
+        }
+    ));
+    let (p, _) = parse_query("preset=lactose-sphere&F=100");
+    let (state, _) = compute_state(&p).unwrap();
+    let parts = outputs::spoken(&state);
+    let said = SpokenPart::Text("outside the small-strain range of the law");
+    assert_eq!(parts.iter().filter(|x| **x == said).count(), 1, "{parts:?}");
+    // The unloading branch is said; loading is not.
+    let (p, _) = parse_query("F=0.2&unload=0.5");
+    let (state, _) = compute_state(&p).unwrap();
+    assert!(outputs::spoken(&state).contains(&SpokenPart::Text("unloading")));
+}
+
+#[test]
+fn chart_series_are_curve_columns_and_their_points_outputs() {
+    let columns = [
+        "displacement_mm",
+        "contact_radius_mm",
+        "pde_contact_radius_mm",
+        "height_mm",
+        "hertz_displacement_mm",
+    ];
+    for c in CHARTS {
+        for s in c.series {
+            assert!(columns.contains(&s.curve), "{}", s.curve);
+            if s.point {
+                assert!(output(s.curve).is_some(), "{}", s.curve);
+            }
+        }
+    }
+    let sphere = outputs::charts(Shape::Sphere, YieldConvention::Continuous);
+    let paper = outputs::charts(Shape::Sphere, YieldConvention::Paper);
+    let cylinder = outputs::charts(Shape::Cylinder, YieldConvention::Continuous);
+    assert_eq!(sphere[0].series.len(), 1);
+    assert_eq!(
+        paper[0].series.len(),
+        2,
+        "the Hertz continuation in the paper convention"
+    );
+    assert_eq!(cylinder[1].series.len(), 1);
+    assert_eq!(cylinder[0].y_label, "stroke (mm)");
+}
