@@ -6,7 +6,7 @@ use three_d::{
     degrees, vec2, vec3, Camera, ClearState, Context, CpuMesh, Gm, Indices, Mat4, Mesh, Positions,
     RenderTarget, ScissorBox, Srgba, TriangleBuffer, Vec3, Viewport,
 };
-use wasm_bindgen::JsCast;
+use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{HtmlCanvasElement, WebGl2RenderingContext};
 
 use super::scene_material::{SceneMaterial, LINE_WIDTH_CSS_PX};
@@ -18,6 +18,8 @@ const FOV_Y_DEG: f32 = 35.0;
 pub struct Renderer {
     /// The canvas's own context, to ask whether it is lost (three-d's wrapper cannot tell).
     gl: WebGl2RenderingContext,
+    /// The clear colour: the canvas's `data-background`.
+    background: [f32; 3],
     context: Context,
     camera: Camera,
     tablet: Option<Tablet>,
@@ -33,17 +35,33 @@ pub struct Renderer {
     scene_radius_mm: f32,
 }
 
-/// Why the 3D view is unavailable.
-pub fn webgl2_context(canvas: &HtmlCanvasElement) -> Result<WebGl2RenderingContext, String> {
-    let options = js_sys::Object::new();
-    for (k, v) in [("antialias", true), ("depth", true), ("alpha", false)] {
-        js_sys::Reflect::set(&options, &k.into(), &v.into()).map_err(|_| "options".to_string())?;
+/// The context's attributes and the view's background, as the canvas's markup states them
+/// (`data-context-attributes`, JSON; `data-background`, "r g b" in 0..1): the page's inline
+/// script creates the context from them before the wasm has loaded, and the renderer asks for
+/// that very context, or creates it from the same attributes. A canvas without them gets
+/// WebGL's defaults and a white background.
+fn canvas_setup(canvas: &HtmlCanvasElement) -> Result<(JsValue, [f32; 3]), String> {
+    let options = match canvas.get_attribute("data-context-attributes") {
+        Some(text) => js_sys::JSON::parse(&text)
+            .map_err(|_| "the canvas's data-context-attributes is not JSON".to_string())?,
+        None => js_sys::Object::new().into(),
+    };
+    let mut background = [1.0; 3];
+    if let Some(text) = canvas.get_attribute("data-background") {
+        for (c, v) in background.iter_mut().zip(text.split_whitespace()) {
+            *c = v.parse::<f32>().unwrap_or(1.0).clamp(0.0, 1.0);
+        }
     }
-    // Keeps the last frame readable by screenshots and PNG export.
-    js_sys::Reflect::set(&options, &"preserveDrawingBuffer".into(), &true.into())
-        .map_err(|_| "options".to_string())?;
+    Ok((options, background))
+}
+
+/// The canvas's WebGL2 context, or why the 3D view is unavailable.
+fn webgl2_context(
+    canvas: &HtmlCanvasElement,
+    options: &JsValue,
+) -> Result<WebGl2RenderingContext, String> {
     let ctx = canvas
-        .get_context_with_context_options("webgl2", &options)
+        .get_context_with_context_options("webgl2", options)
         .map_err(|e| format!("WebGL2 could not be created: {e:?}"))?
         .ok_or_else(|| "this browser has no WebGL2".to_string())?;
     let gl = ctx
@@ -58,7 +76,8 @@ pub fn webgl2_context(canvas: &HtmlCanvasElement) -> Result<WebGl2RenderingConte
 
 impl Renderer {
     pub fn new(canvas: &HtmlCanvasElement) -> Result<Self, String> {
-        let web_gl = webgl2_context(canvas)?;
+        let (options, background) = canvas_setup(canvas)?;
+        let web_gl = webgl2_context(canvas, &options)?;
         let gl = web_gl.clone();
         // three-d's API takes an Arc; on wasm there is one thread, so Send/Sync do not matter.
         #[allow(clippy::arc_with_non_send_sync)]
@@ -85,6 +104,7 @@ impl Renderer {
         let platens = [platen(), platen()];
         Ok(Renderer {
             gl: web_gl,
+            background,
             context,
             camera,
             tablet: None,
@@ -233,16 +253,14 @@ impl Renderer {
     pub fn render(&self) {
         let target = RenderTarget::screen(&self.context, self.width_px, self.height_px);
         let (width, height) = self.render_size;
+        let [r, g, b] = self.background;
         let part = ScissorBox {
             x: 0,
             y: 0,
             width,
             height,
         };
-        target.clear_partially(
-            part,
-            ClearState::color_and_depth(0.96, 0.97, 0.98, 1.0, 1.0),
-        );
+        target.clear_partially(part, ClearState::color_and_depth(r, g, b, 1.0, 1.0));
         // Opaque first, the translucent platens last so they blend over the tablet.
         if let Some(t) = &self.tablet {
             target.render_partially(part, &self.camera, std::iter::once(&t.gm), &[]);
