@@ -682,7 +682,13 @@ fn default_force_n(params: &Params) -> f64 {
             .unwrap_or(0.3 * max),
         Shape::Cylinder => 0.3 * max,
     };
-    round_sig(f.min(max), 3)
+    // Rounded for a readable slider, but never up past the range (E = 8: 2.01 > 2.005 N).
+    let rounded = round_sig(f.min(max), 3);
+    if rounded > max {
+        max
+    } else {
+        rounded
+    }
 }
 
 /// Rounds up to 1, 2 or 5 times a power of ten, so slider ranges read well.
