@@ -15,6 +15,3 @@
 //! The set is coherent: N / mm² = MPa and N · mm = mJ, so no formula needs a conversion factor.
 //! Every equation of the source paper except Eq. (1) is dimensionally homogeneous in it
 //! (reference/science.md, preamble); Eq. (1) carries a fit factor, see `contact::ahmat`.
-
-/// Millimetres per metre, for display of SI values only.
-pub const MM_PER_M: f64 = 1000.0;

@@ -360,12 +360,7 @@ impl PdeSolution {
     }
 
     /// The interpolated (scaled) remainder coefficients at v and their v-slope.
-    pub(crate) fn remainder_coefficients_at(&self, v: f64) -> ([DVec3; 4], [DVec3; 4]) {
-        self.remainder_at(v)
-    }
-
-    /// The interpolated remainder coefficients at v and their v-slope.
-    fn remainder_at(&self, v: f64) -> ([DVec3; 4], [DVec3; 4]) {
+    pub(crate) fn remainder_at(&self, v: f64) -> ([DVec3; 4], [DVec3; 4]) {
         let m = self.remainder.len();
         if m == 0 {
             return ([DVec3::ZERO; 4], [DVec3::ZERO; 4]);

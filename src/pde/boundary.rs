@@ -82,13 +82,6 @@ impl BoundaryCurve {
     pub fn samples(&self) -> usize {
         self.points.len()
     }
-
-    /// The curve moved by `offset` (mm).
-    pub fn translated(&self, offset: DVec3) -> Self {
-        Self {
-            points: self.points.iter().map(|p| *p + offset).collect(),
-        }
-    }
 }
 
 /// The boundary data of one PDE patch.

@@ -224,10 +224,7 @@ impl PdeSolution {
             .iter()
             .map(|&(v, _)| (1..=n_modes).map(|n| (n as f64 * v).sin_cos()).collect())
             .collect();
-        let rem: Vec<_> = vs
-            .iter()
-            .map(|&(v, _)| self.remainder_coefficients_at(v))
-            .collect();
+        let rem: Vec<_> = vs.iter().map(|&(v, _)| self.remainder_at(v)).collect();
         let mut total = 0.0;
         for &(u, wu) in &us {
             let a0u = self.spine_d(u, 1);
