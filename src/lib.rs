@@ -6,7 +6,7 @@
 //! - [`contact`]: the contact laws (Hertz, Antonyuk elastic–plastic, Ahmat cylinder), Table 1
 //!   presets, validity warnings and sampled force–displacement series.
 //! - [`pde`]: the Bloor–Wilson biharmonic solver (Eqs. 7–15), boundary curves, OBJ polylines, the solid.
-//! - [`shape`]: contact state → boundary curves → PDE solution (sphere, cylinder, oval; science.md §6).
+//! - [`shape`]: contact state → boundary curves → PDE solution (sphere, cylinder; science.md §6).
 //! - [`mesh`]: a render-agnostic triangle mesh of the solid, with closedness and volume checks.
 //! - [`params`]: the one parameter table, validation with notices, and the URL query codec.
 //! - [`model`]: `compute(&Params) -> Output`, the one pure function the page calls.

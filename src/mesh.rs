@@ -1,4 +1,4 @@
-//! A render-agnostic triangle mesh of the PDE solid, and the checks the tests rely on.
+//! A render-agnostic triangle mesh of the PDE solid, and its enclosed volume.
 //!
 //! ```text
 //! boundary of the parameter box [0,1]_u × [v_0,v_1] × [0,1]_w under χ(u, v, w) (Eq. 14):
@@ -21,7 +21,6 @@
 
 use crate::pde::{PdeSolution, SolidGrid};
 use glam::{DVec3, Vec3};
-use std::collections::HashMap;
 
 /// Positions (mm), unit normals, a per-vertex scalar in [0, 1] (here w), the cell-edge
 /// coordinates and CCW triangles.
@@ -40,7 +39,7 @@ pub struct TriangleMesh {
     pub indices: Vec<u32>,
 }
 
-/// Relative weld / degeneracy tolerance (of the bounding-box diagonal); above f32 resolution.
+/// Relative degeneracy tolerance (of the bounding-box diagonal); above f32 resolution.
 const REL_TOL: f64 = 1e-6;
 
 impl TriangleMesh {
@@ -74,76 +73,6 @@ impl TriangleMesh {
             }
         }
         (lo, hi)
-    }
-
-    fn diagonal(&self) -> f64 {
-        let (lo, hi) = self.bounding_box();
-        Vec3::from(hi)
-            .as_dvec3()
-            .distance(Vec3::from(lo).as_dvec3())
-    }
-
-    /// Map each vertex to a representative of its cluster of coincident vertices.
-    fn weld(&self) -> Vec<u32> {
-        let tol = (REL_TOL * self.diagonal()).max(f64::MIN_POSITIVE);
-        let key = |p: DVec3| {
-            let q = (p / tol).floor();
-            (q.x as i64, q.y as i64, q.z as i64)
-        };
-        let mut cells: HashMap<(i64, i64, i64), Vec<u32>> = HashMap::new();
-        let mut rep = vec![0u32; self.positions.len()];
-        for (i, p) in self.positions.iter().enumerate() {
-            let p = Vec3::from(*p).as_dvec3();
-            let (kx, ky, kz) = key(p);
-            let mut found = None;
-            'search: for dx in -1..=1 {
-                for dy in -1..=1 {
-                    for dz in -1..=1 {
-                        if let Some(list) = cells.get(&(kx + dx, ky + dy, kz + dz)) {
-                            for &j in list {
-                                let q = Vec3::from(self.positions[j as usize]).as_dvec3();
-                                if p.distance(q) <= tol {
-                                    found = Some(j);
-                                    break 'search;
-                                }
-                            }
-                        }
-                    }
-                }
-            }
-            rep[i] = match found {
-                Some(j) => j,
-                None => {
-                    cells.entry((kx, ky, kz)).or_default().push(i as u32);
-                    i as u32
-                }
-            };
-        }
-        rep
-    }
-
-    /// Closed and consistently oriented: after welding coincident vertices, every edge is used
-    /// by exactly two triangles, once in each direction. Triangles that weld to a point or a
-    /// segment are ignored. An empty mesh is not closed.
-    pub fn is_closed(&self) -> bool {
-        if self.indices.is_empty() || !self.check_finite() {
-            return false;
-        }
-        let rep = self.weld();
-        let mut edges: HashMap<(u32, u32), u32> = HashMap::new();
-        for t in self.indices.chunks_exact(3) {
-            let [a, b, c] = [rep[t[0] as usize], rep[t[1] as usize], rep[t[2] as usize]];
-            if a == b || b == c || a == c {
-                continue;
-            }
-            for e in [(a, b), (b, c), (c, a)] {
-                *edges.entry(e).or_default() += 1;
-            }
-        }
-        !edges.is_empty()
-            && edges
-                .iter()
-                .all(|(&(a, b), &n)| n == 1 && edges.get(&(b, a)) == Some(&1))
     }
 
     /// Signed enclosed volume by the divergence theorem (mm³); positive for outward winding.

@@ -1,5 +1,8 @@
 //! Bad input: one test per kind; typed errors naming the parameter and range, never NaN.
 
+mod common;
+use common::hertz_curve;
+
 use tablet_crushing_lab::contact::{
     preset, ContactError, CylinderLaw, CylinderMaterial, SphereLaw, SphereMaterial, YieldConvention,
 };
@@ -218,7 +221,7 @@ fn negative_force() {
     // Curves with a bad maximum are empty, not NaN.
     assert!(l.loading_curve(-1.0, 10).is_empty());
     assert!(l.loading_curve(f64::NAN, 10).is_empty());
-    assert!(l.hertz_curve(-1.0, 10).is_empty());
+    assert!(hertz_curve(&l, -1.0, 10).is_empty());
     assert!(CylinderLaw::new(cylinder())
         .unwrap()
         .loading_curve(f64::NAN, 10)

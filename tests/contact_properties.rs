@@ -3,6 +3,9 @@
 //! Materials are drawn log-uniformly over wide but physical ranges: r_s ∈ [1e-3, 1e2] mm,
 //! E ∈ [1, 1e6] MPa, γ ∈ [0, 0.499], s_y/E* ∈ [1e-4, 0.5]; forces as F/F_y ∈ [1e-6, 1e6].
 
+mod common;
+use common::unloading_curve;
+
 use proptest::prelude::*;
 use tablet_crushing_lab::contact::{
     CylinderLaw, CylinderMaterial, Regime, SphereLaw, SphereMaterial, YieldConvention,
@@ -83,7 +86,7 @@ proptest! {
                   u.plastic_contact_radius_mm, u.energy_absorbed_nmm] {
             prop_assert!(x.is_finite() && x >= 0.0);
         }
-        let uc = u.unloading_curve(20);
+        let uc = unloading_curve(&u, 20);
         for x in uc.force_n.iter().chain(&uc.displacement_mm).chain(&uc.contact_radius_mm) {
             prop_assert!(x.is_finite());
         }

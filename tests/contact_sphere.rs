@@ -5,6 +5,9 @@
 //! - Eq. (3) with J from Eq. (4) exactly as printed in the paper;
 //! - Hertz's closed-form inverse ω = (3F/(E*√(2r_s)))^{2/3} written directly from Eq. (2).
 
+mod common;
+use common::hertz_curve;
+
 use std::f64::consts::{PI, SQRT_2};
 use tablet_crushing_lab::contact::{
     preset, Regime, SphereLaw, SphereMaterial, ValidityWarning, YieldConvention,
@@ -518,7 +521,7 @@ fn loading_curve_resolves_yield() {
 #[test]
 fn hertz_curve_continues_past_yield() {
     let law = SphereLaw::new(kostrolith(), YieldConvention::Paper).unwrap();
-    let s = law.hertz_curve(3.0 * law.yield_force_n(), 50);
+    let s = hertz_curve(&law, 3.0 * law.yield_force_n(), 50);
     assert!(s.len() >= 50);
     let m = kostrolith();
     for i in 0..s.len() {
@@ -540,7 +543,7 @@ fn tiny_sample_counts_still_give_endpoints() {
         let s = law.loading_curve(2.0, n);
         assert_eq!(s.force_n[0], 0.0);
         assert_eq!(*s.force_n.last().unwrap(), 2.0);
-        let h = law.hertz_curve(2.0, n);
+        let h = hertz_curve(&law, 2.0, n);
         assert!(h.len() >= 2);
     }
     assert_eq!(law.loading_curve(0.0, 10).len(), 1);

@@ -1,6 +1,9 @@
 //! Unloading and reloading of the sphere (science.md §3.7), checked against the closed-form
 //! construction and a numerical quadrature of the loop area.
 
+mod common;
+use common::unloading_curve;
+
 use tablet_crushing_lab::contact::{preset, SphereLaw, SphereMaterial, YieldConvention};
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -172,7 +175,7 @@ fn paper_convention_clamp_near_yield() {
     assert_eq!(just_past.residual_displacement_mm, 0.0);
     assert!(just_past.branch_top_force_n() < just_past.max_force_n);
     assert!(just_past.energy_absorbed_nmm > 0.0);
-    let curve = just_past.unloading_curve(20);
+    let curve = unloading_curve(&just_past, 20);
     assert_eq!(curve.force_n[0], just_past.max_force_n);
     assert_eq!(curve.force_n[1], just_past.branch_top_force_n());
     assert_eq!(curve.displacement_mm[0], curve.displacement_mm[1]);
@@ -187,7 +190,7 @@ fn paper_convention_clamp_near_yield() {
 fn unloading_curve_shape() {
     let law = SphereLaw::new(kostrolith(), YieldConvention::Continuous).unwrap();
     let u = law.unloading_from(4.0).unwrap();
-    let s = u.unloading_curve(50);
+    let s = unloading_curve(&u, 50);
     assert_eq!(s.len(), 50);
     assert_eq!(s.force_n[0], 4.0);
     assert_eq!(*s.force_n.last().unwrap(), 0.0);
@@ -204,7 +207,7 @@ fn unloading_curve_shape() {
     assert_eq!(*s.contact_radius_mm.last().unwrap(), 0.0);
     // Zero load: a single point, no NaN.
     let z = law.unloading_from(0.0).unwrap();
-    let s = z.unloading_curve(10);
+    let s = unloading_curve(&z, 10);
     assert_eq!(s.len(), 1);
     assert!(s
         .force_n

@@ -3,6 +3,9 @@
 //! curves round-trip through the PDE engine's OBJ reader and re-solve to the same tablet; the CSV
 //! header names every parameter with its unit.
 
+mod common;
+use common::is_closed;
+
 use std::io::Cursor;
 
 use tablet_crushing_lab::export::{
@@ -80,7 +83,7 @@ fn stl_and_obj_parse_back_and_enclose_the_reported_volume() {
         let p = params(q);
         let (state, shape) = compute_state(&p).unwrap();
         let mesh = export_mesh(&shape, &p);
-        assert!(mesh.is_closed(), "{q}: the exported solid is closed");
+        assert!(is_closed(&mesh), "{q}: the exported solid is closed");
         let stl = parse_stl(&mesh_to_stl(&mesh));
         let obj = parse_obj_mesh(&mesh_to_obj(&mesh));
         assert_eq!(stl.len(), mesh.triangle_count(), "{q}");

@@ -1,5 +1,8 @@
 //! The render-agnostic mesh: counts, closedness, outward normals, cut-away, mirror, big grids.
 
+mod common;
+use common::{is_closed, paper_cutaway};
+
 use glam::{DVec3, Vec3};
 use std::f64::consts::{PI, TAU};
 use tablet_crushing_lab::mesh::{solid_mesh, TriangleMesh};
@@ -42,7 +45,7 @@ fn paper_grid_counts_and_closed_cylinder() {
     assert!(m.check_finite());
     // Outer 2·10·20; each end disc 2·10·20 less the 20 degenerate triangles at the spine.
     assert_eq!(m.triangle_count(), 400 + 2 * 380);
-    assert!(m.is_closed());
+    assert!(is_closed(&m));
     let centre = Vec3::new(0.0, 0.0, (s.full_height_mm() / 2.0) as f32);
     assert_outward(&m, centre);
     assert!(m.scalars.iter().all(|&w| (0.0..=1.0).contains(&w)));
@@ -53,12 +56,12 @@ fn paper_grid_counts_and_closed_cylinder() {
 #[test]
 fn cut_away_exposes_the_cell_faces_and_stays_closed() {
     let s = cylinder();
-    let g = SolidGrid::paper_cutaway();
+    let g = paper_cutaway();
     assert_eq!(g.cell_count(), 10 * 10 * 15);
     let m = s.mesh(&g);
     // Outer 2·10·15, end sectors 2·(2·10·15 − 15), two cut planes of 2·10·10 cells each.
     assert_eq!(m.triangle_count(), 300 + 2 * 285 + 2 * 200);
-    assert!(m.check_finite() && m.is_closed());
+    assert!(m.check_finite() && is_closed(&m));
     // The cut planes hold vertices at every interior w_j, coloured by the scalar w.
     let interior = m.scalars.iter().filter(|&&w| w > 0.05 && w < 0.95).count();
     assert!(interior > 0);
@@ -86,13 +89,13 @@ fn large_grid_64_64_256() {
     assert!(g.validate().is_ok());
     assert_eq!(g.cell_count(), 1_048_576);
     let m = s.mesh(&g);
-    assert!(m.check_finite() && m.is_closed());
+    assert!(m.check_finite() && is_closed(&m));
     assert_eq!(m.triangle_count(), 2 * 64 * 256 + 2 * (2 * 64 * 256 - 256));
     let cut = s.mesh(&SolidGrid {
         v_start: 0.5 * PI,
         ..g
     });
-    assert!(cut.check_finite() && cut.is_closed());
+    assert!(cut.check_finite() && is_closed(&cut));
 }
 
 #[test]
@@ -106,12 +109,12 @@ fn fig3_patch_mesh_is_closed_with_positive_volume() {
         ..SolidGrid::paper()
     };
     let m = solid_mesh(&sol, &g, false);
-    assert!(m.check_finite() && m.is_closed());
+    assert!(m.check_finite() && is_closed(&m));
     let rel = m.enclosed_volume_mm3() / sol.volume_mm3() - 1.0;
     assert!(rel.abs() < 0.01, "mesh vs parametric volume {rel}");
     // Mirrored in its base plane (z = 0, where the first rectangle lies): closed, twice the volume.
     let mm = solid_mesh(&sol, &g, true);
-    assert!(mm.is_closed());
+    assert!(is_closed(&mm));
     assert!((mm.enclosed_volume_mm3() / m.enclosed_volume_mm3() - 2.0).abs() < 1e-4);
 }
 
@@ -131,7 +134,7 @@ fn reversed_parametrisation_still_gives_outward_winding() {
     });
     let sol = PdeSolution::solve(&BoundaryConditions::FourCurves(curves), 1).unwrap();
     let m = solid_mesh(&sol, &SolidGrid::paper(), false);
-    assert!(m.is_closed());
+    assert!(is_closed(&m));
     assert_outward(&m, Vec3::new(0.0, 0.0, 1.5));
     assert!(m.enclosed_volume_mm3() > 0.0);
 }
@@ -158,10 +161,10 @@ fn degenerate_and_invalid_inputs_do_not_panic() {
         },
     ] {
         let m = s.mesh(&g);
-        assert!(m.check_finite() && m.is_closed(), "{g:?}");
+        assert!(m.check_finite() && is_closed(&m), "{g:?}");
     }
     let empty = TriangleMesh::default();
-    assert!(!empty.is_closed() && empty.check_finite());
+    assert!(!is_closed(&empty) && empty.check_finite());
     assert_eq!(empty.bounding_box(), ([0.0; 3], [0.0; 3]));
     assert_eq!(empty.enclosed_volume_mm3(), 0.0);
     // A single triangle is not closed; bad indices are reported by check_finite.
@@ -172,12 +175,12 @@ fn degenerate_and_invalid_inputs_do_not_panic() {
         cell_parity: vec![[0.0; 2]; 3],
         indices: vec![0, 1, 2],
     };
-    assert!(!tri.is_closed());
+    assert!(!is_closed(&tri));
     let broken = TriangleMesh {
         indices: vec![0, 1, 7],
         ..tri
     };
-    assert!(!broken.check_finite() && !broken.is_closed());
+    assert!(!broken.check_finite() && !is_closed(&broken));
 }
 
 #[test]

@@ -1,6 +1,9 @@
 //! The Bloor–Wilson solver against science.md §5: the M_1 matrix, the remainder test vector,
 //! the biharmonic residual per mode, boundary curves met with R, circles, errors.
 
+mod common;
+use common::{biharmonic_residual, cell_corners, is_closed, oval_shape, paper_cutaway};
+
 use glam::{DMat4, DVec3, DVec4};
 use proptest::prelude::*;
 use std::f64::consts::TAU;
@@ -147,7 +150,7 @@ fn biharmonic_residual_is_round_off_for_every_mode_1_to_16() {
     }
     for i in 0..=10 {
         for k in 0..16 {
-            let r = sol.biharmonic_residual(i as f64 / 10.0, k as f64 * 0.4);
+            let r = biharmonic_residual(&sol, i as f64 / 10.0, k as f64 * 0.4);
             assert!(r.abs().max_element() / scale < 1e-12);
         }
     }
@@ -244,7 +247,6 @@ fn position_derivative_conditions_are_met() {
         d1: d1.clone(),
     };
     let sol = PdeSolution::solve(&bc, 4).unwrap();
-    assert!(!sol.is_four_curves());
     for j in 0..48 {
         let v = TAU * j as f64 / 48.0;
         assert!((sol.point(0.0, v, 1.0) - p0.points[j]).length() < 1e-12);
@@ -320,7 +322,7 @@ fn eq25_general_form_for_an_unevenly_spaced_spine() {
 #[test]
 fn oval_tablet_from_ellipses() {
     let (a, b, h) = (6.0, 3.5, 4.0);
-    let shape = tablet_crushing_lab::shape::oval_shape(a, b, h, 3, 64).unwrap();
+    let shape = oval_shape(a, b, h, 3, 64).unwrap();
     let sol = &shape.solution;
     let c = sol.coefficients();
     assert!(c.max_higher_mode_mm < 1e-12 && c.max_remainder_mm < 1e-12);
@@ -330,7 +332,7 @@ fn oval_tablet_from_ellipses() {
     assert!((shape.full_height_mm() - h).abs() < 1e-12);
     // Volume: an elliptic section scales a circle's, so V = π a b ∫ s(u)² H du; check against a
     // circle of radius 1 with the same scale profile.
-    let circ = tablet_crushing_lab::shape::oval_shape(1.0, 1.0, h, 1, 64).unwrap();
+    let circ = oval_shape(1.0, 1.0, h, 1, 64).unwrap();
     assert!((shape.volume_mm3() / (a * b) - circ.volume_mm3()).abs() < 1e-9 * circ.volume_mm3());
     // The oval's mesh is closed and its enclosed volume agrees within mesh resolution.
     let grid = SolidGrid {
@@ -340,7 +342,7 @@ fn oval_tablet_from_ellipses() {
         ..SolidGrid::paper()
     };
     let mesh = shape.mesh(&grid);
-    assert!(mesh.check_finite() && mesh.is_closed());
+    assert!(mesh.check_finite() && is_closed(&mesh));
     let rel = mesh.enclosed_volume_mm3() / shape.volume_mm3() - 1.0;
     assert!(rel.abs() < 5e-3, "mesh vs parametric volume: {rel}");
 }
@@ -393,7 +395,7 @@ fn solid_grid_defaults_and_validation() {
     assert_eq!(g, SolidGrid::paper());
     assert_eq!(g.cell_count(), 2000);
     assert!(g.validate().is_ok());
-    assert!(SolidGrid::paper_cutaway().validate().is_ok());
+    assert!(paper_cutaway().validate().is_ok());
     let big = SolidGrid {
         u_divisions: 64,
         w_divisions: 64,
@@ -444,14 +446,14 @@ fn solid_grid_defaults_and_validation() {
 #[test]
 fn hexahedral_cells_tile_the_solid() {
     // Σ of the 2000 paper cells' volumes (each split into 6 tetrahedra) ≈ the parametric volume.
-    let shape = tablet_crushing_lab::shape::oval_shape(2.0, 2.0, 3.0, 1, 64).unwrap();
+    let shape = oval_shape(2.0, 2.0, 3.0, 1, 64).unwrap();
     let g = SolidGrid::paper();
     let mut count = 0;
     let mut vol = 0.0;
     for i in 0..g.u_divisions {
         for j in 0..g.w_divisions {
             for k in 0..g.v_divisions {
-                let c = g.cell_corners(&shape.solution, i, j, k).unwrap();
+                let c = cell_corners(&g, &shape.solution, i, j, k).unwrap();
                 count += 1;
                 let tet = |a: usize, b: usize, d: usize, e: usize| {
                     (c[b] - c[a]).dot((c[d] - c[a]).cross(c[e] - c[a])) / 6.0
@@ -465,7 +467,7 @@ fn hexahedral_cells_tile_the_solid() {
         }
     }
     assert_eq!(count, g.cell_count());
-    assert!(g.cell_corners(&shape.solution, 10, 0, 0).is_none());
+    assert!(cell_corners(&g, &shape.solution, 10, 0, 0).is_none());
     let rel = vol.abs() / shape.volume_mm3() - 1.0;
     assert!(rel.abs() < 0.03, "cells vs parametric volume {rel}");
 }

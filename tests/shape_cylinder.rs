@@ -1,6 +1,9 @@
 //! The compressed cylinder (science.md §6.2): volume across strokes and friction, Eqs. 25–26,
 //! continuity, errors.
 
+mod common;
+use common::is_closed;
+
 use std::f64::consts::PI;
 use tablet_crushing_lab::pde::SolidGrid;
 use tablet_crushing_lab::shape::*;
@@ -79,7 +82,7 @@ fn circles_only_mode_one_and_mesh_measurements() {
     assert!((c.a_1y_at_1_mm + c.b_1x_at_1_mm).abs() < 1e-12);
     assert!((c.spine_z[1] - 3.2).abs() < 1e-12 && c.spine_z[2].abs() < 1e-12);
     let mesh = s.mesh(&SolidGrid::paper());
-    assert!(mesh.check_finite() && mesh.is_closed());
+    assert!(mesh.check_finite() && is_closed(&mesh));
     let (lo, hi) = mesh.bounding_box();
     assert!(((hi[2] - lo[2]) as f64 - s.full_height_mm()).abs() < 1e-5);
     let ring = mesh

@@ -1,10 +1,12 @@
 //! The compressed sphere (science.md §6.1): volume conservation, Eqs. 25–26 on the mesh,
 //! the zero-force sphere's radial error, continuity in ω, errors.
 
+mod common;
+use common::{bulge_radius_mm, is_closed, paper_cutaway};
+
 use glam::DVec3;
 use std::f64::consts::PI;
 use tablet_crushing_lab::pde::{BoundaryConditions, BoundaryCurve, PdeSolution, SolidGrid};
-use tablet_crushing_lab::shape::sphere::bulge_radius_mm;
 use tablet_crushing_lab::shape::*;
 
 fn shape(rs: f64, omega: f64, rc: f64) -> TabletShape {
@@ -124,7 +126,7 @@ fn mirrored_sphere_mesh_is_closed_outward_and_matches_the_volume() {
         let s = shape(1.0, omega, eq6(1.0, omega));
         let mesh = s.mesh(&SolidGrid::paper());
         assert!(mesh.check_finite());
-        assert!(mesh.is_closed(), "ω = {omega}");
+        assert!(is_closed(&mesh), "ω = {omega}");
         let fine = SolidGrid {
             u_divisions: 48,
             w_divisions: 2,
@@ -136,8 +138,8 @@ fn mirrored_sphere_mesh_is_closed_outward_and_matches_the_volume() {
             rel < 0.0 && rel > -0.01,
             "ω = {omega}: inscribed mesh volume {rel}"
         );
-        let cut = s.mesh(&SolidGrid::paper_cutaway());
-        assert!(cut.is_closed() && cut.enclosed_volume_mm3() > 0.0);
+        let cut = s.mesh(&paper_cutaway());
+        assert!(is_closed(&cut) && cut.enclosed_volume_mm3() > 0.0);
     }
 }
 
@@ -215,5 +217,5 @@ fn bad_inputs_are_typed_errors() {
     };
     let s = sphere_shape(&edge, 1, 64).unwrap();
     assert!((s.volume_mm3() / (4.0 / 3.0 * PI) - 1.0).abs() < 0.01);
-    assert!(s.mesh(&SolidGrid::paper()).is_closed());
+    assert!(is_closed(&s.mesh(&SolidGrid::paper())));
 }

@@ -321,33 +321,6 @@ impl SphereLaw {
         Ok(self.yield_displacement_mm * (force_n / self.yield_force_n).powf(2.0 / 3.0))
     }
 
-    /// Pure Hertz, Eq. (2), from 0 to `max_force_n`, continued past yield (the page draws it in
-    /// the paper convention so that the √2 jump is visible). Uniform in ω, includes (ω', F_y)
-    /// when F_y ≤ `max_force_n`; contact radius Eq. (6). Invalid input gives an empty series.
-    pub fn hertz_curve(&self, max_force_n: f64, samples: usize) -> Series {
-        if error::non_negative("force_n", max_force_n, ">= 0 N").is_err() {
-            return Series::default();
-        }
-        let hertz_w = |f: f64| self.hertz_displacement_mm(f).unwrap_or(f64::INFINITY);
-        let hertz_f = |w: f64| self.yield_force_n * (w / self.yield_displacement_mm).powf(1.5);
-        let w_max = hertz_w(max_force_n);
-        if !w_max.is_finite() {
-            return Series::default();
-        }
-        let n = samples.max(MIN_SAMPLES);
-        let mut pts: Vec<(f64, f64)> = (0..n - 1)
-            .map(|i| {
-                let w = w_max * i as f64 / (n - 1) as f64;
-                (hertz_f(w).min(max_force_n), w)
-            })
-            .collect();
-        if self.yield_force_n <= max_force_n {
-            pts.push((self.yield_force_n, self.yield_displacement_mm));
-        }
-        pts.push((max_force_n, w_max));
-        self.series_by_force(pts)
-    }
-
     /// Work done on the loading curve from 0 to ω (N·mm): (2/5) F_e ω for ω ≤ ω' (Eq. 2
     /// integrated), plus ∫_{ω'}^{ω} F_ep dω in closed form above (antonyuk module doc). The paper
     /// convention's vertical jump at ω' adds no work (dω = 0).

@@ -37,7 +37,6 @@
 
 use super::error::ContactError;
 use super::hertz;
-use super::series::Series;
 use super::sphere::{finite_or, SphereLaw};
 
 /// Unloading branch from (ω_max, F_max), science.md §3.7 (equations in the module doc).
@@ -155,37 +154,5 @@ impl SphereUnloading {
     /// paper-convention clamp (module doc).
     pub fn branch_top_force_n(&self) -> f64 {
         self.branch_top_force_n
-    }
-
-    /// The unloading curve from (ω_max, F_max) down to (ω_p, 0), uniform in ω, about `samples`
-    /// points (at least 2). Contact radius is the Eq. (6) analogue on the unloading cap,
-    /// √(R_p (ω − ω_p)), which equals Eq. (6) at ω_max.
-    pub fn unloading_curve(&self, samples: usize) -> Series {
-        let n = samples.max(2);
-        let w_p = self.residual_displacement_mm;
-        let span = self.max_displacement_mm - w_p;
-        let r_p = self.unloading_curvature_radius_mm;
-        let radius = |w: f64| (r_p * (w - w_p)).max(0.0).sqrt();
-        let mut s = Series::default();
-        s.push(
-            self.max_force_n,
-            self.max_displacement_mm,
-            radius(self.max_displacement_mm),
-        );
-        if self.branch_top_force_n < self.max_force_n {
-            s.push(
-                self.branch_top_force_n,
-                self.max_displacement_mm,
-                radius(self.max_displacement_mm),
-            );
-        }
-        if span > 0.0 {
-            for i in 1..n {
-                let t = 1.0 - i as f64 / (n - 1) as f64;
-                let w = w_p + span * t;
-                s.push(self.force_n(w), w, radius(w));
-            }
-        }
-        s
     }
 }

@@ -294,16 +294,6 @@ impl PdeSolution {
         self.beta
     }
 
-    /// Whether the data were four curves (option A) rather than positions and derivatives.
-    pub fn is_four_curves(&self) -> bool {
-        self.conditions.iter().all(|c| c.order == 0)
-    }
-
-    /// The parameter values u_k of the four boundary conditions and their derivative order.
-    pub fn condition_parameters(&self) -> [(f64, u32); 4] {
-        self.conditions.map(|c| (c.u, c.order))
-    }
-
     /// Spine coefficients a_00..a_03 (mm), Eq. (10).
     pub fn spine_coefficients(&self) -> [DVec3; 4] {
         self.spine
@@ -443,11 +433,6 @@ impl PdeSolution {
         self.spine_d(u, 1) + su * w
     }
 
-    /// The surface χ(u, v) = χ(u, v, 1), Eq. (9).
-    pub fn surface_point(&self, u: f64, v: f64) -> DVec3 {
-        self.point(u, v, 1.0)
-    }
-
     /// A_n^{(order)}(u) and B_n^{(order)}(u) for mode n (1..=N), order 0..=4 derivatives in u,
     /// from the closed form. `None` for n outside 1..=N.
     pub fn mode_profile(&self, n: usize, u: f64, order: u32) -> Option<(DVec3, DVec3)> {
@@ -467,11 +452,6 @@ impl PdeSolution {
             a_scaled_mm: m.a,
             b_scaled_mm: m.b,
         })
-    }
-
-    /// Remainder coefficients r_1..r_4 at sample v_j in the paper's ordering of Eq. (13).
-    pub fn remainder_coefficients(&self, j: usize) -> Option<[DVec3; 4]> {
-        self.remainder.get(j).map(|r| to_paper(self.beta, r))
     }
 
     /// Height from the spine, Eq. (25) general form: A_0z(1) − A_0z(0) = a_01z + a_02z + a_03z.
@@ -510,26 +490,6 @@ impl PdeSolution {
             max_higher_mode_mm,
             max_remainder_mm,
         }
-    }
-
-    /// The biharmonic operator (∂²_u + ∂²_v)² applied analytically to the truncated series
-    /// (mode n contributes (A_n'''' − 2n²A_n'' + n⁴A_n) cos nv + (…B_n…) sin nv), Eq. (7).
-    /// R is excluded: it is a spectral correction, not a solution of Eq. (7) (science.md §5.4).
-    pub fn biharmonic_residual(&self, u: f64, v: f64) -> DVec3 {
-        let mut acc = DVec3::ZERO;
-        for n in 1..=self.modes() {
-            let nf = n as f64;
-            let d = |k| {
-                self.mode_profile(n, u, k)
-                    .unwrap_or((DVec3::ZERO, DVec3::ZERO))
-            };
-            let ((a0, b0), (a2, b2), (a4, b4)) = (d(0), d(2), d(4));
-            let la = a4 - a2 * (2.0 * nf * nf) + a0 * nf.powi(4);
-            let lb = b4 - b2 * (2.0 * nf * nf) + b0 * nf.powi(4);
-            let (s, c) = (nf * v).sin_cos();
-            acc += la * c + lb * s;
-        }
-        acc
     }
 }
 

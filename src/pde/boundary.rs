@@ -35,7 +35,7 @@ impl BoundaryCurve {
         Self::ellipse(center, radius_mm, radius_mm, samples)
     }
 
-    /// An ellipse (x_0 + a cos v, y_0 + b sin v, z_0): the oval tablet's section.
+    /// An ellipse (x_0 + a cos v, y_0 + b sin v, z_0): an oval section.
     pub fn ellipse(center: DVec3, semi_x_mm: f64, semi_y_mm: f64, samples: usize) -> Self {
         let m = clamp_samples(samples);
         let points = (0..m)

@@ -51,15 +51,6 @@ impl SolidGrid {
         }
     }
 
-    /// The paper's Fig. 5 cut-away: v ∈ [π/2, 2π] at the paper's v spacing π/10 (15 divisions).
-    pub fn paper_cutaway() -> Self {
-        Self {
-            v_divisions: 15,
-            v_start: 0.5 * std::f64::consts::PI,
-            ..Self::paper()
-        }
-    }
-
     /// Number of hexahedral cells n_u·n_w·n_v.
     pub fn cell_count(&self) -> usize {
         self.u_divisions
@@ -128,34 +119,6 @@ impl SolidGrid {
         let v =
             self.v_start + (self.v_end - self.v_start) * k as f64 / self.v_divisions.max(1) as f64;
         (u, v, w)
-    }
-
-    /// The 8 corners of cell (i, j, k) (i along u, j along w, k along v), ordered
-    /// (u,w,v) = (0,0,0), (1,0,0), (1,1,0), (0,1,0), then the same at v_{k+1}. `None` out of range.
-    pub fn cell_corners(
-        &self,
-        solution: &PdeSolution,
-        i: usize,
-        j: usize,
-        k: usize,
-    ) -> Option<[DVec3; 8]> {
-        if i >= self.u_divisions || j >= self.w_divisions || k >= self.v_divisions {
-            return None;
-        }
-        let p = |di: usize, dj: usize, dk: usize| {
-            let (u, v, w) = self.node(i + di, j + dj, k + dk);
-            solution.point(u, v, w)
-        };
-        Some([
-            p(0, 0, 0),
-            p(1, 0, 0),
-            p(1, 1, 0),
-            p(0, 1, 0),
-            p(0, 0, 1),
-            p(1, 0, 1),
-            p(1, 1, 1),
-            p(0, 1, 1),
-        ])
     }
 }
 

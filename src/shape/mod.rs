@@ -193,40 +193,6 @@ pub(crate) fn illinois(
     Ok(0.5 * (lo + hi))
 }
 
-/// An oval (elliptical) flat-faced tablet, beyond the paper: four coaxial ellipses of semi-axes
-/// (a, b) scaled by [0.85, 1, 1, 0.85] (a rounded band) at z_k = k·H/3. Only n = 1 survives, as for
-/// circles, with A_1x = a·s(u) and B_1y = b·s(u).
-pub fn oval_shape(
-    semi_x_mm: f64,
-    semi_y_mm: f64,
-    height_mm: f64,
-    modes: usize,
-    samples: usize,
-) -> Result<TabletShape, PdeError> {
-    let ok = |x: f64| x.is_finite() && x > 0.0;
-    if !(ok(semi_x_mm) && ok(semi_y_mm) && ok(height_mm)) {
-        return Err(PdeError::InvalidShapeInput {
-            reason: "oval semi-axes and height must be positive and finite".into(),
-        });
-    }
-    let scale = [0.85, 1.0, 1.0, 0.85];
-    let curves = [0, 1, 2, 3].map(|k| {
-        let z = height_mm * k as f64 / 3.0;
-        BoundaryCurve::ellipse(
-            DVec3::new(0.0, 0.0, z),
-            semi_x_mm * scale[k],
-            semi_y_mm * scale[k],
-            samples,
-        )
-    });
-    let solution = PdeSolution::solve(&BoundaryConditions::FourCurves(curves), modes)?;
-    Ok(TabletShape {
-        solution,
-        mirrored: false,
-        coaxial_radii_mm: None,
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -119,9 +119,3 @@ pub fn sphere_shape(
         coaxial_radii_mm: Some(radii(rb, rc)),
     })
 }
-
-/// The bulge radius R_b the shape uses (recomputed from the solution's u = 0 circle, ρ_0 = R_b).
-pub fn bulge_radius_mm(shape: &TabletShape) -> f64 {
-    let p = shape.solution.point(0.0, 0.0, 1.0);
-    p.x.hypot(p.y)
-}
