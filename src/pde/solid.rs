@@ -128,7 +128,8 @@ impl Default for SolidGrid {
     }
 }
 
-/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n; n ≤ 16 here).
+/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n; n ≤ 16 here): the crate's one
+/// quadrature rule, used composite through [`composite`].
 pub(crate) fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     let n = n.max(1);
     let mut out = Vec::with_capacity(n);
@@ -157,8 +158,9 @@ pub(crate) fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     out
 }
 
-/// Composite Gauss rule on [a, b] with `panels` panels of `points` points.
-fn composite(a: f64, b: f64, panels: usize, rule: &[(f64, f64)]) -> Vec<(f64, f64)> {
+/// Composite rule on [a, b]: `rule` (nodes and weights on [−1, 1]) on each of `panels` equal
+/// panels, as (node, weight) pairs.
+pub(crate) fn composite(a: f64, b: f64, panels: usize, rule: &[(f64, f64)]) -> Vec<(f64, f64)> {
     let h = (b - a) / panels as f64;
     let mut out = Vec::with_capacity(panels * rule.len());
     for p in 0..panels {
@@ -228,5 +230,36 @@ impl PdeSolution {
         } else {
             0.0
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gauss_legendre_is_exact_to_degree_2n_minus_1() {
+        for n in 1..=16 {
+            let rule = gauss_legendre(n);
+            for k in 0..2 * n {
+                let q: f64 = rule.iter().map(|&(x, w)| w * x.powi(k as i32)).sum();
+                let exact = if k % 2 == 0 {
+                    2.0 / (k + 1) as f64
+                } else {
+                    0.0
+                };
+                assert!((q - exact).abs() < 1e-14, "n {n} k {k}: {q} vs {exact}");
+            }
+        }
+        // The tabulated 4-point rule (Abramowitz & Stegun 25.4.30).
+        let g4 = gauss_legendre(4);
+        let (x, w) = g4
+            .iter()
+            .copied()
+            .fold((0.0_f64, 0.0_f64), |(x, w), (xi, wi)| {
+                (x.max(xi.abs()), if xi.abs() > 0.5 { wi } else { w })
+            });
+        assert!((x - 0.861_136_311_594_052_6).abs() < 1e-15);
+        assert!((w - 0.347_854_845_137_453_9).abs() < 1e-15);
     }
 }

@@ -20,6 +20,7 @@ pub use cylinder::{cylinder_shape, CylinderShapeInput};
 pub use sphere::{sphere_shape, SphereShapeInput};
 
 use crate::mesh::{solid_mesh, TriangleMesh};
+use crate::pde::solid::{composite, gauss_legendre};
 use crate::pde::{BoundaryConditions, BoundaryCurve, PdeError, PdeSolution, SolidGrid};
 use glam::DVec3;
 
@@ -113,28 +114,11 @@ fn coaxial_gram() -> &'static [[f64; 4]; 4] {
             return g; // unreachable for these fixed, well-posed inputs; tests cover the values
         }
         // Composite 4-point Gauss–Legendre on 16 panels: exact to round-off for e^{±2u}·poly.
-        const X: [f64; 4] = [
-            -0.861_136_311_594_052_6,
-            -0.339_981_043_584_856_3,
-            0.339_981_043_584_856_3,
-            0.861_136_311_594_052_6,
-        ];
-        const W: [f64; 4] = [
-            0.347_854_845_137_453_9,
-            0.652_145_154_862_546_1,
-            0.652_145_154_862_546_1,
-            0.347_854_845_137_453_9,
-        ];
-        let panels = 16;
-        for p in 0..panels {
-            let (a, b) = (p as f64 / panels as f64, (p + 1) as f64 / panels as f64);
-            for (x, w) in X.iter().zip(W) {
-                let u = 0.5 * (a + b) + 0.5 * (b - a) * x;
-                let phi: Vec<f64> = cardinal.iter().map(|s| s.point(u, 0.0, 1.0).x).collect();
-                for i in 0..4 {
-                    for j in 0..4 {
-                        g[i][j] += 0.5 * (b - a) * w * phi[i] * phi[j];
-                    }
+        for (u, w) in composite(0.0, 1.0, 16, &gauss_legendre(4)) {
+            let phi: Vec<f64> = cardinal.iter().map(|s| s.point(u, 0.0, 1.0).x).collect();
+            for i in 0..4 {
+                for j in 0..4 {
+                    g[i][j] += w * phi[i] * phi[j];
                 }
             }
         }
