@@ -6,20 +6,22 @@
 //! c' = c √(h/H)                        isochoric uniform radius (frictionless, the paper's case)
 //! c_e = (1 − κ) c' + κ c               end radius: κ = 0 frictionless, κ = 1 ends held at c
 //! ρ(ζ) = c_e + δ_b·4ζ(1 − ζ)           parabolic barrel → ρ_k = (c_e, c_e + 8δ_b/9, c_e + 8δ_b/9, c_e)
-//! δ_b: root of V_PDE(δ_b) = π c² h     (the PDE solid's own volume, Eq. 14)
+//! δ_b: root of V_PDE(δ_b) = π c² h     (the PDE solid's own volume, Eq. 14): quadratic in δ_b
 //! ```
 //!
-//! For the ideal profile δ_b solves (8/15)δ_b² + (4/3)c_e δ_b + c_e² − c²h/H = 0; here it is found
-//! on the M_1-interpolated profile instead. Even at κ = 0 the interpolant of four equal radii is
-//! not exactly constant (a constant is not in span{e^u, u e^u, e^{−u}, u e^{−u}}), so δ_b is a small
-//! correction there too (|δ_b| < 1e-3 c', see tests/shape_cylinder.rs); this keeps the shape
-//! continuous in κ and the volume conserved to 1e-9 relative.
+//! For the ideal profile δ_b solves (8/15)δ_b² + (4/3)c_e δ_b + c_e² − c²h/H = 0; here it is solved
+//! on the M_1-interpolated profile instead, where V is also exactly quadratic in δ_b (the radii are
+//! affine in δ_b and V = π H ρᵀGρ, `coaxial_volume_mm3`), in closed form. Even at κ = 0 the
+//! interpolant of four equal radii is not exactly constant (a constant is not in
+//! span{e^u, u e^u, e^{−u}, u e^{−u}}), so δ_b is a small correction there too (|δ_b| < 1e-3 c',
+//! see tests/shape_cylinder.rs); this keeps the shape continuous in κ and the volume conserved to
+//! round-off.
 //!
 //! Validity: 0.02 h ≤ H ≤ 4 h, κ ∈ [0, 1]; outside these a typed error.
 //!
 //! References: paper.md Fig. 4(a, b), Eqs. (1), (25), (26); science.md §6.2.
 
-use super::{coaxial_circles, coaxial_volume_mm3, illinois, TabletShape};
+use super::{coaxial_circles, coaxial_gram, TabletShape};
 use crate::pde::PdeError;
 use std::f64::consts::PI;
 
@@ -75,47 +77,39 @@ pub fn cylinder_shape(
     let c_uniform = c * (h0 / h).sqrt(); // isochoric, frictionless
     let c_end = (1.0 - kappa) * c_uniform + kappa * c;
     let target = PI * c * c * h0;
-    let solve = |d: f64| coaxial_circles(h, radii(c_end, d), modes, samples);
-    let g = |d: f64| -> Result<f64, PdeError> {
-        Ok(coaxial_volume_mm3(h, radii(c_end, d)) / target - 1.0)
-    };
 
-    // Bracket δ_b from 0 outwards; the middle radius must stay positive.
-    let floor = -9.0 / 8.0 * c_end * 0.999;
-    let (mut lo, mut hi) = (0.0, 0.0);
-    let g0 = g(0.0)?;
-    if g0 < 0.0 {
-        hi = 0.05 * c_end;
-        let mut tries = 0;
-        while g(hi)? < 0.0 {
-            lo = hi;
-            hi *= 2.0;
-            tries += 1;
-            if tries > 60 {
-                return Err(PdeError::VolumeNotConserved {
-                    reason: "no bracket for δ_b".into(),
-                });
-            }
-        }
-    } else if g0 > 0.0 {
-        lo = -0.05 * c_end;
-        while g(lo)? > 0.0 {
-            hi = lo;
-            if lo <= floor {
-                return Err(PdeError::VolumeNotConserved {
-                    reason: format!("the ends at {c_end} mm hold more than the tablet's volume"),
-                });
-            }
-            lo = (2.0 * lo).max(floor);
-        }
-    }
-    let d = if g0 == 0.0 {
-        0.0
-    } else {
-        illinois(&g, lo, hi, 1e-13 * c)?
+    // V(δ_b) = π H ρᵀGρ exactly for coaxial circles (`coaxial_volume_mm3`: the solid is one of
+    // revolution and the radius profile is linear in the radii ρ_k), and ρ = c_e·e + δ_b·f is
+    // affine in δ_b (e = (1, 1, 1, 1), f = (0, 8/9, 8/9, 0)). So V(δ_b) = π c² h is the quadratic
+    // A δ_b² + B δ_b + C = 0, solved in closed form instead of by a root find.
+    let g = coaxial_gram();
+    let form = |x: &[f64; 4], y: &[f64; 4]| -> f64 {
+        (0..4)
+            .map(|i| (0..4).map(|j| x[i] * g[i][j] * y[j]).sum::<f64>())
+            .sum()
     };
+    let (e, f) = ([1.0; 4], radii(0.0, 1.0));
+    let qa = form(&f, &f);
+    let qb = 2.0 * c_end * form(&e, &f);
+    let qc = c_end * c_end * form(&e, &e) - target / (PI * h);
+    let disc = qb * qb - 4.0 * qa * qc;
+    if disc.is_nan() || disc < 0.0 {
+        return Err(PdeError::VolumeNotConserved {
+            reason: format!("no barrel δ_b gives the volume with ends at {c_end} mm"),
+        });
+    }
+    // The root through δ_b = 0 at C = 0, without cancellation: q = −(B + sgn(B)√disc)/2, δ_b = C/q
+    // (B > 0: c_e > 0 and the cardinal functions' e·G·f > 0).
+    let q = -0.5 * (qb + qb.signum() * disc.sqrt());
+    let d = if qc == 0.0 { 0.0 } else { qc / q };
+    // The middle radius c_e + 8δ_b/9 must stay positive.
+    if !(d.is_finite() && d > -9.0 / 8.0 * c_end * 0.999) {
+        return Err(PdeError::VolumeNotConserved {
+            reason: format!("the ends at {c_end} mm hold more than the tablet's volume"),
+        });
+    }
     Ok(TabletShape {
-        solution: solve(d)?,
+        solution: coaxial_circles(h, radii(c_end, d), modes, samples)?,
         mirrored: false,
         coaxial_radii_mm: Some(radii(c_end, d)),
     })

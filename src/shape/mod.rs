@@ -9,7 +9,8 @@
 //! ```
 //!
 //! Files: [`sphere`] (§6.1, hemisphere mirrored), [`cylinder`] (§6.2, uniform or barrelled).
-//! The volume root find is the Illinois variant of regula falsi on a sign-changing bracket.
+//! The sphere's volume root find is the Illinois variant of regula falsi on a sign-changing
+//! bracket; the cylinder's volume is quadratic in its one free parameter, solved in closed form.
 //!
 //! References: paper.md §3 (Fig. 4–6, Eqs. 16–26); science.md §§5.6, 6.
 
