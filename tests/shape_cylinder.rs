@@ -2,7 +2,7 @@
 //! continuity, errors.
 
 mod common;
-use common::is_closed;
+use common::{is_closed, sectional_volume_mm3};
 
 use std::f64::consts::PI;
 use tablet_crushing_lab::pde::SolidGrid;
@@ -43,6 +43,36 @@ fn volume_is_conserved_for_every_friction() {
     }
     println!("worst cylinder volume error: {worst:.1e}");
     assert!(worst < 1e-8);
+}
+
+/// The conserved volume measured without the library's volume code (which gives δ_b): (a) a
+/// quadrature of the solid's section areas from its surface points alone (tests/common), to 1e-8
+/// of π c² h; (b) the enclosed volume of the closed triangle mesh (divergence theorem) on a
+/// 128 × 1 × 512 grid, an inscribed polyhedron: below π c² h by less than 2e-4.
+#[test]
+fn volume_is_conserved_by_independent_measures() {
+    let v0 = PI * 25.0 * 4.0;
+    let fine = SolidGrid {
+        u_divisions: 128,
+        w_divisions: 1,
+        v_divisions: 512,
+        ..SolidGrid::paper()
+    };
+    for kappa in [0.0, 0.5, 1.0] {
+        for stroke in [-1.0, 0.0, 1.0, 2.0] {
+            let s = cyl(stroke, kappa);
+            let quad = sectional_volume_mm3(&s, 100, 32) / v0 - 1.0;
+            assert!(
+                quad.abs() < 1e-8,
+                "κ = {kappa}, Δ = {stroke}: quadrature {quad:e}"
+            );
+            let mesh = s.mesh(&fine).enclosed_volume_mm3() / v0 - 1.0;
+            assert!(
+                mesh < 0.0 && mesh > -2e-4,
+                "κ = {kappa}, Δ = {stroke}: mesh {mesh:e}"
+            );
+        }
+    }
 }
 
 #[test]

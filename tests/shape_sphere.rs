@@ -2,7 +2,7 @@
 //! the zero-force sphere's radial error, continuity in ω, errors.
 
 mod common;
-use common::{bulge_radius_mm, is_closed, paper_cutaway};
+use common::{bulge_radius_mm, is_closed, paper_cutaway, sectional_volume_mm3};
 
 use glam::DVec3;
 use std::f64::consts::PI;
@@ -46,6 +46,38 @@ fn volume_is_conserved_from_zero_to_large_strain() {
     }
     println!("worst sphere volume error over ω ∈ [0, 1.6 r_s]: {worst:.1e}");
     assert!(worst < 1e-8);
+}
+
+/// The conserved volume measured without the library's volume code (which the R_b root find
+/// drives): (a) a quadrature of the solid's section areas from its surface points alone
+/// (tests/common, Green + midpoint/Richardson, accurate to ~1e-10 here), to 1e-8 of 4/3 π r_s³;
+/// (b) the enclosed volume of the closed triangle mesh (divergence theorem) on a 128 × 1 × 512
+/// grid, an inscribed polyhedron: below 4/3 π r_s³ by less than 2e-4 (chords in u and v).
+#[test]
+fn volume_is_conserved_by_independent_measures() {
+    let rs = 0.7;
+    let v0 = 4.0 / 3.0 * PI * rs * rs * rs;
+    let fine = SolidGrid {
+        u_divisions: 128,
+        w_divisions: 1,
+        v_divisions: 512,
+        ..SolidGrid::paper()
+    };
+    for omega in [0.0, 0.35, 0.7, 1.12] {
+        for rc in [eq6(rs, omega), geometric(rs, omega)] {
+            let s = shape(rs, omega, rc);
+            let quad = sectional_volume_mm3(&s, 100, 32) / v0 - 1.0;
+            assert!(
+                quad.abs() < 1e-8,
+                "ω = {omega}, r_c = {rc}: quadrature {quad:e}"
+            );
+            let mesh = s.mesh(&fine).enclosed_volume_mm3() / v0 - 1.0;
+            assert!(
+                mesh < 0.0 && mesh > -2e-4,
+                "ω = {omega}, r_c = {rc}: mesh {mesh:e}"
+            );
+        }
+    }
 }
 
 #[test]

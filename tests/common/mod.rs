@@ -216,3 +216,35 @@ fn series(points: impl IntoIterator<Item = (f64, f64, f64)>) -> Series {
     }
     s
 }
+
+/// Volume of a tablet whose sections u = const are plane curves at height z(u) (true for the
+/// coaxial sphere and cylinder shapes), measured from the solid's surface points alone, without
+/// the library's volume code: V = ∫₀¹ A(u) z'(u) du with the section area
+/// A(u) = ½ ∮ (x y_v − y x_v) dv (Green's theorem). The midpoint rule on `nu` and 2·`nu` panels in
+/// u, combined by one Richardson step (error O(nu⁻⁴)); the trapezoid rule on `nv` points in v
+/// (spectrally accurate for the periodic integrand); derivatives by central differences of
+/// `point`. × 2 for the mirrored hemisphere.
+pub fn sectional_volume_mm3(shape: &TabletShape, nu: usize, nv: usize) -> f64 {
+    let sol = &shape.solution;
+    let h = 1e-6;
+    let tau = std::f64::consts::TAU;
+    let midpoint = |nu: usize| {
+        let mut v = 0.0;
+        for i in 0..nu {
+            let u = (i as f64 + 0.5) / nu as f64;
+            let mut area = 0.0;
+            for k in 0..nv {
+                let t = tau * k as f64 / nv as f64;
+                let p = sol.point(u, t, 1.0);
+                let pv = (sol.point(u, t + h, 1.0) - sol.point(u, t - h, 1.0)) / (2.0 * h);
+                area += 0.5 * (p.x * pv.y - p.y * pv.x);
+            }
+            area *= tau / nv as f64;
+            let dz = (sol.point(u + h, 0.0, 0.0).z - sol.point(u - h, 0.0, 0.0).z) / (2.0 * h);
+            v += area * dz / nu as f64;
+        }
+        v
+    };
+    let v = (4.0 * midpoint(2 * nu) - midpoint(nu)) / 3.0;
+    v * if shape.mirrored { 2.0 } else { 1.0 }
+}
