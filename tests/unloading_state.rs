@@ -2,8 +2,8 @@
 //! at F_max, ends at F = 0 with the residual displacement of science.md §3.7, the shape follows
 //! it (height Eq. 25 grows back), and a cylinder retraces Eq. 1.
 
-use tablet_crushing_lab::contact::{Regime, SphereLaw};
-use tablet_crushing_lab::model::{compute_state, unloading_point};
+use tablet_crushing_lab::contact::{Regime, Shape, SphereLaw, SphereMaterial, YieldConvention};
+use tablet_crushing_lab::model::compute_state;
 use tablet_crushing_lab::params::{parse_query, update, Params};
 
 fn state(q: &str) -> tablet_crushing_lab::model::State {
@@ -45,8 +45,78 @@ fn unloading_ends_at_the_residual_displacement_of_the_core() {
         let loading = law.displacement_mm(f).unwrap();
         assert!(s.displacement_mm >= loading - 1e-12, "F = {f}");
         assert!(s.displacement_mm >= last);
-        assert_eq!(s.displacement_mm, unloading_point(&unl, f).displacement_mm);
+        assert_eq!(s.displacement_mm, unl.displacement_mm(f));
         last = s.displacement_mm;
+    }
+}
+
+/// `compute_state` on the unloading branch against science.md §3.7 written out here from the
+/// loading law's ω_max and E* (not through the model's unloading code): a_p = √(r_s ω_max/2),
+/// R_p = 4E* a_p³/(3F_max), ω_p = ω_max − 2a_p²/R_p, ω(F) = ω_p + (3F/(E*√(2R_p)))^{2/3}; the flat
+/// (Eq. 26 of the solid) √(R_p (ω − ω_p)) and the height (Eq. 25) 2r_s − ω. Also against the
+/// contact API directly: `SphereUnloading`'s ω_p and R_p, and its F(ω) at the state's ω gives F.
+#[test]
+fn unloading_state_follows_the_contact_law_of_science_3_7() {
+    let base = Params::default();
+    assert_eq!(base.shape, Shape::Sphere);
+    let material = SphereMaterial {
+        radius_mm: base.radius_mm,
+        youngs_modulus_mpa: base.youngs_modulus_mpa,
+        poisson_ratio: base.poisson_ratio,
+        micro_yield_strength_mpa: base.micro_yield_strength_mpa,
+    };
+    let rs = material.radius_mm;
+    for convention in [YieldConvention::Continuous, YieldConvention::Paper] {
+        let law = SphereLaw::new(material, convention).unwrap();
+        let e_star = law.effective_modulus_mpa();
+        // Far enough past yield that the §3.7 formula applies in both conventions (ω_p > 0).
+        let f_max = 20.0 * law.yield_force_n();
+        let w_max = law.displacement_mm(f_max).unwrap();
+        let a_p = (rs * w_max / 2.0).sqrt();
+        let r_p = 4.0 * e_star * a_p.powi(3) / (3.0 * f_max);
+        let w_p = w_max - 2.0 * a_p * a_p / r_p;
+        assert!(
+            w_p > 0.0 && r_p > rs,
+            "{convention:?}: ω_p {w_p}, R_p {r_p}"
+        );
+        let unl = law.unloading_from(f_max).unwrap();
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+        assert!(rel(unl.residual_displacement_mm, w_p) < 1e-12);
+        assert!(rel(unl.unloading_curvature_radius_mm, r_p) < 1e-12);
+        for i in 0..=10 {
+            let f = f_max * i as f64 / 10.0 * (1.0 - 1e-9);
+            let p = Params {
+                force_n: f,
+                unload_from_n: f_max,
+                yield_convention: convention,
+                ..base.clone()
+            };
+            let (state, shape) = compute_state(&p).unwrap();
+            assert!(state.unloading_branch, "F = {f}");
+            let w = w_p + (3.0 * f / (e_star * (2.0 * r_p).sqrt())).powf(2.0 / 3.0);
+            let flat = (r_p * (w - w_p)).sqrt();
+            assert!(
+                rel(state.displacement_mm, w) < 1e-12,
+                "F = {f}: ω {}",
+                state.displacement_mm
+            );
+            assert!(
+                (state.contact_radius_mm - flat).abs() < 1e-12 * rs,
+                "F = {f}"
+            );
+            assert!(
+                (shape.contact_radius_mm() - flat).abs() < 1e-9 * rs,
+                "F = {f}: Eq. 26"
+            );
+            assert!(
+                (shape.full_height_mm() - (2.0 * rs - w)).abs() < 1e-12 * rs,
+                "Eq. 25"
+            );
+            assert!(
+                (unl.force_n(state.displacement_mm) - f).abs() < 1e-9 * f_max,
+                "F = {f}"
+            );
+        }
     }
 }
 
