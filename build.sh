@@ -5,7 +5,7 @@
 #   ./build.sh serve [P]  build, then serve http://127.0.0.1:${P:-8000}/ (or PORT=P)
 #   ./build.sh test       everything CI runs: fmt, clippy (host + wasm32), cargo test,
 #                         wasm-bindgen-test in headless Chromium, browser end-to-end tests
-#   ./build.sh bench      the performance table (see README)
+#   ./build.sh bench      the performance table (see README); builds the page with --features bench
 #
 # On a fresh machine it installs what is missing (rustup target, wasm-bindgen CLI at the exact
 # version in Cargo.lock, Debian packages, npm ci) and skips whatever is already there.
@@ -103,11 +103,12 @@ bindgen_opt() {
 }
 
 build() {
+  # Extra cargo arguments (the bench's --features bench) go to the wasm build.
   ensure_rust
   ensure_wasm_bindgen
   ensure_npm
-  log "cargo build --release --target $WASM_TARGET"
-  cargo build --lib --release --target "$WASM_TARGET"
+  log "cargo build --release --target $WASM_TARGET $*"
+  cargo build --lib --release --target "$WASM_TARGET" "$@"
   bindgen_opt "target/$WASM_TARGET/release/$CRATE.wasm" "$PKG_DIR" "$CRATE"
   # Charting library from npm, served beside the shell (no bundler).
   mkdir -p "$VENDOR_DIR"
@@ -160,7 +161,10 @@ build_floor() {
 bench() {
   ensure_rust
   ensure_browser
-  build
+  # tests/bench/run.mjs calls the bench exports (src/web/bench.rs) on the page's own module
+  # instance (the memory figure is the page's), so the page itself is built with them here;
+  # a plain ./build.sh builds it without again.
+  build --features bench
   build_floor
   node tests/bench/run.mjs
 }

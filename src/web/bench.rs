@@ -1,6 +1,7 @@
 //! Entry points for `./build.sh bench` (tests/bench/run.mjs): the workloads of benches/core.rs,
 //! run inside the browser, timed from JS with performance.now() around each call. Each returns a
-//! checksum of its outputs so that no work can be optimised away. Not used by the page.
+//! checksum of its outputs so that no work can be optimised away. Not used by the page, and
+//! compiled only with the cargo feature `bench` (which `./build.sh bench` turns on).
 
 use wasm_bindgen::prelude::*;
 

@@ -3,6 +3,7 @@
 //! [`params::parse`] path whatever their source (URL, control, scripting API). No panic crosses
 //! into JS unannounced: a hook reports it to the page before the module traps.
 
+#[cfg(feature = "bench")]
 mod bench;
 mod dto;
 mod renderer;
