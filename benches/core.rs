@@ -7,7 +7,8 @@
 //!   changes), and the two halves apart. The force cycles through 16 values of the slider's range,
 //!   as in a drag; src/web/bench.rs runs the same workloads in the browser.
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use std::hint::black_box;
 use std::time::Duration;
 use tablet_crushing_lab::model;
 use tablet_crushing_lab::params::{self, Params};
