@@ -15,7 +15,8 @@
 //!
 //! Storage: coefficients are kept in the scaled basis (no overflow for any n, entries ≤ 1); the
 //! paper's a_n1..a_n4 are available converted through [`PdeSolution::mode_coefficients`]. Each 4×4
-//! system is row-equilibrated and solved by Gaussian elimination with partial pivoting; in the
+//! matrix is row-equilibrated and LU-factored with partial pivoting once, then back-substituted for
+//! each right-hand side (A_n and B_n; R at all M samples share M_β); in the
 //! scaled basis the equilibrated matrices stay well conditioned for every n (the raw M_n of the
 //! paper basis grow like e^{2n}: cond₂ 329 at n = 1, 2.6e6 at n = 10, science.md §5.3).
 //!
@@ -66,44 +67,70 @@ fn dot4(row: &[f64; 4], c: &[DVec3; 4]) -> DVec3 {
     c[0] * row[0] + c[1] * row[1] + c[2] * row[2] + c[3] * row[3]
 }
 
-/// Solve a 4×4 system with a 3-vector right-hand side (x, y, z independently): row
-/// equilibration, then Gaussian elimination with partial pivoting. `None` when singular.
-pub(crate) fn solve4(m: [[f64; 4]; 4], rhs: [DVec3; 4]) -> Option<[DVec3; 4]> {
-    let (mut a, mut b) = (m, rhs);
-    for i in 0..4 {
-        let s = a[i].iter().fold(0.0_f64, |acc, x| acc.max(x.abs()));
-        if !(s.is_finite() && s > 0.0) {
-            return None;
-        }
-        a[i].iter_mut().for_each(|x| *x /= s);
-        b[i] /= s;
-    }
-    for col in 0..4 {
-        let piv = (col..4).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
-        // Rows are equilibrated to max 1, so a pivot this small means rank deficiency.
-        if a[piv][col].abs() < 1e-13 {
-            return None;
-        }
-        a.swap(col, piv);
-        b.swap(col, piv);
-        for r in col + 1..4 {
-            let f = a[r][col] / a[col][col];
-            let pivot_row = a[col];
-            for (x, p) in a[r].iter_mut().zip(pivot_row).skip(col) {
-                *x -= f * p;
+/// A 4×4 matrix factored once (row equilibration, then LU with partial pivoting), to solve for
+/// several 3-vector right-hand sides (x, y, z independently) by back-substitution: the spine,
+/// A_n and B_n of one mode, and R at every sample v_j share their matrix.
+pub(crate) struct Lu4 {
+    /// U on and above the diagonal, the multipliers of L below it (rows in pivoted order).
+    lu: [[f64; 4]; 4],
+    /// Row `i` of the pivoted system is row `perm[i]` of the original.
+    perm: [usize; 4],
+    /// The equilibration factor of each original row.
+    scale: [f64; 4],
+}
+
+impl Lu4 {
+    /// `None` when singular (a pivot below 1e-13 after equilibration to max 1 per row).
+    pub(crate) fn factor(m: [[f64; 4]; 4]) -> Option<Self> {
+        let mut a = m;
+        let mut scale = [0.0; 4];
+        for i in 0..4 {
+            let s = a[i].iter().fold(0.0_f64, |acc, x| acc.max(x.abs()));
+            if !(s.is_finite() && s > 0.0) {
+                return None;
             }
-            b[r] -= b[col] * f;
+            a[i].iter_mut().for_each(|x| *x /= s);
+            scale[i] = s;
         }
-    }
-    let mut x = [DVec3::ZERO; 4];
-    for r in (0..4).rev() {
-        let mut acc = b[r];
-        for c in r + 1..4 {
-            acc -= x[c] * a[r][c];
+        let mut perm = [0, 1, 2, 3];
+        for col in 0..4 {
+            let piv = (col..4).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
+            // Rows are equilibrated to max 1, so a pivot this small means rank deficiency.
+            if a[piv][col].abs() < 1e-13 {
+                return None;
+            }
+            a.swap(col, piv);
+            perm.swap(col, piv);
+            for r in col + 1..4 {
+                let f = a[r][col] / a[col][col];
+                let pivot_row = a[col];
+                for (x, p) in a[r].iter_mut().zip(pivot_row).skip(col + 1) {
+                    *x -= f * p;
+                }
+                a[r][col] = f;
+            }
         }
-        x[r] = acc / a[r][r];
+        Some(Self { lu: a, perm, scale })
     }
-    x.iter().all(|v| v.is_finite()).then_some(x)
+
+    /// The solution for one right-hand side; `None` when not finite.
+    pub(crate) fn solve(&self, rhs: [DVec3; 4]) -> Option<[DVec3; 4]> {
+        let mut b = self.perm.map(|i| rhs[i] / self.scale[i]);
+        for r in 1..4 {
+            for c in 0..r {
+                b[r] -= b[c] * self.lu[r][c];
+            }
+        }
+        let mut x = [DVec3::ZERO; 4];
+        for r in (0..4).rev() {
+            let mut acc = b[r];
+            for (xc, l) in x.iter().zip(self.lu[r]).skip(r + 1) {
+                acc -= *xc * l;
+            }
+            x[r] = acc / self.lu[r][r];
+        }
+        x.iter().all(|v| v.is_finite()).then_some(x)
+    }
 }
 
 /// One mode's scaled coefficients (see the module doc): `a` for A_n, `b` for B_n.
@@ -230,17 +257,22 @@ impl PdeSolution {
 
         // Spine, Eq. (10): Vandermonde rows (option A) or the option-B rows (science.md §5.3).
         let rows = conditions.map(|c| poly_row(c.u, c.order));
-        let spine = solve4(rows, [0, 1, 2, 3].map(|k| fs[k].mean))
+        let spine = Lu4::factor(rows)
+            .and_then(|lu| lu.solve([0, 1, 2, 3].map(|k| fs[k].mean)))
             .ok_or(PdeError::Singular { what: "spine" })?;
 
         // Modes, Eq. (11)–(12), in the scaled basis (science.md §5.3).
         let mut mode_list = Vec::with_capacity(modes);
         for n in 1..=modes {
             let rows = conditions.map(|c| basis(n as f64, c.u, c.order));
-            let a = solve4(rows, [0, 1, 2, 3].map(|k| fs[k].cos[n - 1]))
-                .ok_or(PdeError::Singular { what: "mode" })?;
-            let b = solve4(rows, [0, 1, 2, 3].map(|k| fs[k].sin[n - 1]))
-                .ok_or(PdeError::Singular { what: "mode" })?;
+            let singular = PdeError::Singular { what: "mode" };
+            let lu = Lu4::factor(rows).ok_or(singular.clone())?;
+            let a = lu
+                .solve([0, 1, 2, 3].map(|k| fs[k].cos[n - 1]))
+                .ok_or(singular.clone())?;
+            let b = lu
+                .solve([0, 1, 2, 3].map(|k| fs[k].sin[n - 1]))
+                .ok_or(singular)?;
             mode_list.push(Mode { a, b });
         }
 
@@ -256,7 +288,10 @@ impl PdeSolution {
         // Remainder, Eq. (13) with β = N + 1: the residual of the truncated series at each sample.
         // The truncated series at each condition's (u_k, order_k), from its u factors (once per
         // condition) and sin nv, cos nv (once per sample): the same sums as `modes_d`.
-        let rows = conditions.map(|c| basis(beta, c.u, c.order));
+        // M_β is the same for every sample: factored once, back-substituted M times.
+        let singular = PdeError::Singular { what: "remainder" };
+        let m_beta =
+            Lu4::factor(conditions.map(|c| basis(beta, c.u, c.order))).ok_or(singular.clone())?;
         let spine_k = conditions.map(|c| sol.spine_d(c.u, c.order));
         let profiles_k = conditions.map(|c| sol.mode_factors(c.u, c.order));
         let mut trig = Vec::with_capacity(modes);
@@ -272,7 +307,7 @@ impl PdeSolution {
                 }
                 curves[k].points[j] - spine_k[k] - acc
             });
-            let r = solve4(rows, delta).ok_or(PdeError::Singular { what: "remainder" })?;
+            let r = m_beta.solve(delta).ok_or(singular.clone())?;
             remainder.push(r);
         }
         sol.remainder = remainder;
@@ -497,6 +532,34 @@ impl PdeSolution {
 mod tests {
     use super::*;
     use crate::pde::boundary::fig3_rectangles;
+
+    #[test]
+    fn lu4_factored_once_solves_every_right_hand_side() {
+        // M_β of option A (rows φ(u_k), β = 6) and of option B (values and derivatives).
+        for rows in [
+            [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0].map(|u| basis(6.0, u, 0)),
+            [(0.0, 0), (1.0, 0), (0.0, 1), (1.0, 1)].map(|(u, k)| basis(3.0, u, k)),
+        ] {
+            let lu = Lu4::factor(rows).expect("regular");
+            for j in 0..5 {
+                let rhs =
+                    [0, 1, 2, 3].map(|k| DVec3::new(k as f64 - j as f64, 0.5 * j as f64, 1e3));
+                let x = lu.solve(rhs).unwrap();
+                for k in 0..4 {
+                    let mx = dot4(&rows[k], &x);
+                    assert!(
+                        (mx - rhs[k]).abs().max_element() < 1e-9,
+                        "{mx} vs {}",
+                        rhs[k]
+                    );
+                }
+            }
+        }
+        let mut singular = [[1.0, 2.0, 3.0, 4.0]; 4];
+        singular[1] = [0.0, 1.0, 0.0, 1.0];
+        assert!(Lu4::factor(singular).is_none());
+        assert!(Lu4::factor([[0.0; 4]; 4]).is_none());
+    }
 
     #[test]
     fn point_grid_equals_point_bit_for_bit() {
