@@ -175,3 +175,35 @@ fn line_continuations_are_joined() {
     let c = read_obj(text).unwrap();
     assert_eq!(c[0].points.len(), 3);
 }
+
+/// Our reader against the independent obj-rs parser (its raw `l` elements over its f32
+/// positions) on files it accepts: the same polylines over the same vertices.
+#[test]
+fn reader_agrees_with_obj_rs() {
+    let written = write_obj(&fig3_rectangles(24));
+    let hand = "# comments, groups, relative and v/vt indices, a continuation\n\
+                o curves\nv 0 0 0\nv 1 0 0\nv 0 1 0 # third\nvt 0 0\nvt 1 0\nvt 0 1\n\
+                g tri\nl 1/1 2/2 3/3 1/1\n\
+                v 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nl -4 -3 \\\n -2 -1\n\
+                f 1 2 3\n";
+    for text in [written.as_str(), hand] {
+        let ours = read_obj(text).unwrap();
+        let raw = ::obj::raw::parse_obj(text.as_bytes()).expect("obj-rs parses it");
+        assert_eq!(ours.len(), raw.lines.len());
+        for (curve, line) in ours.iter().zip(&raw.lines) {
+            let mut idx: Vec<usize> = match line {
+                ::obj::raw::object::Line::P(v) => v.clone(),
+                ::obj::raw::object::Line::PT(v) => v.iter().map(|&(p, _)| p).collect(),
+            };
+            if idx.first() == idx.last() {
+                idx.pop();
+            }
+            assert_eq!(curve.points.len(), idx.len());
+            for (p, &i) in curve.points.iter().zip(&idx) {
+                let q = raw.positions[i];
+                let q = DVec3::new(q.0 as f64, q.1 as f64, q.2 as f64);
+                assert!((*p - q).abs().max_element() <= 1e-6 * (1.0 + p.abs().max_element()));
+            }
+        }
+    }
+}

@@ -5,13 +5,10 @@
 //! l i_1 i_2 … i_M i_1  one closed polyline; a repeated last index closes it and is dropped
 //! ```
 //!
-//! Parsing uses the `obj-rs` crate's raw parser (`obj::raw::parse_obj`), which keeps `l` elements
-//! as polylines (`tobj` folds `l` into its face list and so cannot tell a polyline from a polygon).
-//! Two things of obj-rs are covered here by a line-numbered pre-scan of the same statements:
-//! its errors carry no line number, and its free-form statements (`cstype`, `curv`, `bmat`, …)
-//! are `unimplemented!()`, i.e. they panic, so the pre-scan rejects every statement outside the
-//! polygonal subset before obj-rs sees the text. obj-rs stores positions as f32; the curves keep
-//! the pre-scan's f64 coordinates so that a write → read round trip is exact.
+//! A small reader of just these two statements, each error with its 1-based line number; the
+//! other statements of polygonal OBJ (`f`, `vt`, `o`, `g`, …) are skipped, free-form geometry
+//! (`cstype`, `curv`, …) is rejected. Coordinates are read as f64, so a write → read round trip
+//! is exact. tests/pde_obj.rs cross-checks the reader against the `obj-rs` crate.
 //!
 //! References: Wavefront OBJ specification (v, l, f statements); paper.md §3 ("These curves are
 //! saved in external .OBJ files").
@@ -22,8 +19,7 @@ use glam::DVec3;
 use std::fmt;
 use std::fmt::Write as _;
 
-/// A malformed OBJ text: the 1-based line and the reason. Line 0 means the whole file (an error
-/// reported by obj-rs that the pre-scan did not attribute to a line).
+/// A malformed OBJ text: the 1-based line and the reason.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObjError {
     pub line: usize,
@@ -32,11 +28,7 @@ pub struct ObjError {
 
 impl fmt::Display for ObjError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.line == 0 {
-            write!(f, "OBJ file: {}", self.reason)
-        } else {
-            write!(f, "OBJ line {}: {}", self.line, self.reason)
-        }
+        write!(f, "OBJ line {}: {}", self.line, self.reason)
     }
 }
 
@@ -49,48 +41,43 @@ fn err<T>(line: usize, reason: impl Into<String>) -> Result<T, ObjError> {
     })
 }
 
-/// The same comment stripping as obj-rs's lexer: everything from '#' on.
+/// Comment stripping: everything from '#' on.
 fn strip_comment(line: &str) -> &str {
     line.find('#').map_or(line, |i| &line[..i])
 }
 
-/// A 1-based (or negative, relative) OBJ index checked against the `count` items defined so far.
-fn check_index(tok: &str, count: usize, kind: &str, line: usize) -> Result<usize, ObjError> {
+/// A 1-based (or negative, relative) OBJ vertex index checked against the `count` defined so far.
+fn check_index(tok: &str, count: usize, line: usize) -> Result<usize, ObjError> {
     if tok.is_empty() {
-        return err(line, format!("missing {kind} index"));
+        return err(line, "missing vertex index");
     }
     let Ok(idx) = tok.parse::<i64>() else {
-        return err(line, format!("bad {kind} index '{tok}'"));
+        return err(line, format!("bad vertex index '{tok}'"));
     };
     let n = count as i64;
     if idx == 0 || idx > n || idx < -n {
         return err(
             line,
-            format!("{kind} index {idx} out of range ({count} defined before this line)"),
+            format!("vertex index {idx} out of range ({count} defined before this line)"),
         );
     }
     Ok(if idx > 0 { idx - 1 } else { n + idx } as usize)
 }
 
-struct Scan {
-    vertices: Vec<DVec3>,
-    /// Line number of each `l` statement, in order.
-    polyline_lines: Vec<usize>,
-    last_line: usize,
-}
+/// Statements of polygonal OBJ that carry nothing for curves: skipped.
+const SKIPPED: [&str; 10] = ["vt", "vn", "vp", "f", "fo", "p", "o", "s", "mg", "mtllib"];
 
-/// Line-numbered validation of every statement, mirroring what obj-rs accepts.
-fn scan(text: &str) -> Result<Scan, ObjError> {
+/// Curves with the line number of each polyline, and the file's last line.
+fn read_with_lines(text: &str) -> Result<(Vec<BoundaryCurve>, Vec<usize>, usize), ObjError> {
     let mut vertices = Vec::new();
-    let (mut n_vt, mut n_vn) = (0usize, 0usize);
-    let mut polyline_lines = Vec::new();
+    let (mut curves, mut curve_lines) = (Vec::new(), Vec::new());
     let mut lines = text.lines().enumerate();
     let mut last_line = 0;
     while let Some((i, raw)) = lines.next() {
         let line = i + 1;
         last_line = line;
         let mut buf = strip_comment(raw).to_string();
-        // Backslash continuation, as obj-rs's lexer joins it.
+        // Backslash continuation joins the next line.
         while let Some(stripped) = buf.strip_suffix('\\') {
             let mut joined = stripped.to_string();
             joined.push(' ');
@@ -107,32 +94,22 @@ fn scan(text: &str) -> Result<Scan, ObjError> {
         let Some((&stmt, args)) = toks.split_first() else {
             continue;
         };
-        let numbers = |want: &[usize], what: &str| -> Result<Vec<f64>, ObjError> {
-            if !want.contains(&args.len()) {
-                return err(
-                    line,
-                    format!("{what} needs {want:?} numbers, found {}", args.len()),
-                );
-            }
-            args.iter()
-                .map(|a| match a.parse::<f64>() {
-                    Ok(x) if x.is_finite() => Ok(x),
-                    _ => err(line, format!("bad number '{a}' in {what}")),
-                })
-                .collect()
-        };
         match stmt {
             "v" => {
-                let c = numbers(&[3, 4], "vertex")?;
-                vertices.push(DVec3::new(c[0], c[1], c[2]));
-            }
-            "vt" => {
-                numbers(&[1, 2, 3], "texture coordinate")?;
-                n_vt += 1;
-            }
-            "vn" => {
-                numbers(&[3], "normal")?;
-                n_vn += 1;
+                if !(3..=4).contains(&args.len()) {
+                    return err(
+                        line,
+                        format!("vertex needs 3 or 4 numbers, found {}", args.len()),
+                    );
+                }
+                let mut c = [0.0; 3];
+                for (x, a) in c.iter_mut().zip(args) {
+                    *x = match a.parse::<f64>() {
+                        Ok(x) if x.is_finite() => x,
+                        _ => return err(line, format!("bad number '{a}' in vertex")),
+                    };
+                }
+                vertices.push(DVec3::from(c));
             }
             "l" => {
                 if args.len() < 2 {
@@ -144,64 +121,41 @@ fn scan(text: &str) -> Result<Scan, ObjError> {
                         ),
                     );
                 }
-                let parts0 = args[0].split('/').count();
+                let mut idx = Vec::with_capacity(args.len());
                 for a in args {
-                    let parts: Vec<&str> = a.split('/').collect();
-                    check_index(parts[0], vertices.len(), "vertex", line)?;
-                    if parts.len() > 2 || parts.len() != parts0 {
-                        return err(
-                            line,
-                            format!("polyline vertex '{a}' is not 'v' or 'v/vt' like the first"),
-                        );
-                    }
-                    if let Some(t) = parts.get(1) {
-                        check_index(t, n_vt, "texture", line)?;
+                    // `v` or `v/vt`; the texture index is not used.
+                    let mut parts = a.split('/');
+                    idx.push(check_index(
+                        parts.next().unwrap_or(""),
+                        vertices.len(),
+                        line,
+                    )?);
+                    if parts.count() > 1 {
+                        return err(line, format!("polyline vertex '{a}' is not 'v' or 'v/vt'"));
                     }
                 }
-                polyline_lines.push(line);
-            }
-            "f" | "fo" => {
-                if args.len() < 3 {
+                // A closed polyline repeats its first index at the end: drop it (v = 2π ≡ 0).
+                if idx.first() == idx.last() {
+                    idx.pop();
+                }
+                if idx.len() < 3 {
                     return err(
                         line,
-                        format!("a face needs at least 3 vertices, found {}", args.len()),
+                        format!(
+                            "too few points: {} unique vertices, a closed curve needs at least 3",
+                            idx.len()
+                        ),
                     );
                 }
-                let parts0 = args[0].split('/').count();
-                for a in args {
-                    let parts: Vec<&str> = a.split('/').collect();
-                    if parts.len() > 3 || parts.len() != parts0 {
-                        return err(
-                            line,
-                            format!("face vertex '{a}' has an inconsistent format"),
-                        );
-                    }
-                    check_index(parts[0], vertices.len(), "vertex", line)?;
-                    if let Some(t) = parts.get(1).filter(|t| !(t.is_empty() && parts.len() == 3)) {
-                        check_index(t, n_vt, "texture", line)?;
-                    }
-                    if let Some(nrm) = parts.get(2) {
-                        check_index(nrm, n_vn, "normal", line)?;
-                    }
-                }
+                let points = idx.iter().map(|&i| vertices[i]).collect();
+                curves.push(BoundaryCurve { points });
+                curve_lines.push(line);
             }
-            "p" => {
-                for a in args {
-                    check_index(a, vertices.len(), "vertex", line)?;
-                }
+            "g" | "usemtl" if args.len() != 1 => {
+                return err(line, format!("'{stmt}' needs exactly one name"));
             }
-            "o" | "mtllib" => {}
-            "g" | "usemtl" => {
-                if args.len() != 1 {
-                    return err(line, format!("'{stmt}' needs exactly one name"));
-                }
-            }
-            "s" | "mg" => {
-                let ok = args.len() == 1 && (args[0] == "off" || args[0].parse::<u32>().is_ok());
-                if !ok {
-                    return err(line, format!("'{stmt}' needs 'off' or a group number"));
-                }
-            }
+            "g" | "usemtl" => {}
+            other if SKIPPED.contains(&other) => {}
             other => {
                 return err(
                     line,
@@ -212,61 +166,13 @@ fn scan(text: &str) -> Result<Scan, ObjError> {
             }
         }
     }
-    Ok(Scan {
-        vertices,
-        polyline_lines,
-        last_line,
-    })
-}
-
-/// Curves with the line number of each polyline, and the file's last line.
-fn read_with_lines(text: &str) -> Result<(Vec<BoundaryCurve>, Vec<usize>, usize), ObjError> {
-    let scan = scan(text)?;
-    let raw = obj::raw::parse_obj(text.as_bytes()).map_err(|e| ObjError {
-        line: 0,
-        reason: format!("OBJ parser: {e}"),
-    })?;
-    if raw.lines.len() != scan.polyline_lines.len() || raw.positions.len() != scan.vertices.len() {
+    if curves.is_empty() {
         return err(
-            0,
-            "OBJ parser and pre-scan disagree on the number of elements",
-        );
-    }
-    if raw.lines.is_empty() {
-        return err(
-            scan.last_line.max(1),
+            last_line.max(1),
             "end of file: no polyline ('l' element) found",
         );
     }
-    let mut curves = Vec::with_capacity(raw.lines.len());
-    for (poly, &line) in raw.lines.iter().zip(&scan.polyline_lines) {
-        let mut idx: Vec<usize> = match poly {
-            obj::raw::object::Line::P(v) => v.clone(),
-            obj::raw::object::Line::PT(v) => v.iter().map(|&(p, _)| p).collect(),
-        };
-        // A closed polyline repeats its first index at the end: drop the duplicate (v = 2π ≡ 0).
-        if idx.len() > 1 && idx.first() == idx.last() {
-            idx.pop();
-        }
-        let mut points = Vec::with_capacity(idx.len());
-        for &i in &idx {
-            match scan.vertices.get(i) {
-                Some(p) => points.push(*p),
-                None => return err(line, format!("vertex index {} out of range", i + 1)),
-            }
-        }
-        if points.len() < 3 {
-            return err(
-                line,
-                format!(
-                    "too few points: {} unique vertices, a closed curve needs at least 3",
-                    points.len()
-                ),
-            );
-        }
-        curves.push(BoundaryCurve { points });
-    }
-    Ok((curves, scan.polyline_lines, scan.last_line))
+    Ok((curves, curve_lines, last_line))
 }
 
 /// Read closed boundary curves from OBJ text: each `l` element is one curve over its `v` vertices;
