@@ -16,9 +16,6 @@
 //! Every equation of the source paper except Eq. (1) is dimensionally homogeneous in it
 //! (reference/science.md, preamble); Eq. (1) carries a fit factor, see `contact::ahmat`.
 
-/// Millimetres per metre, for display of SI values only.
-pub const MM_PER_M: f64 = 1000.0;
-
 /// A unit as the page, the CSV and the scripting API name it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Unit {

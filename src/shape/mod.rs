@@ -9,7 +9,8 @@
 //! ```
 //!
 //! Files: [`sphere`] (§6.1, hemisphere mirrored), [`cylinder`] (§6.2, uniform or barrelled).
-//! The volume root find is the Illinois variant of regula falsi on a sign-changing bracket.
+//! The sphere's volume root find is the Illinois variant of regula falsi on a sign-changing
+//! bracket; the cylinder's volume is quadratic in its one free parameter, solved in closed form.
 //!
 //! References: paper.md §3 (Fig. 4–6, Eqs. 16–26); science.md §§5.6, 6.
 
@@ -20,6 +21,7 @@ pub use cylinder::{cylinder_shape, CylinderShapeInput};
 pub use sphere::{sphere_shape, SphereShapeInput};
 
 use crate::mesh::{solid_mesh, TriangleMesh};
+use crate::pde::solid::{composite, gauss_legendre};
 use crate::pde::{BoundaryConditions, BoundaryCurve, PdeError, PdeSolution, SolidGrid};
 use glam::DVec3;
 
@@ -113,28 +115,11 @@ fn coaxial_gram() -> &'static [[f64; 4]; 4] {
             return g; // unreachable for these fixed, well-posed inputs; tests cover the values
         }
         // Composite 4-point Gauss–Legendre on 16 panels: exact to round-off for e^{±2u}·poly.
-        const X: [f64; 4] = [
-            -0.861_136_311_594_052_6,
-            -0.339_981_043_584_856_3,
-            0.339_981_043_584_856_3,
-            0.861_136_311_594_052_6,
-        ];
-        const W: [f64; 4] = [
-            0.347_854_845_137_453_9,
-            0.652_145_154_862_546_1,
-            0.652_145_154_862_546_1,
-            0.347_854_845_137_453_9,
-        ];
-        let panels = 16;
-        for p in 0..panels {
-            let (a, b) = (p as f64 / panels as f64, (p + 1) as f64 / panels as f64);
-            for (x, w) in X.iter().zip(W) {
-                let u = 0.5 * (a + b) + 0.5 * (b - a) * x;
-                let phi: Vec<f64> = cardinal.iter().map(|s| s.point(u, 0.0, 1.0).x).collect();
-                for i in 0..4 {
-                    for j in 0..4 {
-                        g[i][j] += 0.5 * (b - a) * w * phi[i] * phi[j];
-                    }
+        for (u, w) in composite(0.0, 1.0, 16, &gauss_legendre(4)) {
+            let phi: Vec<f64> = cardinal.iter().map(|s| s.point(u, 0.0, 1.0).x).collect();
+            for i in 0..4 {
+                for j in 0..4 {
+                    g[i][j] += w * phi[i] * phi[j];
                 }
             }
         }
@@ -191,40 +176,6 @@ pub(crate) fn illinois(
         }
     }
     Ok(0.5 * (lo + hi))
-}
-
-/// An oval (elliptical) flat-faced tablet, beyond the paper: four coaxial ellipses of semi-axes
-/// (a, b) scaled by [0.85, 1, 1, 0.85] (a rounded band) at z_k = k·H/3. Only n = 1 survives, as for
-/// circles, with A_1x = a·s(u) and B_1y = b·s(u).
-pub fn oval_shape(
-    semi_x_mm: f64,
-    semi_y_mm: f64,
-    height_mm: f64,
-    modes: usize,
-    samples: usize,
-) -> Result<TabletShape, PdeError> {
-    let ok = |x: f64| x.is_finite() && x > 0.0;
-    if !(ok(semi_x_mm) && ok(semi_y_mm) && ok(height_mm)) {
-        return Err(PdeError::InvalidShapeInput {
-            reason: "oval semi-axes and height must be positive and finite".into(),
-        });
-    }
-    let scale = [0.85, 1.0, 1.0, 0.85];
-    let curves = [0, 1, 2, 3].map(|k| {
-        let z = height_mm * k as f64 / 3.0;
-        BoundaryCurve::ellipse(
-            DVec3::new(0.0, 0.0, z),
-            semi_x_mm * scale[k],
-            semi_y_mm * scale[k],
-            samples,
-        )
-    });
-    let solution = PdeSolution::solve(&BoundaryConditions::FourCurves(curves), modes)?;
-    Ok(TabletShape {
-        solution,
-        mirrored: false,
-        coaxial_radii_mm: None,
-    })
 }
 
 #[cfg(test)]
