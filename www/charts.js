@@ -2,9 +2,9 @@
 // click or drag anywhere on a chart sets the force. The curves come from Rust as Float64Arrays.
 
 import uPlot from './vendor/uPlot.esm.js';
-
-// Okabe–Ito colours: distinguishable with the common colour-vision deficiencies.
-const COLOR = { model: '#0072B2', pde: '#D55E00', hertz: '#999999', point: '#000000', yield: '#009E73' };
+import { COLOR } from './palette.js';
+import { resample } from './resample.js';
+import { CHARTS, FORCE_AXIS, chartSeries } from './tables.js';
 
 /** Draws one marker (circle or diamond, white rim) at canvas pixel (x, y); `scale` = device pixels per CSS pixel. */
 export function drawMarker(ctx, x, y, p, scale = devicePixelRatio) {
@@ -32,22 +32,6 @@ function drawMarkers(u, points) {
   }
 }
 
-// y values of `ys` (sampled at increasing `fs`) at the forces `xs`, linear between samples;
-// null outside [fs[0], fs[last]] so uPlot leaves a gap.
-export function resample(xs, fs, ys) {
-  const n = fs.length;
-  return xs.map(x => {
-    if (!n || x < fs[0] || x > fs[n - 1]) return null;
-    let lo = 0, hi = n - 1;
-    while (hi - lo > 1) { const m = (lo + hi) >> 1; if (fs[m] <= x) lo = m; else hi = m; }
-    if (fs[hi] === x) return ys[hi];
-    if (fs[lo] === x || fs[hi] === fs[lo]) return ys[lo];
-    const t = (x - fs[lo]) / (fs[hi] - fs[lo]);
-    const v = ys[lo] + t * (ys[hi] - ys[lo]);
-    return Number.isFinite(v) ? v : null;
-  });
-}
-
 // The force range where the core flags the law (validity), shaded under the curves.
 function drawValidity(u, limit) {
   if (!Number.isFinite(limit)) return;
@@ -56,13 +40,13 @@ function drawValidity(u, limit) {
   if (x0 >= left + width) return;
   const ctx = u.ctx;
   ctx.save();
-  ctx.fillStyle = 'rgba(230, 159, 0, 0.16)';
+  ctx.fillStyle = COLOR.validityFill;
   ctx.fillRect(x0, top, left + width - x0, height);
-  ctx.strokeStyle = '#B07000';
+  ctx.strokeStyle = COLOR.validityLine;
   ctx.setLineDash([4 * devicePixelRatio, 3 * devicePixelRatio]);
   ctx.lineWidth = devicePixelRatio;
   ctx.beginPath(); ctx.moveTo(x0, top); ctx.lineTo(x0, top + height); ctx.stroke();
-  ctx.fillStyle = '#7a4d00';
+  ctx.fillStyle = COLOR.validityText;
   ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
   ctx.textAlign = 'right';
   ctx.fillText('beyond small-strain validity', left + width - 4 * devicePixelRatio, top + 13 * devicePixelRatio);
@@ -125,10 +109,10 @@ export class Charts {
       legend: { show: true, live: false },
       cursor: { sync: { key: this.sync.key }, drag: { x: false, y: false }, points: { show: false } },
       axes: [
-        { label: 'Force F (N)', size: 40, labelSize: 18 },
+        { label: FORCE_AXIS.axis, size: 40, labelSize: 18 },
         { label: yLabel, size: 60, labelSize: 18 },
       ],
-      series: [{ label: 'F (N)' }, ...series],
+      series: [{ label: FORCE_AXIS.legend }, ...series],
       hooks: {
         drawClear: [u => drawValidity(u, self.validityLimit)],
         draw: [u => drawMarkers(u, self.markers[i])],
@@ -158,45 +142,16 @@ export class Charts {
   build(state, curves) {
     for (const p of this.plots) p.destroy();
     for (const c of this.containers) c.replaceChildren();
-    const sphere = state.params.shape === 'sphere';
-    const paper = state.params.yield === 'paper';
     const f = Array.from(curves.force_n);
-    const s1 = [{ label: sphere ? 'ω, Eqs. 2–3 (mm)' : 'stroke, Eq. 1 (mm)', stroke: COLOR.model, width: 2 }];
-    const d1 = [f, Array.from(curves.displacement_mm)];
-    if (sphere && paper) {
-      s1.push({ label: 'Hertz, Eq. 2 continued (mm)', stroke: COLOR.hertz, width: 1.5, dash: [6, 4] });
-      d1.push(Array.from(curves.hertz_displacement_mm));
-    }
-    const s2 = sphere
-      ? [{ label: 'r_c, Eq. 6 (mm)', stroke: COLOR.model, width: 2 },
-         { label: 'PDE, Eq. 26 (mm)', stroke: COLOR.pde, width: 1.5, dash: [4, 3] }]
-      : [{ label: 'top radius, PDE Eq. 26 (mm)', stroke: COLOR.pde, width: 2 }];
-    const d2 = sphere
-      ? [f, Array.from(curves.contact_radius_mm), Array.from(curves.pde_contact_radius_mm)]
-      : [f, Array.from(curves.pde_contact_radius_mm)];
-    const s3 = [{ label: 'height, Eq. 25 (mm)', stroke: COLOR.pde, width: 2 }];
-    const d3 = [f, Array.from(curves.height_mm)];
-    const defs = [
-      // Short axis labels: the figure captions say the rest, and small embeds keep them whole.
-      [sphere ? 'ω (mm)' : 'stroke (mm)', s1, d1],
-      ['radius (mm)', s2, d2],
-      ['height (mm)', s3, d3],
-    ];
-    const bands = [[], [], []];
-    if (this.overlays.length) {
-      // One x for all series: the union of the forces, each curve resampled onto it.
-      const xs = [...new Set([...f, ...this.overlays.flatMap(o => Array.from(o.force_n))])].sort((a, b) => a - b);
-      defs.forEach(([, s, d], i) => {
-        for (let j = 1; j < d.length; j++) d[j] = resample(xs, f, d[j]);
-        d[0] = xs;
-        for (const o of this.overlays) {
-          if (!o.ys[i]) continue;
-          s.push({ label: o.label, stroke: o.color, width: o.width || 2, dash: o.dash, spanGaps: false });
-          d.push(resample(xs, Array.from(o.force_n), Array.from(o.ys[i])));
-          if (o.band && i === 0) bands[0].push({ series: [d.length - 1, 1], fill: o.band });
-        }
-      });
-    }
+    // Per chart: [y label, uPlot series, data] from the chart table (www/tables.js).
+    const shape = state.params.shape === 'sphere' ? 'sphere' : 'cylinder';
+    const defs = CHARTS.map(chart => {
+      const series = chartSeries(chart, state.params);
+      return [chart.axis[shape],
+        series.map(s => ({ label: s.label, stroke: COLOR[s.color], width: s.width, dash: s.dash })),
+        [f, ...series.map(s => Array.from(curves[s.key]))]];
+    });
+    const bands = this.addOverlays(defs, f);
     if (this.contrast) for (const [, s] of defs) for (const ser of s) ser.width = (ser.width || 1) * 1.8;
     this.plots = defs.map(([yl, s, d], i) => {
       const opts = this.options(i, '', yl, s);
@@ -207,6 +162,25 @@ export class Charts {
     });
     this.pointElements = [[], [], []];
     this.key = this.fullKey(curves);
+  }
+
+  // The overlays' series on every chart: one x for all series (the union of the forces), each
+  // curve resampled onto it. Returns the uPlot bands per chart (the hysteresis loop).
+  addOverlays(defs, f) {
+    const bands = defs.map(() => []);
+    if (!this.overlays.length) return bands;
+    const xs = [...new Set([...f, ...this.overlays.flatMap(o => Array.from(o.force_n))])].sort((a, b) => a - b);
+    defs.forEach(([, s, d], i) => {
+      for (let j = 1; j < d.length; j++) d[j] = resample(xs, f, d[j]);
+      d[0] = xs;
+      for (const o of this.overlays) {
+        if (!o.ys[i]) continue;
+        s.push({ label: o.label, stroke: o.color, width: o.width || 2, dash: o.dash, spanGaps: false });
+        d.push(resample(xs, Array.from(o.force_n), Array.from(o.ys[i])));
+        if (o.band && i === 0) bands[0].push({ series: [d.length - 1, 1], fill: o.band });
+      }
+    });
+    return bands;
   }
 
   fullKey(curves) {
@@ -233,14 +207,11 @@ export class Charts {
       this.markersKey = markersKey;
       for (const p of this.plots) p.redraw(false, false);
     }
-    this.points = [
-      [{ x: F, y: o.displacement_mm, fill: COLOR.point, r: 6 }],
-      state.params.shape === 'sphere'
-        // The PDE point sits on the Eq. 6 point: smaller, with a thin rim, so both show.
-        ? [{ x: F, y: o.contact_radius_mm, fill: COLOR.point, r: 6 }, { x: F, y: o.pde_contact_radius_mm, fill: COLOR.pde, r: 4, rim: 1 }]
-        : [{ x: F, y: o.pde_contact_radius_mm, fill: COLOR.point, r: 6 }],
-      [{ x: F, y: o.height_mm, fill: COLOR.point, r: 6 }],
-    ];
+    // The current point of each chart's series marked `point` (www/tables.js): the main one
+    // black; a secondary one (the PDE's, on the Eq. 6 point) smaller, in its colour, thin rim.
+    this.points = CHARTS.map(chart => chartSeries(chart, state.params).filter(s => s.point).map(s => (s.point === 'main'
+      ? { x: F, y: o[s.key], fill: COLOR.point, r: 6 }
+      : { x: F, y: o[s.key], fill: COLOR[s.color], r: 4, rim: 1 })));
     this.placePoints();
     // Machine-readable current point, for tests and assistive tech.
     this.containers.forEach((c, i) => {

@@ -2,24 +2,22 @@
 // per choice, a checkbox per toggle. Every change goes to `onChange({ key: value })`; the values
 // shown always come back from Rust (`show(state)`), never from the control itself.
 
-const SLIDER_STEPS = 1000;
+import { el, setProp, setAttr } from './dom.js';
+import { formatNumber } from './format.js';
+import { GROUP_TITLES, APPLIES_TO } from './tables.js';
 
-function el(tag, attrs = {}, text) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
+export const SLIDER_STEPS = 1000;
 
-// Slider position in [0, SLIDER_STEPS] <-> value, linear or logarithmic.
-function toSlider(spec, min, max, v) {
+// Slider position in [0, SLIDER_STEPS] <-> value, linear or logarithmic (spec.log), integer
+// (spec.integer). Pure: tests/unit/slider.test.mjs.
+export function toSlider(spec, min, max, v) {
   if (max <= min) return 0;
   const t = spec.log && min > 0
     ? Math.log(v / min) / Math.log(max / min)
     : (v - min) / (max - min);
   return Math.round(Math.min(1, Math.max(0, t)) * SLIDER_STEPS);
 }
-function fromSlider(spec, min, max, s) {
+export function fromSlider(spec, min, max, s) {
   const t = s / SLIDER_STEPS;
   const v = spec.log && min > 0 ? min * Math.pow(max / min, t) : min + t * (max - min);
   if (spec.integer) return Math.round(v);
@@ -27,19 +25,8 @@ function fromSlider(spec, min, max, s) {
   return Number(v.toPrecision(4));
 }
 
-// Writes that skip unchanged values: a drag changes a few texts per frame, and each write, even
-// of the same text, costs a style recalculation and a repaint.
-export const setText = (node, text) => { if (node.textContent !== text) node.textContent = text; };
-export const setProp = (node, name, value) => { if (node[name] !== value) node[name] = value; };
-export const setAttr = (node, name, value) => { if (node.getAttribute(name) !== value) node.setAttribute(name, value); };
-
-export function formatNumber(v, digits = 4) {
-  if (v === null || v === undefined || !Number.isFinite(v)) return '–';
-  if (v === 0) return '0';
-  const a = Math.abs(v);
-  if (a >= 1e5 || a < 1e-3) return v.toExponential(digits - 1);
-  return Number(v.toPrecision(digits)).toString();
-}
+/** Whether parameter `key` applies to a tablet of `shape` (a control that does not is dimmed). */
+export const appliesTo = (key, shape) => !APPLIES_TO[key] || APPLIES_TO[key] === shape;
 
 export class Controls {
   constructor(form, table, onChange) {
@@ -48,13 +35,12 @@ export class Controls {
     this.rows = new Map();
     this.ranges = new Map();
     const groups = new Map();
-    const groupTitles = { material: 'Material', load: 'Load', model: 'Model', view: 'View' };
     for (const spec of table) {
       if (spec.group === 'play') continue; // animation state (teach.js), not a control
       let fs = groups.get(spec.group);
       if (!fs) {
         fs = el('fieldset', { class: `group group-${spec.group}` });
-        fs.append(el('legend', {}, groupTitles[spec.group] || spec.group));
+        fs.append(el('legend', {}, GROUP_TITLES[spec.group] || spec.group));
         groups.set(spec.group, fs);
         form.append(fs);
       }
@@ -123,8 +109,7 @@ export class Controls {
     this.ranges.set('F', [0, state.outputs.force_max_n]);
     for (const [key, entry] of this.rows) {
       const v = p[key];
-      entry.row.classList.toggle('not-applicable',
-        (key === 'h' || key === 'fric') ? p.shape !== 'cylinder' : key === 'sy' ? p.shape !== 'sphere' : false);
+      entry.row.classList.toggle('not-applicable', !appliesTo(key, p.shape));
       if (entry.slider) {
         const [min, max] = this.range(entry.spec);
         if (document.activeElement !== entry.slider) setProp(entry.slider, 'value', String(toSlider(entry.spec, min, max, v)));

@@ -192,7 +192,7 @@ function pageWasmAsFloor() {
 // Median interval between animation frames when every frame redraws: the page turned by 1° per
 // frame (its view-only path, no recompute; fast changes, so at its interactive scale) and the
 // floor redrawn. And the GPU time of one full-resolution frame (render + readPixels, which
-// waits for the GPU): the page's own calibration (www/main.js) and the same timing of the floor.
+// waits for the GPU): the page's own calibration (www/resolution.js) and the same timing of the floor.
 async function frameCost(page, redraw) {
   return page.evaluate(async redraw => {
     const step = new Function('i', redraw);
@@ -217,7 +217,7 @@ async function floorGpuFrame(page) {
   });
 }
 
-/** The page's calibration of its frame cost (www/main.js, "Interactive resolution"). */
+/** The page's calibration of its frame cost (www/resolution.js, "Interactive resolution"). */
 async function calibration(page) {
   await page.waitForFunction(() => document.getElementById('view').dataset.interactiveScale !== undefined, null, { timeout: 30000 });
   return page.$eval('#view', c => ({ full_ms: Number(c.dataset.fullFrameMs), fixed_ms: Number(c.dataset.fixedFrameMs), scale: Number(c.dataset.interactiveScale) }));

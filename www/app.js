@@ -1,0 +1,75 @@
+// The shell's controller: it owns the state and the curves, and is the one path of a change:
+// input → lab.update() (Rust validates) → state → views (3D, controls, readouts, charts, URL).
+// Views that are not the shell's (the teaching layer) use its methods and two named lists:
+//   app.addOverlays(fn)  fn(state, curves) → overlay curves for the charts (before they draw)
+//   app.onShown(fn)      fn(state, curves) after each state is shown (readouts and charts)
+import { showNotices } from './notices.js';
+import { VIEW_KEYS } from './tables.js';
+
+export class App {
+  /** `lab`: the Lab; `Lab`: its class (paramTable, more Labs); `keys`: the ShellKeys; `state`:
+   * lab.state() as it was first drawn. */
+  constructor({ lab, Lab, canvas, keys, state }) {
+    Object.assign(this, { lab, Lab, canvas, keys });
+    this.state = state;
+    this.curves = lab.curves();
+    this.overlayProviders = [];
+    this.shownListeners = [];
+    this.views = null;
+  }
+
+  /** The shell's views: { controls, readouts, charts, url, resolution, requestFrame }. */
+  attach(views) {
+    this.views = views;
+    this.charts = views.charts;
+  }
+
+  getState() { return this.state; }
+  getCurves() { return this.curves; }
+  requestFrame() { this.views.requestFrame(); }
+  addOverlays(fn) { this.overlayProviders.push(fn); }
+  onShown(fn) { this.shownListeners.push(fn); }
+
+  /** Applies a partial change of parameters ({ key: value }); returns the new state. */
+  apply(partial) {
+    this.state = this.lab.update(partial);
+    const keys = partial && typeof partial === 'object' ? Object.keys(partial) : [];
+    return this.changed(keys.length > 0 && keys.every(k => VIEW_KEYS.includes(k)));
+  }
+
+  /** Replaces the whole state from a query (Reset); returns it. */
+  setQuery(query) {
+    this.state = this.lab.setQuery(query);
+    return this.changed(false);
+  }
+
+  changed(viewOnly) {
+    showNotices(this.state.notices);
+    this.show(viewOnly);
+    window.dispatchEvent(new CustomEvent('tablet-sim:change', { detail: this.state }));
+    return this.state;
+  }
+
+  /** Shows the current state again (after a view option changed: pin, contrast). */
+  refresh() {
+    this.show(false);
+  }
+
+  show(viewOnly) {
+    const { controls, readouts, charts, url, resolution } = this.views;
+    const state = this.state;
+    controls.show(state);
+    if (!viewOnly) {
+      if (this.curves.key !== this.lab.curvesKey) this.curves = this.lab.curves();
+      const curves = this.curves;
+      readouts(state);
+      charts.setOverlays(this.overlayProviders.flatMap(f => f(state, curves)));
+      charts.setValidityLimit(curves.validity_limit_force_n);
+      charts.show(state, curves);
+      for (const f of this.shownListeners) f(state, curves);
+    }
+    url.sync();
+    resolution.noteChange();
+    this.requestFrame();
+  }
+}

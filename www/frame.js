@@ -1,0 +1,38 @@
+// The 3D frame loop: at most one frame per animation frame, whatever asks; the scale bar follows
+// each drawn frame.
+import { $, setProp } from './dom.js';
+import { formatNumber } from './format.js';
+import { fatal } from './notices.js';
+
+/** `markFirstFrame()` is called after each drawn frame (it marks the first one only). */
+export function createFrameLoop({ lab, canvas, surface, markFirstFrame }) {
+  let pending = false;
+  function showScale() {
+    const ppm = lab.pixelsPerMm();
+    if (!(ppm > 0)) return;
+    const target = 90 / ppm;
+    const p = Math.pow(10, Math.floor(Math.log10(target)));
+    const len = [1, 2, 5, 10].map(m => m * p).find(l => l * ppm >= 60) || target;
+    $('scale-bar').style.width = `${len * ppm}px`;
+    $('scale-label').textContent = `${formatNumber(len, 3)} mm`;
+    setProp($('scale'), 'hidden', false); // hidden while there was no scale to show
+  }
+  function draw() {
+    pending = false;
+    try {
+      canvas.dataset.quality = surface.pixelScale === 1 ? 'full' : 'interactive';
+      if (lab.render()) {
+        showScale();
+        markFirstFrame();
+      }
+      canvas.dataset.frames = String(Number(canvas.dataset.frames || 0) + 1);
+    } catch (e) {
+      fatal(`Drawing failed: ${e.message || e}`);
+    }
+  }
+  return function requestFrame() {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(draw);
+  };
+}

@@ -1,0 +1,59 @@
+// The shell's views around the app (www/app.js), set up once the first tablet frame is drawn:
+// controls, readouts, charts, the link, interactive resolution, the frame loop, orbit, share and
+// the scripting API.
+import { $ } from './dom.js';
+import { Controls } from './controls.js';
+import { createReadouts } from './readouts.js';
+import { createUrlWriter } from './url.js';
+import { createResolution, whenIdle } from './resolution.js';
+import { createFrameLoop } from './frame.js';
+import { attachOrbit, orbitRanges, orbitStep } from './orbit.js';
+import { attachShare } from './share.js';
+import { publishApi } from './api.js';
+
+function showWebglError(lab, canvas) {
+  if (!lab.webglError) return;
+  canvas.hidden = true;
+  $('scale').hidden = true;
+  const msg = $('webgl-message');
+  msg.textContent = `The 3D view needs WebGL2 (${lab.webglError}). The readouts and charts below still work.`;
+  msg.hidden = false;
+}
+
+/** Builds the shell's views and attaches them to `app`; returns `calibrate()` (run when idle). */
+export function startShell({ app, surface, Charts, markFirstFrame }) {
+  const { lab, Lab, canvas } = app;
+  const table = Lab.paramTable();
+  const readouts = createReadouts();
+  const controls = new Controls($('control-form'), table, partial => app.apply(partial));
+  const charts = new Charts([$('chart-displacement'), $('chart-radius'), $('chart-height')], F => app.apply({ F }));
+  showWebglError(lab, canvas);
+
+  const url = createUrlWriter(() => app.getState().query + app.keys.query());
+  app.keys.onChange(() => url.sync());
+  const requestFrame = createFrameLoop({ lab, canvas, surface, markFirstFrame });
+  const meshKey = () => {
+    const p = app.getState().params;
+    return `${p.shape}|${p.res}|${p.cut}|${canvas.width}x${canvas.height}`;
+  };
+  const resolution = createResolution({ lab, canvas, surface, meshKey, requestFrame });
+  app.attach({ controls, readouts, charts, url, resolution, requestFrame });
+
+  const resize = () => {
+    surface.measure();
+    surface.fit();
+    charts.resize();
+    requestFrame();
+  };
+  new ResizeObserver(resize).observe(surface.box);
+  const ranges = orbitRanges(table);
+  attachOrbit(canvas, (dAz, dEl, zoom) => app.apply(orbitStep(app.getState().params, dAz, dEl, zoom, ranges)));
+  // A lost context is restored; until then the last frame stays.
+  canvas.addEventListener('webglcontextlost', e => { e.preventDefault(); });
+  canvas.addEventListener('webglcontextrestored', () => {
+    if (lab.restoreContext(canvas)) resize();
+  });
+  attachShare({ getQuery: () => app.getState().query, flushUrl: url.flush });
+  publishApi(app);
+  return () => whenIdle(() => { resolution.calibrate(); requestFrame(); });
+}

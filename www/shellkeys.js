@@ -1,0 +1,56 @@
+// The shell keys: link keys that are page state, not simulation state (Rust's params.rs skips
+// them: SHELL_KEYS there). This module is the only JS that reads them from a link and holds their current
+// values for the URL writer (www/url.js). (The inline script of index.html reads `embed` once
+// more, before any module runs, to lay the page out at once.) Pure: tests/unit/shellkeys.test.mjs.
+//
+//   embed=1     the page inside an iframe: the essentials only (fixed for the page's life)
+//   explain=1   the explanation open
+//   pin=<query> a pinned comparison curve: the query of its state
+//   contrast=1  high contrast; contrast=0 off even where the system prefers more contrast
+
+/** The shell keys of a link's query: `{ embed, explain, contrast, pin }`; `contrast` is null
+ * when the link does not say (the system preference decides). */
+export function parseShellKeys(search) {
+  const q = new URLSearchParams(search);
+  const contrast = q.get('contrast');
+  return {
+    embed: q.get('embed') === '1',
+    explain: q.get('explain') === '1',
+    contrast: contrast === null ? null : contrast === '1',
+    pin: q.get('pin') || null,
+  };
+}
+
+/** The shell keys of the page: as opened (`initial`, `initialQuery`) and now (`set`, `query`). */
+export class ShellKeys {
+  constructor(search) {
+    this.initialQuery = search;
+    this.initial = parseShellKeys(search);
+    this.embed = this.initial.embed;
+    this.values = new Map(); // the changeable keys, in the order they were first set
+    this.listeners = [];
+  }
+
+  /** Sets `key` (explain, pin, contrast) to `value`; null, undefined or '' removes it. */
+  set(key, value) {
+    if (value === null || value === undefined || value === '') this.values.delete(key);
+    else this.values.set(key, String(value));
+    for (const f of this.listeners) f();
+  }
+
+  get(key) {
+    return this.values.get(key) ?? null;
+  }
+
+  /** Calls `f` after each change (the URL writer follows them). */
+  onChange(f) {
+    this.listeners.push(f);
+  }
+
+  /** The shell keys' part of the page's link: '&embed=1&explain=1…' ('' for none). */
+  query() {
+    let q = this.embed ? '&embed=1' : '';
+    for (const [k, v] of this.values) q += `&${encodeURIComponent(k)}=${encodeURIComponent(v)}`;
+    return q;
+  }
+}

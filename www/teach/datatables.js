@@ -1,0 +1,57 @@
+// A data table under each chart: every tenth force sample and the last, of each curve on it
+// (the chart table's series, www/tables.js, and the overlays), for screen readers and copying.
+import { el } from '../dom.js';
+import { formatNumber } from '../format.js';
+import { resample } from '../resample.js';
+import { CHARTS, chartSeries } from '../tables.js';
+
+/** The forces a table lists: every tenth sample and the last. Pure. */
+export const tableRows = forces => forces.filter((_, j) => j % 10 === 0 || j === forces.length - 1);
+
+function buildTable(caption, rows, cols) {
+  const tbl = el('table');
+  tbl.append(el('caption', {}, `${caption}: samples of the model curves (current point: see the readouts)`));
+  const head = el('tr');
+  head.append(el('th', { scope: 'col' }, 'Force F (N)'));
+  for (const [label] of cols) head.append(el('th', { scope: 'col' }, label));
+  const thead = el('thead');
+  thead.append(head);
+  tbl.append(thead);
+  const body = el('tbody');
+  const series = cols.map(([, fs, ys]) => resample(rows, Array.from(fs), Array.from(ys)));
+  rows.forEach((x, r) => {
+    const tr = el('tr');
+    tr.append(el('th', { scope: 'row' }, formatNumber(x)));
+    for (const s of series) tr.append(el('td', {}, s[r] === null ? '–' : formatNumber(s[r])));
+    body.append(tr);
+  });
+  tbl.append(body);
+  return tbl;
+}
+
+/** Adds a (closed) table under each chart figure; returns update(state, curves). */
+export function createDataTables(charts) {
+  const tables = [...document.querySelectorAll('.charts figure.chart')].map(fig => {
+    const d = el('details', { class: 'chart-table' });
+    const caption = fig.querySelector('figcaption').textContent;
+    d.append(el('summary', {}, `Data table: ${caption.toLowerCase()}`));
+    const box = el('div', { class: 'table-box', tabindex: '0', role: 'region', 'aria-label': `${caption}, data` });
+    d.append(box);
+    fig.append(d);
+    return { box, caption, key: null };
+  });
+  return function update(state, curves) {
+    const key = `${curves.key}|${charts.overlayKey}`;
+    const cols = CHARTS.map((chart, i) => [
+      ...chartSeries(chart, state.params).filter(s => s.table !== false)
+        .map(s => [s.tableLabel || s.label, curves.force_n, curves[s.key]]),
+      ...charts.overlays.filter(ov => ov.ys[i]).map(ov => [`${ov.label} (mm)`, ov.force_n, ov.ys[i]]),
+    ]);
+    const rows = tableRows(Array.from(curves.force_n));
+    tables.forEach((t, i) => {
+      if (t.key === key) return;
+      t.key = key;
+      t.box.replaceChildren(buildTable(t.caption, rows, cols[i]));
+    });
+  };
+}

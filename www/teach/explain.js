@@ -1,0 +1,62 @@
+// The explanation: sections for what is happening now (Hertz, yield, Eq. 3, unloading, the
+// cylinder, the PDE), with the current values in them. Open with the link's explain=1.
+import { $, setText, setProp } from '../dom.js';
+import { formatNumber, formatValue as fmt } from '../format.js';
+
+/** Which sections (data-topic) a state shows. Pure. */
+export function topicsFor(o) {
+  const sphere = o.shape === 'sphere';
+  return {
+    hertz: sphere && o.regime === 'elastic' && o.branch === 'loading',
+    yield: sphere,
+    plastic: sphere && o.regime === 'elastic-plastic',
+    unloading: sphere && o.branch === 'unloading',
+    convention: sphere,
+    cylinder: !sphere,
+    pde: true,
+  };
+}
+
+/** The texts of the [data-x] spans. Pure. */
+export function explainValues(o, p) {
+  return {
+    force: fmt(o.force_n, 'N'),
+    omega: fmt(o.displacement_mm, 'mm'),
+    'yield-share': o.yield_force_n ? `${formatNumber(100 * o.force_n / o.yield_force_n, 3)} %` : '–',
+    convention: p.yield === 'paper' ? 'paper: Eq. 5 as printed' : 'continuous: corrected Eq. 5',
+    fy: `F_y = ${fmt(o.yield_force_n, 'N')}`,
+    wy: `ω′ = ${fmt(o.yield_displacement_mm, 'mm')}`,
+    residual: `ω_p = ${fmt(o.residual_displacement_mm, 'mm')}`,
+    energy: fmt(o.energy_absorbed_nmm, 'N·mm'),
+    fmax: fmt(o.unload_from_n, 'N'),
+    height: `H = ${fmt(o.height_mm, 'mm')}`,
+    'pde-rc': `r_c = ${fmt(o.pde_contact_radius_mm, 'mm')}`,
+  };
+}
+
+/** Returns { show(state), reset() }: reset opens or closes it as the link did. */
+export function createExplain(app) {
+  const box = $('explain-box');
+  const details = $('explain');
+  const { embed, initial } = app.keys;
+  box.hidden = embed && !initial.explain;
+  if (initial.explain) { details.open = true; app.keys.set('explain', '1'); }
+  details.addEventListener('toggle', () => app.keys.set('explain', details.open ? '1' : null));
+
+  function show(state) {
+    if (box.hidden) return;
+    const o = state.outputs;
+    const show = topicsFor(o);
+    for (const sec of document.querySelectorAll('#explain-body section[data-topic]')) setProp(sec, 'hidden', !show[sec.dataset.topic]);
+    for (const m of document.querySelectorAll('#explain-body [data-convention]')) setProp(m, 'hidden', m.dataset.convention !== state.params.yield);
+    const values = explainValues(o, state.params);
+    for (const span of document.querySelectorAll('#explain-body [data-x]')) setText(span, values[span.dataset.x] ?? '–');
+    const topics = Object.keys(show).filter(k => show[k]).join(' ');
+    if (box.dataset.topics !== topics) box.dataset.topics = topics;
+  }
+  function reset() {
+    details.open = initial.explain;
+    app.keys.set('explain', details.open ? '1' : null);
+  }
+  return { show, reset };
+}

@@ -1,0 +1,66 @@
+// Exports: CSV of the curves and state, OBJ/STL of the solid, OBJ of the boundary curves, PNG of
+// the 3D view and of the charts. Files named after the state.
+import { el, download } from '../dom.js';
+import { formatNumber } from '../format.js';
+import { drawMarker } from '../charts.js';
+
+/** The file name stem for a state's params. Pure. */
+export function baseName(p) {
+  return `tablet-${p.preset}-F${formatNumber(p.F).replace(/[^0-9a-z.+-]/gi, '_')}N${p.unload > 0 ? `-unloading-from-${formatNumber(p.unload)}N` : ''}`;
+}
+
+// One image of the chart canvases side by side, with captions, current points and legends.
+function chartsImage(parts) {
+  const dpr = devicePixelRatio;
+  const pad = 8 * dpr;
+  const titleH = 22 * dpr;
+  const lineH = 16 * dpr;
+  const w = parts.reduce((s, p) => s + p.canvas.width, 0) + pad * (parts.length + 1);
+  const legendH = Math.max(...parts.map(p => p.legend.length)) * lineH;
+  const h = Math.max(...parts.map(p => p.canvas.height)) + titleH + legendH + 2 * pad;
+  const out = el('canvas');
+  out.width = w; out.height = h;
+  const g = out.getContext('2d');
+  g.fillStyle = '#ffffff'; g.fillRect(0, 0, w, h);
+  g.fillStyle = '#000000'; g.font = `600 ${14 * dpr}px system-ui, sans-serif`;
+  let x = pad;
+  for (const p of parts) {
+    g.fillText(p.caption, x, pad + 14 * dpr);
+    g.drawImage(p.canvas, x, pad + titleH);
+    for (const q of p.points) drawMarker(g, x + q.px, pad + titleH + q.py, q);
+    g.font = `${12 * dpr}px system-ui, sans-serif`;
+    p.legend.forEach((l, k) => {
+      const y = pad + titleH + p.canvas.height + k * lineH;
+      g.fillStyle = l.color || '#000000';
+      g.fillRect(x, y + 4 * dpr, 14 * dpr, 4 * dpr);
+      g.fillStyle = '#000000';
+      g.fillText(l.label, x + 20 * dpr, y + 10 * dpr);
+    });
+    g.font = `600 ${14 * dpr}px system-ui, sans-serif`;
+    x += p.canvas.width + pad;
+  }
+  return out;
+}
+
+const pngOf = (canvas, name) => new Promise(res => {
+  canvas.toBlob(b => { if (b) download(name, b); res(); }, 'image/png');
+});
+
+/** Wires the [data-export] buttons. */
+export function attachExports(app) {
+  const { lab, canvas } = app;
+  const name = () => baseName(app.getState().params);
+  const exporters = {
+    csv: () => download(`${name()}.csv`, new Blob([lab.exportCsv()], { type: 'text/csv' })),
+    obj: () => download(`${name()}-solid.obj`, new Blob([lab.exportObj()], { type: 'model/obj' })),
+    stl: () => download(`${name()}-solid.stl`, new Blob([lab.exportStl()], { type: 'model/stl' })),
+    'curves-obj': () => download(`${name()}-curves.obj`, new Blob([lab.exportCurvesObj()], { type: 'model/obj' })),
+    // The context keeps its drawing buffer (preserveDrawingBuffer), so the last frame is there.
+    'png-view': () => pngOf(canvas, `${name()}-3d.png`),
+    'png-charts': () => pngOf(chartsImage(app.charts.canvases()), `${name()}-charts.png`),
+  };
+  for (const b of document.querySelectorAll('[data-export]')) {
+    b.addEventListener('click', () => exporters[b.dataset.export]());
+  }
+  if (!app.getState().webgl) document.querySelector('[data-export="png-view"]').disabled = true;
+}

@@ -1,0 +1,70 @@
+// Marks on the readouts: a validity flag beside each readout a core warning concerns, the energy
+// line of the hysteresis loop, and the spoken state (an aria-live sentence, after changes settle).
+import { $, el, setText, setProp } from '../dom.js';
+import { formatValue as fmt } from '../format.js';
+import { WARNINGS, DEFAULT_FLAG } from '../tables.js';
+
+const concerns = (w, key) => WARNINGS[w.id]?.readouts.includes(key);
+
+// The readout cells the state's warnings concern, as shown (hidden readouts get no flag).
+function flaggedCells(state) {
+  const cells = new Map();
+  for (const w of state.outputs.warnings) {
+    for (const key of WARNINGS[w.id]?.readouts || []) {
+      const dd = $(`out-${key}`);
+      if (dd && !dd.hidden && !cells.has(dd)) cells.set(dd, w);
+    }
+  }
+  return cells;
+}
+
+// Rebuilt only when the flags shown are not the ones wanted (a readout's new text drops its
+// flag, so a flagged readout is re-flagged whenever its value changes).
+export function flagReadouts(state) {
+  const want = flaggedCells(state);
+  const shown = new Set([...document.querySelectorAll('#readouts dd.flagged')].filter(dd => dd.querySelector('.flag')));
+  if (shown.size === want.size && [...want.keys()].every(dd => shown.has(dd))) return;
+  for (const dd of document.querySelectorAll('#readouts dd.flagged')) {
+    dd.classList.remove('flagged');
+    dd.querySelector('.flag')?.remove();
+  }
+  for (const [dd, w] of want) {
+    dd.classList.add('flagged');
+    dd.append(el('span', { class: 'flag', title: w.message }, WARNINGS[w.id].flag || DEFAULT_FLAG));
+  }
+}
+
+export function showEnergyLine(state) {
+  const line = $('energy-line');
+  const o = state.outputs;
+  if (o.shape === 'sphere' && o.energy_absorbed_nmm !== null) {
+    setText(line, o.branch === 'unloading'
+      ? `Hysteresis loop (shaded on the first chart): energy absorbed ${fmt(o.energy_absorbed_nmm, 'N·mm')}, residual displacement ${fmt(o.residual_displacement_mm, 'mm')}.`
+      : `Unloading from here would leave ${fmt(o.residual_displacement_mm, 'mm')} and absorb ${fmt(o.energy_absorbed_nmm, 'N·mm')} (Play a crush draws the loop).`);
+    line.dataset.value = String(o.energy_absorbed_nmm);
+    setProp(line, 'hidden', false);
+  } else {
+    setProp(line, 'hidden', true);
+  }
+}
+
+/** The sentence the live region says for a state. Pure. */
+export function spokenState(o) {
+  const parts = [`Force ${fmt(o.force_n, 'N')}`,
+    `${o.shape === 'sphere' ? 'displacement' : 'stroke'} ${fmt(o.displacement_mm, 'mm')}`,
+    `contact radius ${fmt(o.contact_radius_mm, 'mm')}`,
+    o.regime.replace('-', '–')];
+  if (o.branch === 'unloading') parts.push('unloading');
+  if (o.warnings.some(w => concerns(w, 'displacement_mm'))) parts.push('outside the small-strain range of the law');
+  return parts.join(', ') + '.';
+}
+
+/** Returns speak(state): says the state 700 ms after the last change. */
+export function createSpeaker() {
+  const live = $('live');
+  let timer = 0;
+  return state => {
+    clearTimeout(timer);
+    timer = setTimeout(() => { live.textContent = spokenState(state.outputs); }, 700);
+  };
+}

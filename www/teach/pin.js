@@ -1,0 +1,53 @@
+// Compare: pin the current curve (or a link's pin=<query>); it is drawn dotted on every chart.
+import { $ } from '../dom.js';
+import { formatNumber } from '../format.js';
+import { COLOR } from '../palette.js';
+import { CHARTS } from '../tables.js';
+
+/** What the pinned curve is called: its preset (or custom material) and its law. Pure. */
+export function pinLabel(params, presetLabel) {
+  const p = params;
+  const what = p.preset !== 'custom' ? presetLabel(p.preset) : `custom ${p.shape}, E ${formatNumber(p.E)} MPa`;
+  return `pinned: ${what}, ${p.shape === 'sphere' ? p.yield : 'Eq. 1'}`;
+}
+
+/** Returns { pin(query), unpin(render = true), overlays() }; `contrast.on` picks the colour. */
+export function createPin(app, contrast) {
+  const presets = app.Lab.paramTable().find(s => s.key === 'preset')?.choices || [];
+  const presetLabel = id => presets.find(c => c.id === id)?.label || id;
+  let pinned = null; // { query, curves, label }
+  function pin(query) {
+    unpin(false);
+    if (!query) return;
+    // Only its curves are kept: the handle is freed at once.
+    const plab = new app.Lab(undefined, query);
+    const s = plab.state();
+    const curves = plab.curves();
+    plab.free();
+    const label = pinLabel(s.params, presetLabel);
+    pinned = { query: s.query, curves, label };
+    app.keys.set('pin', s.query);
+    // A pin link with bad values says what was used, like the page's own link.
+    const adjusted = s.notices.length ? ` — adjusted: ${s.notices.map(n => n.message).join('; ')}` : '';
+    $('pin-label').textContent = `${label} (dotted)${adjusted}`;
+    $('unpin-button').hidden = false;
+  }
+  function unpin(render = true) {
+    pinned = null;
+    app.keys.set('pin', null);
+    $('pin-label').textContent = '';
+    $('unpin-button').hidden = true;
+    if (render) app.refresh();
+  }
+  $('pin-button').addEventListener('click', () => { pin(app.getState().query); app.refresh(); });
+  $('unpin-button').addEventListener('click', () => { unpin(); $('pin-button').focus(); });
+  app.addOverlays(() => {
+    if (!pinned) return [];
+    const c = pinned.curves;
+    return [{
+      key: `pin:${pinned.query}`, label: pinned.label, color: contrast.on ? COLOR.pinnedHc : COLOR.pinned, dash: [2, 3], width: 2,
+      force_n: c.force_n, ys: CHARTS.map(chart => c[chart.overlay]),
+    }];
+  });
+  return { pin, unpin };
+}

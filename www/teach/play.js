@@ -1,0 +1,132 @@
+// Play a crush: load from 0 to F_max, then unload, as a sequence of positions. Each position is
+// a state reached by the shell's own path (app.apply({ F, unload })).
+import { $, setProp } from '../dom.js';
+import { formatValue as fmt } from '../format.js';
+
+// Positions of the load–unload cycle: 0 … HALF loads to F_max, HALF … STEPS unloads to 0.
+export const STEPS = 80;
+const HALF = STEPS / 2;
+const CYCLE_SECONDS = 8; // at 1×
+
+/** The parameters at `position` of a crush to `fmax` N. Pure. */
+export function paramsAt(position, fmax) {
+  const f = position <= HALF ? fmax * position / HALF : fmax * (STEPS - position) / HALF;
+  const F = position >= STEPS ? 0 : Number(Math.max(0, Math.min(fmax, f)).toPrecision(8));
+  return position <= HALF ? { F, unload: 0 } : { F, unload: fmax };
+}
+
+/** What the status line says at `position` (state `o` = outputs). Pure. */
+export function phaseText(position, o, fmax) {
+  if (position <= 0) return 'Ready: loads from 0 to the maximum force, then unloads.';
+  if (position < HALF) return `Loading: ${fmt(o.force_n, 'N')} of ${fmt(fmax, 'N')}.`;
+  if (position === HALF) return `At the maximum force ${fmt(o.force_n, 'N')}: displacement ${fmt(o.displacement_mm, 'mm')}.`;
+  if (position < STEPS) return `Unloading: ${fmt(o.force_n, 'N')}, the tablet springs back.`;
+  return o.shape === 'sphere'
+    ? `Unloaded: a residual displacement of ${fmt(o.displacement_mm, 'mm')} stays; the loop's area, ${fmt(o.energy_absorbed_nmm, 'N·mm')}, was absorbed.`
+    : 'Unloaded: the cylinder law is linear, so the tablet returned to its initial height.';
+}
+
+const phaseOf = pos => (pos >= STEPS ? 'done' : pos === HALF ? 'max' : pos > HALF ? 'unloading' : pos > 0 ? 'loading' : 'ready');
+
+/** Returns { play, step(by), stop(), rewind(), syncMaxInput(state) } and publishes tabletSim.crush. */
+export function createPlay(app) {
+  const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)');
+  const maxInput = $('play-max');
+  const progress = $('play-progress');
+  const toggle = $('play-toggle');
+  const status = $('play-status');
+  progress.max = String(STEPS);
+  let pos = 0;
+  let playing = false;
+  let lastTime = 0;
+  let fmax = 0;
+  let driving = false;
+
+  function readMax() {
+    const v = Number(maxInput.value);
+    const top = app.getState().outputs.force_max_n;
+    fmax = Number.isFinite(v) && v > 0 ? Math.min(v, top) : top / 2;
+  }
+  function syncMaxInput(state) {
+    setProp(maxInput, 'max', String(state.outputs.force_max_n));
+    if (!(Number(maxInput.value) > 0) || Number(maxInput.value) > state.outputs.force_max_n) {
+      const f = state.params.F > 0 ? state.params.F : state.outputs.force_max_n / 2;
+      maxInput.value = String(Number(Math.min(f, state.outputs.force_max_n).toPrecision(4)));
+    }
+  }
+  function goTo(position) {
+    pos = Math.max(0, Math.min(STEPS, position));
+    if (pos === 0) readMax();
+    driving = true;
+    const state = app.apply(paramsAt(pos, fmax));
+    driving = false;
+    progress.value = String(Math.round(pos));
+    progress.setAttribute('aria-valuetext', `${pos <= HALF ? 'loading' : 'unloading'}, ${fmt(state.outputs.force_n, 'N')}`);
+    status.textContent = phaseText(pos, state.outputs, fmax);
+    status.dataset.phase = phaseOf(pos);
+  }
+  function setPlaying(on) {
+    playing = on;
+    toggle.textContent = on ? '❚❚ Pause' : '▶ Play';
+    toggle.setAttribute('aria-pressed', on ? 'true' : 'false');
+    if (on) { lastTime = performance.now(); requestAnimationFrame(tick); }
+  }
+  function tick(now) {
+    if (!playing) return;
+    const speed = Number($('play-speed').value) || 1;
+    const dt = Math.min(0.1, Math.max(0, (now - lastTime) / 1000));
+    lastTime = now;
+    let next = pos + dt * speed * STEPS / CYCLE_SECONDS;
+    // Stop exactly at the maximum for one frame, and at the end.
+    if (pos < HALF && next > HALF) next = HALF;
+    goTo(next);
+    if (pos >= STEPS) { setPlaying(false); return; }
+    requestAnimationFrame(tick);
+  }
+  function play() {
+    if (pos >= STEPS || pos === 0) { readMax(); pos = 0; }
+    // Reduced motion: no automatic animation, one step per press instead.
+    if (reducedMotion.matches) { step(STEPS / 8); return; }
+    setPlaying(!playing);
+  }
+  function step(by) {
+    setPlaying(false);
+    if (pos >= STEPS && by > 0) pos = 0;
+    if (pos === 0) readMax();
+    // Whole steps, landing on the maximum.
+    let next = Math.round(pos) + by;
+    if (pos < HALF && next > HALF) next = HALF;
+    if (pos > HALF && next < HALF) next = HALF;
+    goTo(next);
+  }
+  /** Stops and goes back to the start, the maximum force from the state again (Reset). */
+  function rewind() {
+    setPlaying(false);
+    pos = 0;
+    progress.value = '0';
+    maxInput.value = '';
+  }
+  toggle.addEventListener('click', play);
+  $('play-step').addEventListener('click', () => step(1));
+  $('play-back').addEventListener('click', () => step(-1));
+  progress.addEventListener('input', () => { setPlaying(false); if (pos === 0) readMax(); goTo(Number(progress.value)); });
+  maxInput.addEventListener('change', () => { setPlaying(false); pos = 0; progress.value = '0'; readMax(); });
+  const motionNote = () => {
+    toggle.title = reducedMotion.matches ? 'Reduced motion: each press moves one step' : '';
+    if (reducedMotion.matches) status.textContent = 'Reduced motion is on: Play and Step move the crush one step at a time.';
+  };
+  reducedMotion.addEventListener?.('change', motionNote);
+  motionNote();
+  // Anything else that changes the state stops the animation.
+  window.addEventListener('tablet-sim:change', () => { if (!driving && playing) setPlaying(false); });
+
+  // Scripting hook for course authors and tests: the crush's position.
+  window.tabletSim.crush = {
+    play: () => { if (!playing) play(); },
+    pause: () => setPlaying(false),
+    step,
+    get position() { return pos; },
+    steps: STEPS,
+  };
+  return { play, step, rewind, syncMaxInput };
+}
