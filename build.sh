@@ -4,7 +4,7 @@
 #   ./build.sh            build the page (wasm core + JS shell) so that serving the repo root works
 #   ./build.sh serve [P]  build, then serve http://127.0.0.1:${P:-8000}/ (or PORT=P)
 #   ./build.sh test       everything CI runs: fmt, clippy (host + wasm32), cargo test,
-#                         wasm-bindgen-test in headless Chromium, browser end-to-end tests
+#                         wasm-bindgen-test in headless Chromium, JS unit tests, browser end-to-end tests
 #   ./build.sh bench      the performance table (see README)
 #
 # On a fresh machine it installs what is missing (rustup target, wasm-bindgen CLI at the exact
@@ -145,6 +145,7 @@ test_all() {
     CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
     WASM_BINDGEN_TEST_TIMEOUT=120 \
     cargo test --target "$WASM_TARGET" --test web
+  log "JS unit tests"; node --test tests/unit/
   log "browser end-to-end tests"
   node --test --test-concurrency=1 tests/e2e/
 }

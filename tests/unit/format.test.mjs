@@ -1,0 +1,47 @@
+// Number formatting (www/format.js).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { formatNumber, formatValue } from '../../www/format.js';
+import { readoutText } from '../../www/readouts.js';
+
+test('four significant figures by default, trailing zeros dropped', () => {
+  assert.equal(formatNumber(1234.5678), '1235');
+  assert.equal(formatNumber(0.1234567), '0.1235');
+  assert.equal(formatNumber(2.5), '2.5');
+  assert.equal(formatNumber(-12.3456), '-12.35');
+  assert.equal(formatNumber(3.14159, 3), '3.14');
+});
+
+test('exponent form for large and tiny values', () => {
+  assert.equal(formatNumber(123456), '1.235e+5');
+  assert.equal(formatNumber(0.000123456), '1.235e-4');
+  assert.equal(formatNumber(-2e-7, 2), '-2.0e-7');
+  // Just below the exponent threshold, rounding to four figures reaches it: plain digits.
+  assert.equal(formatNumber(99999), '100000');
+});
+
+test('zero, and no number', () => {
+  assert.equal(formatNumber(0), '0');
+  assert.equal(formatNumber(-0), '0');
+  for (const v of [null, undefined, NaN, Infinity, -Infinity]) assert.equal(formatNumber(v), '–');
+});
+
+test('values with units, readouts with text values', () => {
+  assert.equal(formatValue(12.5, 'N'), '12.5 N');
+  assert.equal(formatValue(12.5, ''), '12.5');
+  assert.equal(formatValue(null, 'N'), '–');
+  assert.equal(readoutText(0.5, 'mm'), '0.5 mm');
+  assert.equal(readoutText('elastic', ''), 'elastic');
+  assert.equal(readoutText(null, 'mm'), '–');
+});
+
+test('formatting does not depend on the locale, even an invalid one', () => {
+  const desc = Object.getOwnPropertyDescriptor(globalThis, 'navigator');
+  try {
+    Object.defineProperty(globalThis, 'navigator', { value: { language: 'C', languages: ['C'] }, configurable: true });
+    assert.equal(formatNumber(1234.5678), '1235');
+    assert.equal(formatNumber(0.5), '0.5');
+  } finally {
+    if (desc) Object.defineProperty(globalThis, 'navigator', desc); else delete globalThis.navigator;
+  }
+});

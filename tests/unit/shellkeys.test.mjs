@@ -1,0 +1,40 @@
+// The shell keys of the link (www/shellkeys.js).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { parseShellKeys, ShellKeys } from '../../www/shellkeys.js';
+
+test('parsing: only "1" turns embed and explain on; contrast has three states; pin is a query', () => {
+  assert.deepEqual(parseShellKeys(''), { embed: false, explain: false, contrast: null, pin: null });
+  assert.deepEqual(parseShellKeys('?embed=1&explain=1&contrast=1&pin=preset%3Dmcc%26F%3D5'),
+    { embed: true, explain: true, contrast: true, pin: 'preset=mcc&F=5' });
+  assert.deepEqual(parseShellKeys('?embed=true&explain=yes&contrast=0&pin='),
+    { embed: false, explain: false, contrast: false, pin: null });
+  assert.equal(parseShellKeys('contrast=2').contrast, false, 'any other value is off');
+});
+
+test('the link part: embed first, then the keys in the order first set, encoded', () => {
+  const k = new ShellKeys('?F=3&embed=1');
+  assert.equal(k.embed, true);
+  assert.equal(k.initialQuery, '?F=3&embed=1');
+  assert.equal(k.query(), '&embed=1');
+  k.set('explain', '1');
+  k.set('pin', 'preset=mcc&F=5');
+  k.set('contrast', '1');
+  k.set('explain', '1');
+  assert.equal(k.query(), '&embed=1&explain=1&pin=preset%3Dmcc%26F%3D5&contrast=1');
+  k.set('pin', null);
+  k.set('explain', '');
+  assert.equal(k.query(), '&embed=1&contrast=1');
+  assert.equal(k.get('contrast'), '1');
+  assert.equal(k.get('pin'), null);
+});
+
+test('every change is announced (the URL writer follows)', () => {
+  const k = new ShellKeys('');
+  let n = 0;
+  k.onChange(() => n++);
+  k.set('explain', '1');
+  k.set('explain', null);
+  assert.equal(n, 2);
+  assert.equal(k.query(), '');
+});
