@@ -180,12 +180,12 @@ test('explanations follow the state; pin compares; reset returns to the link', a
   const topics = () => page.$eval('#explain-box', e => e.dataset.topics);
   assert.match(await topics(), /hertz/);
   assert.doesNotMatch(await topics(), /plastic/);
-  assert.equal(await page.$eval('#explain math[data-convention="continuous"]', e => e.hidden), false);
+  assert.equal(await page.$eval('#explain math[data-convention="continuous"]', e => e.hasAttribute('hidden')), false);
   // The details' toggle event comes a task after the click: wait for the link to follow.
   await page.waitForFunction(() => /explain=1/.test(location.search), null, { timeout: 5000 });
   await page.evaluate(() => window.tabletSim.setParams({ F: 3, yield: 'paper' }));
   assert.match(await topics(), /plastic/);
-  assert.equal(await page.$eval('#explain math[data-convention="paper"]', e => e.hidden), false);
+  assert.equal(await page.$eval('#explain math[data-convention="paper"]', e => e.hasAttribute('hidden')), false);
   assert.match(await page.$eval('#explain-body', e => e.textContent), /paper: Eq\. 5 as printed/);
   // MathML is real MathML.
   assert.equal(await page.$eval('#explain-body math', e => e.namespaceURI), 'http://www.w3.org/1998/Math/MathML');

@@ -1,6 +1,6 @@
 // The explanation: sections for what is happening now (Hertz, yield, Eq. 3, unloading, the
 // cylinder, the PDE), with the current values in them. Open with the link's explain=1.
-import { $, setText, setProp } from '../dom.js';
+import { $, setText, setHidden } from '../dom.js';
 import { formatNumber, formatValue as fmt } from '../format.js';
 
 /** Which sections (data-topic) a state shows. Pure. */
@@ -47,8 +47,9 @@ export function createExplain(app) {
     if (box.hidden) return;
     const o = state.outputs;
     const show = topicsFor(o);
-    for (const sec of document.querySelectorAll('#explain-body section[data-topic]')) setProp(sec, 'hidden', !show[sec.dataset.topic]);
-    for (const m of document.querySelectorAll('#explain-body [data-convention]')) setProp(m, 'hidden', m.dataset.convention !== state.params.yield);
+    for (const sec of document.querySelectorAll('#explain-body section[data-topic]')) setHidden(sec, !show[sec.dataset.topic]);
+    // The attribute, not a property: <math> (MathML) has no `hidden` property.
+    for (const m of document.querySelectorAll('#explain-body [data-convention]')) setHidden(m, m.dataset.convention !== state.params.yield);
     const values = explainValues(o, state.params);
     for (const span of document.querySelectorAll('#explain-body [data-x]')) setText(span, values[span.dataset.x] ?? '–');
     const topics = Object.keys(show).filter(k => show[k]).join(' ');
