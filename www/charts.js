@@ -1,6 +1,8 @@
 // Linked charts with uPlot: every chart has the force on x, so one cursor sync links them, and a
 // click or drag anywhere on a chart sets the force. The curves come from Rust as Float64Arrays.
 
+// Before uPlot: it reads navigator.language as it loads (see www/locale.js).
+import './locale.js';
 import uPlot from './vendor/uPlot.esm.js';
 import { COLOR } from './palette.js';
 import { resample } from './resample.js';
