@@ -28,7 +28,33 @@ export function phaseText(position, o, fmax) {
 
 const phaseOf = pos => (pos >= STEPS ? 'done' : pos === HALF ? 'max' : pos > HALF ? 'unloading' : pos > 0 ? 'loading' : 'ready');
 
-/** Returns { play, step(by), stop(), rewind(), syncMaxInput(state) } and publishes tabletSim.crush. */
+// The maximum force field follows the material's range; empty or out of range, it takes the
+// current force (or half the range).
+function syncMaxInput(maxInput, state) {
+  setProp(maxInput, 'max', String(state.outputs.force_max_n));
+  if (!(Number(maxInput.value) > 0) || Number(maxInput.value) > state.outputs.force_max_n) {
+    const f = state.params.F > 0 ? state.params.F : state.outputs.force_max_n / 2;
+    maxInput.value = String(Number(Math.min(f, state.outputs.force_max_n).toPrecision(4)));
+  }
+}
+
+// The buttons, the position slider, the maximum force and the reduced-motion note.
+function attachPlayControls(crush, { toggle, progress, maxInput, status, reducedMotion }) {
+  toggle.addEventListener('click', crush.play);
+  $('play-step').addEventListener('click', () => crush.step(1));
+  $('play-back').addEventListener('click', () => crush.step(-1));
+  progress.addEventListener('input', () => crush.seek(Number(progress.value)));
+  maxInput.addEventListener('change', crush.restart);
+  const motionNote = () => {
+    toggle.title = reducedMotion.matches ? 'Reduced motion: each press moves one step' : '';
+    if (reducedMotion.matches) status.textContent = 'Reduced motion is on: Play and Step move the crush one step at a time.';
+  };
+  reducedMotion.addEventListener?.('change', motionNote);
+  motionNote();
+  window.addEventListener('tablet-sim:change', crush.changed);
+}
+
+/** Returns { play, step(by), rewind(), syncMaxInput(state) } and publishes tabletSim.crush. */
 export function createPlay(app) {
   const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)');
   const maxInput = $('play-max');
@@ -46,13 +72,6 @@ export function createPlay(app) {
     const v = Number(maxInput.value);
     const top = app.getState().outputs.force_max_n;
     fmax = Number.isFinite(v) && v > 0 ? Math.min(v, top) : top / 2;
-  }
-  function syncMaxInput(state) {
-    setProp(maxInput, 'max', String(state.outputs.force_max_n));
-    if (!(Number(maxInput.value) > 0) || Number(maxInput.value) > state.outputs.force_max_n) {
-      const f = state.params.F > 0 ? state.params.F : state.outputs.force_max_n / 2;
-      maxInput.value = String(Number(Math.min(f, state.outputs.force_max_n).toPrecision(4)));
-    }
   }
   function goTo(position) {
     pos = Math.max(0, Math.min(STEPS, position));
@@ -106,27 +125,24 @@ export function createPlay(app) {
     progress.value = '0';
     maxInput.value = '';
   }
-  toggle.addEventListener('click', play);
-  $('play-step').addEventListener('click', () => step(1));
-  $('play-back').addEventListener('click', () => step(-1));
-  progress.addEventListener('input', () => { setPlaying(false); if (pos === 0) readMax(); goTo(Number(progress.value)); });
-  maxInput.addEventListener('change', () => { setPlaying(false); pos = 0; progress.value = '0'; readMax(); });
-  const motionNote = () => {
-    toggle.title = reducedMotion.matches ? 'Reduced motion: each press moves one step' : '';
-    if (reducedMotion.matches) status.textContent = 'Reduced motion is on: Play and Step move the crush one step at a time.';
+  const crush = {
+    play, step,
+    pause: () => setPlaying(false),
+    // The slider or the maximum force moved by hand: the crush stops there.
+    seek: position => { setPlaying(false); if (pos === 0) readMax(); goTo(position); },
+    restart: () => { setPlaying(false); pos = 0; progress.value = '0'; readMax(); },
+    // Anything else that changes the state stops the animation.
+    changed: () => { if (!driving && playing) setPlaying(false); },
   };
-  reducedMotion.addEventListener?.('change', motionNote);
-  motionNote();
-  // Anything else that changes the state stops the animation.
-  window.addEventListener('tablet-sim:change', () => { if (!driving && playing) setPlaying(false); });
+  attachPlayControls(crush, { toggle, progress, maxInput, status, reducedMotion });
 
   // Scripting hook for course authors and tests: the crush's position.
   window.tabletSim.crush = {
     play: () => { if (!playing) play(); },
-    pause: () => setPlaying(false),
+    pause: crush.pause,
     step,
     get position() { return pos; },
     steps: STEPS,
   };
-  return { play, step, rewind, syncMaxInput };
+  return { play, step, rewind, syncMaxInput: state => syncMaxInput(maxInput, state) };
 }
