@@ -42,6 +42,7 @@ export function createDataTables(charts) {
   });
   return function update(state, curves) {
     const key = `${curves.key}|${charts.overlayKey}`;
+    if (tables.every(t => t.key === key)) return; // a force change: the curves are the same
     const cols = CHARTS.map((chart, i) => [
       ...chartSeries(chart, state.params).filter(s => s.table !== false)
         .map(s => [s.tableLabel || s.label, curves.force_n, curves[s.key]]),
@@ -49,7 +50,6 @@ export function createDataTables(charts) {
     ]);
     const rows = tableRows(Array.from(curves.force_n));
     tables.forEach((t, i) => {
-      if (t.key === key) return;
       t.key = key;
       t.box.replaceChildren(buildTable(t.caption, rows, cols[i]));
     });
