@@ -4,6 +4,8 @@
 //! readouts, the aria-live sentence and the chart labels all follow from these rows. A new output
 //! is a field of [`State`] plus one row.
 
+use serde::Serialize;
+
 use crate::contact::{Regime, Shape, ValidityWarning, YieldConvention};
 use crate::model::State;
 use crate::units::Unit;
@@ -382,14 +384,17 @@ impl ValidityWarning {
 
 /// One part of the spoken sentence: a number the page formats (`key` of `outputs`, with its
 /// phrase before it) or a text said as it is.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
 pub enum SpokenPart {
     Number {
         phrase: &'static str,
         key: String,
         unit: &'static str,
     },
-    Text(&'static str),
+    Text {
+        text: &'static str,
+    },
 }
 
 /// The spoken sentence of a state, as parts (the page formats the numbers and joins them).
@@ -412,7 +417,7 @@ pub fn spoken(state: &State) -> Vec<SpokenPart> {
                 spoken_keys.push(o.key());
             }
             (Spoken::Label { unless }, Out::Text { id, label }) if unless != Some(id) => {
-                parts.push(SpokenPart::Text(label));
+                parts.push(SpokenPart::Text { text: label });
             }
             _ => {}
         }
@@ -423,8 +428,8 @@ pub fn spoken(state: &State) -> Vec<SpokenPart> {
             .concerns()
             .iter()
             .any(|k| spoken_keys.iter().any(|s| s == k));
-        if concerns_spoken && !parts.contains(&SpokenPart::Text(text)) {
-            parts.push(SpokenPart::Text(text));
+        if concerns_spoken && !parts.contains(&SpokenPart::Text { text }) {
+            parts.push(SpokenPart::Text { text });
         }
     }
     parts
@@ -474,6 +479,8 @@ pub struct ChartSpec {
     /// Short y-axis labels (the figure caption says the rest), for a sphere and a cylinder.
     pub y_label: (&'static str, &'static str),
     pub series: &'static [SeriesSpec],
+    /// The curve column an overlay (a pinned curve, the unloading branch) draws on this chart.
+    pub overlay: &'static str,
 }
 
 /// The x axis of every chart.
@@ -495,6 +502,7 @@ pub const CHARTS: &[ChartSpec] = &[
     ChartSpec {
         id: "displacement",
         y_label: ("ω (mm)", "stroke (mm)"),
+        overlay: "displacement_mm",
         series: &[
             SeriesSpec {
                 label: ("ω, Eqs. 2–3 (mm)", "stroke, Eq. 1 (mm)"),
@@ -515,6 +523,7 @@ pub const CHARTS: &[ChartSpec] = &[
     ChartSpec {
         id: "radius",
         y_label: ("radius (mm)", "radius (mm)"),
+        overlay: "contact_radius_mm",
         series: &[
             SeriesSpec {
                 shapes: SPHERE,
@@ -529,20 +538,22 @@ pub const CHARTS: &[ChartSpec] = &[
     ChartSpec {
         id: "height",
         y_label: ("height (mm)", "height (mm)"),
+        overlay: "height_mm",
         series: &[series("height_mm", "height, Eq. 25 (mm)", Role::Pde)],
     },
 ];
 
 /// A chart as drawn for one shape and convention: only the series that apply, labels resolved.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ChartView {
     pub id: &'static str,
     pub x_label: &'static str,
     pub y_label: &'static str,
+    pub overlay: &'static str,
     pub series: Vec<SeriesView>,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SeriesView {
     pub curve: &'static str,
     pub label: &'static str,
@@ -562,6 +573,7 @@ pub fn charts(shape: Shape, convention: YieldConvention) -> Vec<ChartView> {
             id: c.id,
             x_label: FORCE_AXIS_LABEL,
             y_label: pick(c.y_label),
+            overlay: c.overlay,
             series: c
                 .series
                 .iter()

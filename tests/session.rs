@@ -177,7 +177,11 @@ fn exports_are_of_the_current_state() {
 fn a_default_force_rounded_up_past_its_range_is_not_refused_on_reopening() {
     // E = 8: the default force rounded to three digits (2.01 N) was above the range (2.005 N), so
     // the share link reopened with a notice and another force (found by proptest).
-    for q in ["E=8", "E=8&preset=lactose-sphere", "preset=lactose-cylinder-5mm&E=7"] {
+    for q in [
+        "E=8",
+        "E=8&preset=lactose-sphere",
+        "preset=lactose-cylinder-5mm&E=7",
+    ] {
         let s = Session::open(q);
         let again = Session::open(&s.params().to_query());
         assert!(again.notices().is_empty(), "{q}: {:?}", again.notices());

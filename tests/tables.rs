@@ -209,7 +209,12 @@ fn the_spoken_sentence_follows_the_rows() {
         })
         .collect();
     assert_eq!(keys, ["force_n", "displacement_mm", "contact_radius_mm"]);
-    assert_eq!(parts.last(), Some(&SpokenPart::Text("elastic–plastic")));
+    assert_eq!(
+        parts.last(),
+        Some(&SpokenPart::Text {
+            text: "elastic–plastic"
+        })
+    );
     // A cylinder's stroke; a sphere past small strain says so, once.
     let (p, _) = parse_query("preset=lactose-cylinder-4mm");
     let (state, _) = compute_state(&p).unwrap();
@@ -223,12 +228,14 @@ fn the_spoken_sentence_follows_the_rows() {
     let (p, _) = parse_query("preset=lactose-sphere&F=100");
     let (state, _) = compute_state(&p).unwrap();
     let parts = outputs::spoken(&state);
-    let said = SpokenPart::Text("outside the small-strain range of the law");
+    let said = SpokenPart::Text {
+        text: "outside the small-strain range of the law",
+    };
     assert_eq!(parts.iter().filter(|x| **x == said).count(), 1, "{parts:?}");
     // The unloading branch is said; loading is not.
     let (p, _) = parse_query("F=0.2&unload=0.5");
     let (state, _) = compute_state(&p).unwrap();
-    assert!(outputs::spoken(&state).contains(&SpokenPart::Text("unloading")));
+    assert!(outputs::spoken(&state).contains(&SpokenPart::Text { text: "unloading" }));
 }
 
 #[test]
@@ -241,6 +248,7 @@ fn chart_series_are_curve_columns_and_their_points_outputs() {
         "hertz_displacement_mm",
     ];
     for c in CHARTS {
+        assert!(columns.contains(&c.overlay), "{}", c.overlay);
         for s in c.series {
             assert!(columns.contains(&s.curve), "{}", s.curve);
             if s.point {

@@ -4,13 +4,16 @@
 //   app.addOverlays(fn)  fn(state, curves) → overlay curves for the charts (before they draw)
 //   app.onShown(fn)      fn(state, curves) after each state is shown (readouts and charts)
 import { showNotices } from './notices.js';
-import { VIEW_KEYS } from './tables.js';
 
 export class App {
-  /** `lab`: the Lab; `Lab`: its class (paramTable, more Labs); `keys`: the ShellKeys; `state`:
+  /** `lab`: the Lab; `Lab`: its class (schema, more Labs); `keys`: the ShellKeys; `state`:
    * lab.state() as it was first drawn. */
   constructor({ lab, Lab, canvas, keys, state }) {
     Object.assign(this, { lab, Lab, canvas, keys });
+    /** The core's tables: parameter rows, groups, shell keys, output rows (Lab.schema()). */
+    this.schema = Lab.schema();
+    // The keys whose change alone only turns the camera: nothing to show but a new frame.
+    this.viewKeys = new Set(this.schema.params.filter(s => s.effect === 'view').map(s => s.key));
     this.state = state;
     this.curves = lab.curves();
     this.overlayProviders = [];
@@ -34,7 +37,7 @@ export class App {
   apply(partial) {
     this.state = this.lab.update(partial);
     const keys = partial && typeof partial === 'object' ? Object.keys(partial) : [];
-    return this.changed(keys.length > 0 && keys.every(k => VIEW_KEYS.includes(k)));
+    return this.changed(keys.length > 0 && keys.every(k => this.viewKeys.has(k)));
   }
 
   /** Replaces the whole state from a query (Reset); returns it. */
@@ -60,8 +63,10 @@ export class App {
     const state = this.state;
     controls.show(state);
     if (!viewOnly) {
-      if (this.curves.key !== this.lab.curvesKey) this.curves = this.lab.curves();
+      if (this.curves.key !== state.curves_key) this.curves = this.lab.curves();
       const curves = this.curves;
+      // Curves that could not be computed say why (the state's notices were shown already).
+      if (curves.notice) showNotices([...state.notices, { key: 'model', message: curves.notice }]);
       readouts(state);
       charts.setOverlays(this.overlayProviders.flatMap(f => f(state, curves)));
       charts.setValidityLimit(curves.validity_limit_force_n);

@@ -5,8 +5,17 @@
 import './locale.js';
 import uPlot from './vendor/uPlot.esm.js';
 import { COLOR } from './palette.js';
+
+// How a series looks, from its role in the core's chart table: the law in the model colour, the
+// PDE's read-outs in theirs, a reference line grey. The first series of a chart is solid, later
+// ones thinner and dashed so that curves on top of each other both show.
+const ROLE_COLOR = { model: COLOR.model, pde: COLOR.pde, reference: COLOR.hertz };
+export function seriesStyle(series, index) {
+  const stroke = ROLE_COLOR[series.role];
+  if (index === 0) return { stroke, width: 2 };
+  return { stroke, width: 1.5, dash: series.role === 'reference' ? [6, 4] : [4, 3] };
+}
 import { resample } from './resample.js';
-import { CHARTS, FORCE_AXIS, chartSeries } from './tables.js';
 
 /** Draws one marker (circle or diamond, white rim) at canvas pixel (x, y); `scale` = device pixels per CSS pixel. */
 export function drawMarker(ctx, x, y, p, scale = devicePixelRatio) {
@@ -111,10 +120,10 @@ export class Charts {
       legend: { show: true, live: false },
       cursor: { sync: { key: this.sync.key }, drag: { x: false, y: false }, points: { show: false } },
       axes: [
-        { label: FORCE_AXIS.axis, size: 40, labelSize: 18 },
+        { label: this.xLabel, size: 40, labelSize: 18 },
         { label: yLabel, size: 60, labelSize: 18 },
       ],
-      series: [{ label: FORCE_AXIS.legend }, ...series],
+      series: [{ label: 'F (N)' }, ...series],
       hooks: {
         drawClear: [u => drawValidity(u, self.validityLimit)],
         draw: [u => drawMarkers(u, self.markers[i])],
@@ -145,14 +154,11 @@ export class Charts {
     for (const p of this.plots) p.destroy();
     for (const c of this.containers) c.replaceChildren();
     const f = Array.from(curves.force_n);
-    // Per chart: [y label, uPlot series, data] from the chart table (www/tables.js).
-    const shape = state.params.shape === 'sphere' ? 'sphere' : 'cylinder';
-    const defs = CHARTS.map(chart => {
-      const series = chartSeries(chart, state.params);
-      return [chart.axis[shape],
-        series.map(s => ({ label: s.label, stroke: COLOR[s.color], width: s.width, dash: s.dash })),
-        [f, ...series.map(s => Array.from(curves[s.key]))]];
-    });
+    // Per chart: [y label, uPlot series, data] from the core's chart table (curves.charts).
+    const defs = curves.charts.map(chart => [chart.y_label,
+      chart.series.map((s, k) => ({ label: s.label, ...seriesStyle(s, k) })),
+      [f, ...chart.series.map(s => Array.from(curves[s.curve]))]]);
+    this.xLabel = curves.charts[0]?.x_label ?? '';
     const bands = this.addOverlays(defs, f);
     if (this.contrast) for (const [, s] of defs) for (const ser of s) ser.width = (ser.width || 1) * 1.8;
     this.plots = defs.map(([yl, s, d], i) => {
@@ -209,11 +215,11 @@ export class Charts {
       this.markersKey = markersKey;
       for (const p of this.plots) p.redraw(false, false);
     }
-    // The current point of each chart's series marked `point` (www/tables.js): the main one
-    // black; a secondary one (the PDE's, on the Eq. 6 point) smaller, in its colour, thin rim.
-    this.points = CHARTS.map(chart => chartSeries(chart, state.params).filter(s => s.point).map(s => (s.point === 'main'
-      ? { x: F, y: o[s.key], fill: COLOR.point, r: 6 }
-      : { x: F, y: o[s.key], fill: COLOR[s.color], r: 4, rim: 1 })));
+    // The current point on each series marked `point` (at the output of the same key): the
+    // first black; a second one (the PDE's, on the Eq. 6 point) smaller, in its colour, thin rim.
+    this.points = curves.charts.map(chart => chart.series.filter(s => s.point).map((s, k) => (k === 0
+      ? { x: F, y: o[s.curve], fill: COLOR.point, r: 6 }
+      : { x: F, y: o[s.curve], fill: ROLE_COLOR[s.role], r: 4, rim: 1 })));
     this.placePoints();
     // Machine-readable current point, for tests and assistive tech.
     this.containers.forEach((c, i) => {

@@ -4,7 +4,6 @@
 
 import { el, setProp, setAttr } from './dom.js';
 import { formatNumber } from './format.js';
-import { GROUP_TITLES, APPLIES_TO } from './tables.js';
 
 export const SLIDER_STEPS = 1000;
 
@@ -25,26 +24,22 @@ export function fromSlider(spec, min, max, s) {
   return Number(v.toPrecision(4));
 }
 
-/** Whether parameter `key` applies to a tablet of `shape` (a control that does not is dimmed). */
-export const appliesTo = (key, shape) => !APPLIES_TO[key] || APPLIES_TO[key] === shape;
+/** Whether a parameter row applies to a tablet of `shape` (a control that does not is dimmed). */
+export const appliesTo = (spec, shape) => spec.shapes.includes(shape);
 
 export class Controls {
-  constructor(form, table, onChange) {
+  /** `schema`: Lab.schema() (the parameter rows and their groups). */
+  constructor(form, schema, onChange) {
     this.form = form;
     this.onChange = onChange;
     this.rows = new Map();
     this.ranges = new Map();
-    const groups = new Map();
-    for (const spec of table) {
-      if (spec.group === 'play') continue; // animation state (teach.js), not a control
-      let fs = groups.get(spec.group);
-      if (!fs) {
-        fs = el('fieldset', { class: `group group-${spec.group}` });
-        fs.append(el('legend', {}, GROUP_TITLES[spec.group] || spec.group));
-        groups.set(spec.group, fs);
-        form.append(fs);
-      }
-      fs.append(this.build(spec));
+    // One fieldset per group that has controls (the play state has its own, teach/play.js).
+    for (const group of schema.groups.filter(g => g.controls)) {
+      const fs = el('fieldset', { class: `group group-${group.id}` });
+      fs.append(el('legend', {}, group.title));
+      for (const spec of schema.params.filter(s => s.group === group.id)) fs.append(this.build(spec));
+      form.append(fs);
     }
   }
 
@@ -66,6 +61,7 @@ export class Controls {
         type: 'text', id: `${id}-field`, 'aria-label': `${spec.label}${unit}, typed value`,
         inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false',
       });
+      slider.addEventListener('blur', () => { if (this.state) this.show(this.state); });
       slider.addEventListener('input', () => {
         const [min, max] = this.range(spec);
         const v = fromSlider(spec, min, max, Number(slider.value));
@@ -106,10 +102,14 @@ export class Controls {
 
   show(state) {
     const p = state.params;
-    this.ranges.set('F', [0, state.outputs.force_max_n]);
+    this.state = state;
+    // The force's range grows to include a force typed past it; while its slider is in use the
+    // range stays, so the thumb does not jump under the pointer or the arrow keys.
+    const force = this.rows.get('F');
+    if (!force || document.activeElement !== force.slider) this.ranges.set('F', [0, state.outputs.force_max_n]);
     for (const [key, entry] of this.rows) {
       const v = p[key];
-      entry.row.classList.toggle('not-applicable', !appliesTo(key, p.shape));
+      entry.row.classList.toggle('not-applicable', !appliesTo(entry.spec, p.shape));
       if (entry.slider) {
         const [min, max] = this.range(entry.spec);
         if (document.activeElement !== entry.slider) setProp(entry.slider, 'value', String(toSlider(entry.spec, min, max, v)));

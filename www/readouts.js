@@ -1,12 +1,13 @@
 // The readouts: a <dl> of outputs, one of PDE coefficients, the yield convention and the core's
-// warnings. Rows from the readout tables (www/tables.js); values from state.outputs.
+// warnings. The rows are the Rust output table's (Lab.schema().outputs, sections `readouts` and
+// `coefficients`); each state brings its readouts (state.readouts: label for its shape, value,
+// unit), so nothing about an output is restated here.
 import { $, setText } from './dom.js';
 import { formatNumber } from './format.js';
-import { READOUTS, COEFFICIENTS } from './tables.js';
 
 function buildDl(dl, rows, prefix) {
   const cells = new Map();
-  for (const { key, label, essential } of rows) {
+  for (const { key, label_sphere: label, essential } of rows) {
     const dt = document.createElement('dt');
     dt.textContent = label;
     const dd = document.createElement('dd');
@@ -20,14 +21,17 @@ function buildDl(dl, rows, prefix) {
   return cells;
 }
 
-/** A readout's text: the number with its unit, a text value as it is, '–' for none. Pure. */
-export const readoutText = (value, unit) =>
-  typeof value === 'number' ? `${formatNumber(value)}${unit ? ' ' + unit : ''}` : (value ?? '–');
+/** A readout's text: a number with its unit, a text value as it reads, '–' for none. Pure. */
+export const readoutText = r =>
+  typeof r.value === 'number' ? `${formatNumber(r.value, r.digits)}${r.unit ? ' ' + r.unit : ''}` : (r.text ?? r.value ?? '–');
 
-function showValue(cell, value, unit) {
-  setText(cell.dd, readoutText(value, unit));
-  const na = value === null || value === undefined;
-  const data = na ? '' : String(value);
+function showValue(cell, r) {
+  const na = !r || r.value === null || r.value === undefined;
+  if (!na) {
+    setText(cell.dt, r.label);
+    setText(cell.dd, readoutText(r));
+  }
+  const data = na ? '' : String(r.value);
   if (cell.dd.dataset.value !== data) cell.dd.dataset.value = data;
   if (cell.dt.hidden !== na) cell.dt.hidden = na;
   if (cell.dd.hidden !== na) cell.dd.hidden = na;
@@ -46,18 +50,18 @@ function showWarnings(list, warnings) {
   }
 }
 
-/** Builds the readout lists; returns `show(state)`. */
-export function createReadouts() {
-  const readoutCells = buildDl($('readouts'), READOUTS, 'out');
-  const coefficientCells = buildDl($('coefficients'), COEFFICIENTS, 'coef');
+/** Builds the readout lists from the output rows of `schema`; returns `show(state)`. */
+export function createReadouts(schema) {
+  const lists = { readouts: [], coefficients: [] };
+  for (const row of schema.outputs) lists[row.section]?.push(row);
+  const cells = new Map([
+    ...buildDl($('readouts'), lists.readouts, 'out'),
+    ...buildDl($('coefficients'), lists.coefficients, 'coef'),
+  ]);
   return function show(state) {
+    const shown = new Map(state.readouts.map(r => [r.key, r]));
+    for (const [key, cell] of cells) showValue(cell, shown.get(key));
     const o = state.outputs;
-    for (const { key, unit, labels, only } of READOUTS) {
-      const cell = readoutCells.get(key);
-      if (labels) setText(cell.dt, labels[o.shape] ?? labels.cylinder);
-      showValue(cell, only && only !== o.shape ? null : o[key], unit);
-    }
-    for (const { key, unit } of COEFFICIENTS) showValue(coefficientCells.get(key), o.coefficients[key], unit);
     setText($('convention'), o.shape === 'sphere' ? `Yield point: ${o.convention_description}` : 'Cylinder: Ahmat law, Eq. 1 (linear, no yield).');
     showWarnings($('warnings'), o.warnings);
     if ($('app').dataset.regime !== o.regime) $('app').dataset.regime = o.regime;

@@ -22,10 +22,9 @@ function showWebglError(lab, canvas) {
 
 /** Builds the shell's views and attaches them to `app`; returns `calibrate()` (run when idle). */
 export function startShell({ app, surface, Charts, markFirstFrame }) {
-  const { lab, Lab, canvas } = app;
-  const table = Lab.paramTable();
-  const readouts = createReadouts();
-  const controls = new Controls($('control-form'), table, partial => app.apply(partial));
+  const { lab, canvas, schema } = app;
+  const readouts = createReadouts(schema);
+  const controls = new Controls($('control-form'), schema, partial => app.apply(partial));
   const charts = new Charts([$('chart-displacement'), $('chart-radius'), $('chart-height')], F => app.apply({ F }));
   showWebglError(lab, canvas);
 
@@ -46,7 +45,7 @@ export function startShell({ app, surface, Charts, markFirstFrame }) {
     requestFrame();
   };
   new ResizeObserver(resize).observe(surface.box);
-  const ranges = orbitRanges(table);
+  const ranges = orbitRanges(schema.params);
   attachOrbit(canvas, (dAz, dEl, zoom) => app.apply(orbitStep(app.getState().params, dAz, dEl, zoom, ranges)));
   // A lost context is restored; until then the last frame stays.
   canvas.addEventListener('webglcontextlost', e => { e.preventDefault(); });

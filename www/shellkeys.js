@@ -8,6 +8,10 @@
 //   pin=<query> a pinned comparison curve: the query of its state
 //   contrast=1  high contrast; contrast=0 off even where the system prefers more contrast
 
+/** The keys this module reads: the Rust table SHELL_KEYS (src/params.rs) lists the same, so
+ * that the parser passes them over; tests/e2e/api.test.mjs checks the two agree. */
+export const SHELL_KEY_NAMES = ['embed', 'explain', 'pin', 'contrast'];
+
 /** The shell keys of a link's query: `{ embed, explain, contrast, pin }`; `contrast` is null
  * when the link does not say (the system preference decides). */
 export function parseShellKeys(search) {

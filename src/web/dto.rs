@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use crate::contact::Shape;
 use crate::model::State;
-use crate::outputs::{self, Out, Section, SpokenPart, OUTPUTS};
+use crate::outputs::{Out, Section, OUTPUTS};
 use crate::params::{Group, Kind, Notice, Params, Value, PARAMS, SHELL_KEYS};
 
 #[derive(Serialize)]
@@ -307,40 +307,6 @@ pub fn readouts(s: &State) -> Vec<ReadoutView> {
         .collect()
 }
 
-/// One part of the spoken sentence: `{ phrase, key, unit }` for a number the page formats,
-/// `{ text }` for words.
-#[derive(Serialize)]
-pub struct SpokenView {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub phrase: Option<&'static str>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub key: Option<String>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub unit: Option<&'static str>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub text: Option<&'static str>,
-}
-
-pub fn spoken(s: &State) -> Vec<SpokenView> {
-    outputs::spoken(s)
-        .into_iter()
-        .map(|p| match p {
-            SpokenPart::Number { phrase, key, unit } => SpokenView {
-                phrase: Some(phrase),
-                key: Some(key),
-                unit: Some(unit),
-                text: None,
-            },
-            SpokenPart::Text(t) => SpokenView {
-                phrase: None,
-                key: None,
-                unit: None,
-                text: Some(t),
-            },
-        })
-        .collect()
-}
-
 #[derive(Serialize)]
 pub struct NoticeView {
     pub key: String,
@@ -354,42 +320,4 @@ impl From<&Notice> for NoticeView {
             message: n.message.clone(),
         }
     }
-}
-
-#[derive(Serialize)]
-pub struct SeriesRow {
-    pub curve: &'static str,
-    pub label: &'static str,
-    pub role: &'static str,
-    pub point: bool,
-}
-
-#[derive(Serialize)]
-pub struct ChartRow {
-    pub id: &'static str,
-    pub x_label: &'static str,
-    pub y_label: &'static str,
-    pub series: Vec<SeriesRow>,
-}
-
-/// The charts of the current shape and convention, labels resolved ([`outputs::charts`]).
-pub fn charts(p: &Params) -> Vec<ChartRow> {
-    outputs::charts(p.shape, p.yield_convention)
-        .into_iter()
-        .map(|c| ChartRow {
-            id: c.id,
-            x_label: c.x_label,
-            y_label: c.y_label,
-            series: c
-                .series
-                .into_iter()
-                .map(|s| SeriesRow {
-                    curve: s.curve,
-                    label: s.label,
-                    role: s.role,
-                    point: s.point,
-                })
-                .collect(),
-        })
-        .collect()
 }

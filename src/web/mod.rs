@@ -133,7 +133,7 @@ impl Lab {
             params: ParamsView<'a>,
             outputs: OutputsView<'a>,
             readouts: Vec<dto::ReadoutView>,
-            spoken: Vec<dto::SpokenView>,
+            spoken: Vec<crate::outputs::SpokenPart>,
             query: String,
             notices: Vec<NoticeView>,
             curves_key: String,
@@ -146,7 +146,7 @@ impl Lab {
             params: ParamsView(s.params()),
             outputs: OutputsView(s.state()),
             readouts: dto::readouts(s.state()),
-            spoken: dto::spoken(s.state()),
+            spoken: crate::outputs::spoken(s.state()),
             query: s.params().to_query(),
             notices: s.notices().iter().map(NoticeView::from).collect(),
             curves_key: s.curves_key(),
@@ -165,7 +165,8 @@ impl Lab {
     /// them (`charts`), the force above which the laws are flagged and, if the curves could not
     /// be computed, the `notice` that says why.
     pub fn curves(&mut self) -> Result<JsValue, JsError> {
-        let charts = to_js(&dto::charts(self.session.params()))?;
+        let p = self.session.params();
+        let charts = to_js(&crate::outputs::charts(p.shape, p.yield_convention))?;
         let limit = {
             let params = self.session.params().clone();
             model::validity_limit_force_n(&params, self.session.curves())

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { orbitRanges, orbitStep } from '../../www/orbit.js';
 import { embedSnippet } from '../../www/share.js';
 import { interactiveScaleFor } from '../../www/resolution.js';
-import { CHARTS, chartSeries, READOUTS, unloadingCurvesMatch } from '../../www/tables.js';
+import { seriesStyle } from '../../www/charts.js';
 import { paramsAt, phaseText, STEPS } from '../../www/teach/play.js';
 import { topicsFor } from '../../www/teach/explain.js';
 import { tableRows } from '../../www/teach/datatables.js';
@@ -58,21 +58,11 @@ test('a crush: loads to F_max at the half, unloads to 0 at the end', () => {
   assert.match(phaseText(STEPS, { shape: 'cylinder' }, 10), /returned to its initial height/);
 });
 
-test('chart series per shape and convention; every chart has a main point', () => {
-  const sphere = { shape: 'sphere', yield: 'continuous' };
-  assert.deepEqual(chartSeries(CHARTS[0], sphere).map(s => s.key), ['displacement_mm']);
-  assert.deepEqual(chartSeries(CHARTS[0], { ...sphere, yield: 'paper' }).map(s => s.key), ['displacement_mm', 'hertz_displacement_mm']);
-  assert.deepEqual(chartSeries(CHARTS[1], { shape: 'cylinder' }).map(s => s.key), ['pde_contact_radius_mm']);
-  for (const params of [sphere, { shape: 'cylinder' }]) {
-    for (const c of CHARTS) assert.equal(chartSeries(c, params).filter(s => s.point === 'main').length, 1);
-  }
-  assert.equal(new Set(READOUTS.map(r => r.key)).size, READOUTS.length, 'readout keys are unique');
-});
-
-test('unloading curves belong to the curves and the force they were made for', () => {
-  assert.equal(unloadingCurvesMatch('k1|unload=sphere=12.5', 'k1', 12.5), true);
-  assert.equal(unloadingCurvesMatch('k1|unload=sphere=12.5', 'k2', 12.5), false);
-  assert.equal(unloadingCurvesMatch('k1|unload=sphere=12.5', 'k1', 2.5), false);
+test('series style: the first of a chart solid, later ones thinner and dashed, the reference grey', () => {
+  assert.deepEqual(seriesStyle({ role: 'model' }, 0), { stroke: '#0072B2', width: 2 });
+  assert.deepEqual(seriesStyle({ role: 'pde' }, 0), { stroke: '#D55E00', width: 2 });
+  assert.deepEqual(seriesStyle({ role: 'pde' }, 1), { stroke: '#D55E00', width: 1.5, dash: [4, 3] });
+  assert.deepEqual(seriesStyle({ role: 'reference' }, 1), { stroke: '#999999', width: 1.5, dash: [6, 4] });
 });
 
 test('explanation topics, data table rows, nudges, pin labels, the spoken state', () => {
@@ -84,7 +74,11 @@ test('explanation topics, data table rows, nudges, pin labels, the spoken state'
   assert.equal(nudgedForce(0.5, 10, -0.1), 0);
   assert.equal(pinLabel({ preset: 'mcc', shape: 'sphere', yield: 'paper' }, id => id.toUpperCase()), 'pinned: MCC, paper');
   assert.equal(pinLabel({ preset: 'custom', shape: 'cylinder', E: 1200 }, id => id), 'pinned: custom cylinder, E 1200 MPa, Eq. 1');
-  const o = { force_n: 5, shape: 'sphere', displacement_mm: 0.01, contact_radius_mm: 0.2, regime: 'elastic-plastic', branch: 'unloading',
-    warnings: [{ id: 'sphere-large-strain' }] };
-  assert.equal(spokenState(o), 'Force 5 N, displacement 0.01 mm, contact radius 0.2 mm, elastic–plastic, unloading, outside the small-strain range of the law.');
+  // The parts as the core gives them (state.spoken), numbers formatted here.
+  const state = {
+    outputs: { force_n: 5, displacement_mm: 0.012345, contact_radius_mm: 0.2 },
+    spoken: [{ phrase: 'Force', key: 'force_n', unit: 'N' }, { phrase: 'displacement', key: 'displacement_mm', unit: 'mm' },
+      { phrase: 'contact radius', key: 'contact_radius_mm', unit: 'mm' }, { text: 'elastic–plastic' }, { text: 'unloading' }],
+  };
+  assert.equal(spokenState(state), 'Force 5 N, displacement 0.01235 mm, contact radius 0.2 mm, elastic–plastic, unloading.');
 });

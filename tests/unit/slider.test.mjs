@@ -44,11 +44,8 @@ test('an empty or inverted range puts the slider at 0', () => {
   assert.equal(toSlider({}, 5, 1, 3), 0);
 });
 
-test('shape-only parameters apply to their shape only', () => {
-  assert.equal(appliesTo('h', 'cylinder'), true);
-  assert.equal(appliesTo('h', 'sphere'), false);
-  assert.equal(appliesTo('fric', 'sphere'), false);
-  assert.equal(appliesTo('sy', 'sphere'), true);
-  assert.equal(appliesTo('sy', 'cylinder'), false);
-  assert.equal(appliesTo('E', 'cylinder'), true);
+test('a parameter applies to the shapes its row names', () => {
+  assert.equal(appliesTo({ shapes: ['cylinder'] }, 'cylinder'), true);
+  assert.equal(appliesTo({ shapes: ['cylinder'] }, 'sphere'), false);
+  assert.equal(appliesTo({ shapes: ['sphere', 'cylinder'] }, 'sphere'), true);
 });

@@ -1,9 +1,8 @@
 // A data table under each chart: every tenth force sample and the last, of each curve on it
-// (the chart table's series, www/tables.js, and the overlays), for screen readers and copying.
+// (the core's chart table, curves.charts, and the overlays), for screen readers and copying.
 import { el } from '../dom.js';
 import { formatNumber } from '../format.js';
 import { resample } from '../resample.js';
-import { CHARTS, chartSeries } from '../tables.js';
 
 /** The forces a table lists: every tenth sample and the last. Pure. */
 export const tableRows = forces => forces.filter((_, j) => j % 10 === 0 || j === forces.length - 1);
@@ -43,9 +42,9 @@ export function createDataTables(charts) {
   return function update(state, curves) {
     const key = `${curves.key}|${charts.overlayKey}`;
     if (tables.every(t => t.key === key)) return; // a force change: the curves are the same
-    const cols = CHARTS.map((chart, i) => [
-      ...chartSeries(chart, state.params).filter(s => s.table !== false)
-        .map(s => [s.tableLabel || s.label, curves.force_n, curves[s.key]]),
+    // The model's curves (not the reference line) and the overlays, per chart.
+    const cols = curves.charts.map((chart, i) => [
+      ...chart.series.filter(s => s.role !== 'reference').map(s => [s.label, curves.force_n, curves[s.curve]]),
       ...charts.overlays.filter(ov => ov.ys[i]).map(ov => [`${ov.label} (mm)`, ov.force_n, ov.ys[i]]),
     ]);
     const rows = tableRows(Array.from(curves.force_n));

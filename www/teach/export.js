@@ -3,6 +3,7 @@
 import { el, download } from '../dom.js';
 import { formatNumber } from '../format.js';
 import { drawMarker } from '../charts.js';
+import { showNotices } from '../notices.js';
 
 /** The file name stem for a state's params. Pure. */
 export function baseName(p) {
@@ -42,25 +43,41 @@ function chartsImage(parts) {
   return out;
 }
 
-const pngOf = (canvas, name) => new Promise(res => {
-  canvas.toBlob(b => { if (b) download(name, b); res(); }, 'image/png');
-});
+const pngOf = canvas => new Promise(res => canvas.toBlob(res, 'image/png'));
+
+/** A file's content as a Blob, or an error that says why there is none: an export that failed
+ * or came out empty downloads nothing. */
+async function contentOf(make, type) {
+  const data = await make();
+  const blob = data instanceof Blob ? data : new Blob([data ?? ''], { type });
+  if (!blob.size) throw new Error('it came out empty');
+  return blob;
+}
 
 /** Wires the [data-export] buttons. */
 export function attachExports(app) {
   const { lab, canvas } = app;
   const name = () => baseName(app.getState().params);
+  // [file name suffix, MIME type, content]
   const exporters = {
-    csv: () => download(`${name()}.csv`, new Blob([lab.exportCsv()], { type: 'text/csv' })),
-    obj: () => download(`${name()}-solid.obj`, new Blob([lab.exportObj()], { type: 'model/obj' })),
-    stl: () => download(`${name()}-solid.stl`, new Blob([lab.exportStl()], { type: 'model/stl' })),
-    'curves-obj': () => download(`${name()}-curves.obj`, new Blob([lab.exportCurvesObj()], { type: 'model/obj' })),
+    csv: ['.csv', 'text/csv', () => lab.exportCsv()],
+    obj: ['-solid.obj', 'model/obj', () => lab.exportObj()],
+    stl: ['-solid.stl', 'model/stl', () => lab.exportStl()],
+    'curves-obj': ['-curves.obj', 'model/obj', () => lab.exportCurvesObj()],
     // The context keeps its drawing buffer (preserveDrawingBuffer), so the last frame is there.
-    'png-view': () => pngOf(canvas, `${name()}-3d.png`),
-    'png-charts': () => pngOf(chartsImage(app.charts.canvases()), `${name()}-charts.png`),
+    'png-view': ['-3d.png', 'image/png', () => pngOf(canvas)],
+    'png-charts': ['-charts.png', 'image/png', () => pngOf(chartsImage(app.charts.canvases()))],
+  };
+  const run = async kind => {
+    const [suffix, type, make] = exporters[kind];
+    try {
+      download(`${name()}${suffix}`, await contentOf(make, type));
+    } catch (e) {
+      showNotices([{ key: 'export', message: `The ${kind} export failed (${e && e.message ? e.message : e}); nothing was downloaded.` }]);
+    }
   };
   for (const b of document.querySelectorAll('[data-export]')) {
-    b.addEventListener('click', () => exporters[b.dataset.export]());
+    b.addEventListener('click', () => run(b.dataset.export));
   }
   if (!app.getState().webgl) document.querySelector('[data-export="png-view"]').disabled = true;
 }

@@ -2,15 +2,12 @@
 // line of the hysteresis loop, and the spoken state (an aria-live sentence, after changes settle).
 import { $, el, setText, setProp } from '../dom.js';
 import { formatValue as fmt } from '../format.js';
-import { WARNINGS, DEFAULT_FLAG } from '../tables.js';
-
-const concerns = (w, key) => WARNINGS[w.id]?.readouts.includes(key);
 
 // The readout cells the state's warnings concern, as shown (hidden readouts get no flag).
 function flaggedCells(state) {
   const cells = new Map();
   for (const w of state.outputs.warnings) {
-    for (const key of WARNINGS[w.id]?.readouts || []) {
+    for (const key of w.concerns) {
       const dd = $(`out-${key}`);
       if (dd && !dd.hidden && !cells.has(dd)) cells.set(dd, w);
     }
@@ -30,7 +27,7 @@ export function flagReadouts(state) {
   }
   for (const [dd, w] of want) {
     dd.classList.add('flagged');
-    dd.append(el('span', { class: 'flag', title: w.message }, WARNINGS[w.id].flag || DEFAULT_FLAG));
+    dd.append(el('span', { class: 'flag', title: w.message }, w.flag));
   }
 }
 
@@ -48,15 +45,11 @@ export function showEnergyLine(state) {
   }
 }
 
-/** The sentence the live region says for a state. Pure. */
-export function spokenState(o) {
-  const parts = [`Force ${fmt(o.force_n, 'N')}`,
-    `${o.shape === 'sphere' ? 'displacement' : 'stroke'} ${fmt(o.displacement_mm, 'mm')}`,
-    `contact radius ${fmt(o.contact_radius_mm, 'mm')}`,
-    o.regime.replace('-', '–')];
-  if (o.branch === 'unloading') parts.push('unloading');
-  if (o.warnings.some(w => concerns(w, 'displacement_mm'))) parts.push('outside the small-strain range of the law');
-  return parts.join(', ') + '.';
+/** The sentence the live region says: the core's parts (state.spoken), numbers formatted
+ * here. Pure. */
+export function spokenState(state) {
+  const o = state.outputs;
+  return state.spoken.map(p => (p.text ?? `${p.phrase} ${fmt(o[p.key], p.unit)}`)).join(', ') + '.';
 }
 
 /** Returns speak(state): says the state 700 ms after the last change. */
@@ -65,6 +58,6 @@ export function createSpeaker() {
   let timer = 0;
   return state => {
     clearTimeout(timer);
-    timer = setTimeout(() => { live.textContent = spokenState(state.outputs); }, 700);
+    timer = setTimeout(() => { live.textContent = spokenState(state); }, 700);
   };
 }

@@ -2,7 +2,6 @@
 import { $ } from '../dom.js';
 import { formatNumber } from '../format.js';
 import { COLOR } from '../palette.js';
-import { CHARTS } from '../tables.js';
 
 /** What the pinned curve is called: its preset (or custom material) and its law. Pure. */
 export function pinLabel(params, presetLabel) {
@@ -13,7 +12,7 @@ export function pinLabel(params, presetLabel) {
 
 /** Returns { pin(query), unpin(render = true), overlays() }; `contrast.on` picks the colour. */
 export function createPin(app, contrast) {
-  const presets = app.Lab.paramTable().find(s => s.key === 'preset')?.choices || [];
+  const presets = app.schema.params.find(s => s.key === 'preset')?.choices || [];
   const presetLabel = id => presets.find(c => c.id === id)?.label || id;
   let pinned = null; // { query, curves, label }
   function pin(query) {
@@ -41,12 +40,12 @@ export function createPin(app, contrast) {
   }
   $('pin-button').addEventListener('click', () => { pin(app.getState().query); app.refresh(); });
   $('unpin-button').addEventListener('click', () => { unpin(); $('pin-button').focus(); });
-  app.addOverlays(() => {
+  app.addOverlays((state, curves) => {
     if (!pinned) return [];
     const c = pinned.curves;
     return [{
       key: `pin:${pinned.query}`, label: pinned.label, color: contrast.on ? COLOR.pinnedHc : COLOR.pinned, dash: [2, 3], width: 2,
-      force_n: c.force_n, ys: CHARTS.map(chart => c[chart.overlay]),
+      force_n: c.force_n, ys: curves.charts.map(chart => c[chart.overlay]),
     }];
   });
   return { pin, unpin };
