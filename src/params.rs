@@ -483,6 +483,18 @@ pub const SHELL_KEYS: &[ShellKey] = &[
         key: "contrast",
         help: "1: high contrast (projector); 0: off even when the system asks for more contrast",
     },
+    ShellKey {
+        key: "origin",
+        help: "a comma list of the origins whose pages may script the embedded lab by messages",
+    },
+    ShellKey {
+        key: "show",
+        help: "a comma list of the panels shown in embed mode (play, compare, export, explain, …)",
+    },
+    ShellKey {
+        key: "lock",
+        help: "a comma list of parameter keys the student cannot change (the host page still can)",
+    },
 ];
 
 /// A key of the page's own (not simulation state) that a link may carry.

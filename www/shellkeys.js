@@ -7,13 +7,22 @@
 //   explain=1   the explanation open
 //   pin=<query> a pinned comparison curve: the query of its state
 //   contrast=1  high contrast; contrast=0 off even where the system prefers more contrast
+//   origin=a,b  the origins whose pages may script the lab by messages (fixed, kept in links)
+//   show=a,b    the panels shown in embed mode (fixed, kept in links)
+//   lock=F,E    the parameter keys the student cannot change (fixed, kept in links)
 
 /** The keys this module reads: the Rust table SHELL_KEYS (src/params.rs) lists the same, so
  * that the parser passes them over; tests/e2e/api.test.mjs checks the two agree. */
-export const SHELL_KEY_NAMES = ['embed', 'explain', 'pin', 'contrast'];
+export const SHELL_KEY_NAMES = ['embed', 'explain', 'pin', 'contrast', 'origin', 'show', 'lock'];
+/** The keys a course author sets in the link: fixed for the page's life and kept in its links. */
+const AUTHOR_KEYS = ['origin', 'show', 'lock'];
 
-/** The shell keys of a link's query: `{ embed, explain, contrast, pin }`; `contrast` is null
- * when the link does not say (the system preference decides). */
+/** A comma list: its trimmed, non-empty items ([] for none). Pure. */
+export const commaList = text => (text || '').split(',').map(s => s.trim()).filter(Boolean);
+
+/** The shell keys of a link's query: `{ embed, explain, contrast, pin, origin, show, lock }`;
+ * `contrast` is null when the link does not say (the system preference decides); `origin`,
+ * `show` and `lock` are lists, null when the link does not say. */
 export function parseShellKeys(search) {
   const q = new URLSearchParams(search);
   const contrast = q.get('contrast');
@@ -22,6 +31,7 @@ export function parseShellKeys(search) {
     explain: q.get('explain') === '1',
     contrast: contrast === null ? null : contrast === '1',
     pin: q.get('pin') || null,
+    ...Object.fromEntries(AUTHOR_KEYS.map(k => [k, q.has(k) ? commaList(q.get(k)) : null])),
   };
 }
 
@@ -54,6 +64,10 @@ export class ShellKeys {
   /** The shell keys' part of the page's link: '&embed=1&explain=1…' ('' for none). */
   query() {
     let q = this.embed ? '&embed=1' : '';
+    for (const k of AUTHOR_KEYS) {
+      const list = this.initial[k];
+      if (list) q += `&${k}=${list.map(encodeURIComponent).join(',')}`;
+    }
     for (const [k, v] of this.values) q += `&${encodeURIComponent(k)}=${encodeURIComponent(v)}`;
     return q;
   }

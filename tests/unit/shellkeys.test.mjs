@@ -4,11 +4,11 @@ import assert from 'node:assert/strict';
 import { parseShellKeys, ShellKeys } from '../../www/shellkeys.js';
 
 test('parsing: only "1" turns embed and explain on; contrast has three states; pin is a query', () => {
-  assert.deepEqual(parseShellKeys(''), { embed: false, explain: false, contrast: null, pin: null });
+  assert.deepEqual(parseShellKeys(''), { embed: false, explain: false, contrast: null, pin: null, origin: null, show: null, lock: null });
   assert.deepEqual(parseShellKeys('?embed=1&explain=1&contrast=1&pin=preset%3Dmcc%26F%3D5'),
-    { embed: true, explain: true, contrast: true, pin: 'preset=mcc&F=5' });
+    { embed: true, explain: true, contrast: true, pin: 'preset=mcc&F=5', origin: null, show: null, lock: null });
   assert.deepEqual(parseShellKeys('?embed=true&explain=yes&contrast=0&pin='),
-    { embed: false, explain: false, contrast: false, pin: null });
+    { embed: false, explain: false, contrast: false, pin: null, origin: null, show: null, lock: null });
   assert.equal(parseShellKeys('contrast=2').contrast, false, 'any other value is off');
 });
 
@@ -37,4 +37,15 @@ test('every change is announced (the URL writer follows)', () => {
   k.set('explain', null);
   assert.equal(n, 2);
   assert.equal(k.query(), '');
+});
+
+test('the author\'s keys are comma lists, kept in the link as given', () => {
+  const p = parseShellKeys('?lock=F,%20E,,&show=play,export&origin=https://a.org,http://localhost:8000');
+  assert.deepEqual(p.lock, ['F', 'E']);
+  assert.deepEqual(p.show, ['play', 'export']);
+  assert.deepEqual(p.origin, ['https://a.org', 'http://localhost:8000']);
+  assert.deepEqual(parseShellKeys('?lock=').lock, []);
+  const k = new ShellKeys('?embed=1&lock=F&show=play,export');
+  k.set('explain', '1');
+  assert.equal(k.query(), '&embed=1&show=play,export&lock=F&explain=1');
 });
