@@ -79,6 +79,19 @@ pub struct Curves {
 }
 
 impl Curves {
+    /// The columns under the names the page and the chart table ([`crate::outputs::CHARTS`])
+    /// use; a column a branch does not have is empty.
+    pub fn columns(&self) -> [(&'static str, &[f64]); 6] {
+        [
+            ("force_n", &self.force_n),
+            ("displacement_mm", &self.displacement_mm),
+            ("contact_radius_mm", &self.contact_radius_mm),
+            ("pde_contact_radius_mm", &self.pde_contact_radius_mm),
+            ("height_mm", &self.height_mm),
+            ("hertz_displacement_mm", &self.hertz_displacement_mm),
+        ]
+    }
+
     /// What the curves depend on: the rows that recompute them ([`Effect::Curves`]) and the
     /// force range they span.
     pub fn key_of(params: &Params) -> String {
@@ -360,6 +373,11 @@ pub fn unloading_point(unl: &SphereUnloading, force_n: f64) -> UnloadingPoint {
     }
 }
 
+/// The key of the unloading branch from `f_max` over the loading curves keyed `loading_key`.
+pub fn unloading_key(loading_key: &str, f_max: f64) -> String {
+    format!("{loading_key}|unload={f_max}")
+}
+
 /// The hysteresis branch the charts draw: the unloading branch from `params.unload_from_n`
 /// sampled at the loading curves' forces below F_max and at F_max itself, with
 /// the PDE read-outs (Eqs. 25–26) along it. Spheres only; `None` for a cylinder (Eq. 1 retraces
@@ -382,7 +400,7 @@ pub fn compute_unloading_curves(
         .collect();
     forces.push(f_max);
     let mut out = Curves {
-        key: format!("{}|unload={}", loading.key, f_max),
+        key: unloading_key(&loading.key, f_max),
         ..Curves::default()
     };
     for &f in &forces {

@@ -10,7 +10,7 @@ use crate::contact::{Regime, Shape, ValidityWarning, YieldConvention};
 use crate::model::State;
 use crate::units::Unit;
 
-/// A value of an output.
+/// A value of an output. Serialised as the API has it: a number, a text's id, or `null`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Out {
     Number(f64),
@@ -21,6 +21,16 @@ pub enum Out {
     },
     /// Not defined for this state (a cylinder's yield force, the loading curve's F_max).
     Missing,
+}
+
+impl Serialize for Out {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        match *self {
+            Out::Number(v) => serializer.serialize_f64(v),
+            Out::Text { id, .. } => serializer.serialize_str(id),
+            Out::Missing => serializer.serialize_none(),
+        }
+    }
 }
 
 impl Out {
@@ -339,11 +349,6 @@ pub const OUTPUTS: &[OutputSpec] = &[
         Out::Number(s.coefficients.max_remainder_mm)
     }),
 ];
-
-/// Looks up a row by its API key.
-pub fn output(key: &str) -> Option<&'static OutputSpec> {
-    OUTPUTS.iter().find(|o| o.key() == key)
-}
 
 impl ValidityWarning {
     /// The API keys of the outputs the warning is about: the page flags their readouts.

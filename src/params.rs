@@ -208,10 +208,6 @@ impl Spec {
     pub fn is_material(&self) -> bool {
         self.preset.is_some()
     }
-
-    pub fn applies_to(&self, shape: Shape) -> bool {
-        self.shapes.contains(&shape)
-    }
 }
 
 const SHAPES: &[(&str, &str)] = &[("sphere", "Sphere"), ("cylinder", "Cylinder")];
@@ -254,7 +250,13 @@ const fn whole(min: f64, max: f64) -> Kind {
 }
 
 /// A row with the common defaults: both shapes, recomputes the curves, no preset field.
-const fn row(key: &'static str, label: &'static str, unit: &'static str, kind: Kind) -> Spec {
+const fn row(
+    key: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    kind: Kind,
+    access: Access,
+) -> Spec {
     Spec {
         key,
         label,
@@ -268,7 +270,7 @@ const fn row(key: &'static str, label: &'static str, unit: &'static str, kind: K
         preset: None,
         force: false,
         omit_zero: false,
-        access: Access::Toggle(|_| false, |_, _| {}),
+        access,
     }
 }
 
@@ -290,77 +292,97 @@ pub const PARAMS: &[Spec] = &[
         essential: true,
         help: "Spherical tablet (Hertz / Antonyuk law) or flat-faced cylinder (Ahmat law, Eq. 1)",
         preset: Some(|p| Value::Choice(p.shape.id())),
-        access: Access::Choice(
-            |p| p.shape.id(),
-            |p, id| {
-                if let Some(s) = Shape::from_id(id) {
-                    p.shape = s;
-                }
-            },
-        ),
-        ..row("shape", "Shape", "", Kind::Choice(SHAPES))
+        ..row(
+            "shape",
+            "Shape",
+            "",
+            Kind::Choice(SHAPES),
+            Access::Choice(
+                |p| p.shape.id(),
+                |p, id| {
+                    if let Some(s) = Shape::from_id(id) {
+                        p.shape = s;
+                    }
+                },
+            ),
+        )
     },
     Spec {
         group: Group::Material,
         essential: true,
         help: "A material of the paper's Table 1; explicit values below override it",
         effect: Effect::State,
-        access: Access::Choice(
-            |p| p.preset.unwrap_or(CUSTOM),
-            |p, id| p.preset = preset(id).map(|x| x.id),
-        ),
-        ..row("preset", "Material", "", Kind::Choice(PRESET_CHOICES))
+        ..row(
+            "preset",
+            "Material",
+            "",
+            Kind::Choice(PRESET_CHOICES),
+            Access::Choice(
+                |p| p.preset.unwrap_or(CUSTOM),
+                |p, id| p.preset = preset(id).map(|x| x.id),
+            ),
+        )
     },
     Spec {
         group: Group::Material,
         help: "Elastic modulus of the tablet material (N/mm²)",
         preset: Some(|p| Value::Number(p.youngs_modulus_mpa)),
-        access: field!(youngs_modulus_mpa),
         ..row(
             "E",
             "Young's modulus E",
             "MPa",
             number(1.0, 100_000.0, 1.0, true),
+            field!(youngs_modulus_mpa),
         )
     },
     Spec {
         group: Group::Material,
         help: "Lateral contraction ratio, 0 ≤ γ < 0.5",
         preset: Some(|p| Value::Number(p.poisson_ratio)),
-        access: field!(poisson_ratio),
-        ..row("nu", "Poisson ratio γ", "", number(0.0, 0.49, 0.01, false))
+        ..row(
+            "nu",
+            "Poisson ratio γ",
+            "",
+            number(0.0, 0.49, 0.01, false),
+            field!(poisson_ratio),
+        )
     },
     Spec {
         group: Group::Material,
         help: "Contact pressure at which plastic flow starts (spheres; unused by the cylinder law)",
         shapes: SPHERE,
         preset: Some(|p| Value::Number(p.micro_yield_strength_mpa)),
-        access: field!(micro_yield_strength_mpa),
         ..row(
             "sy",
             "Micro-yield strength s_y",
             "MPa",
             number(0.1, 10_000.0, 0.001, true),
+            field!(micro_yield_strength_mpa),
         )
     },
     Spec {
         group: Group::Material,
         help: "Sphere radius r_s, or tablet radius c of a cylinder",
         preset: Some(|p| Value::Number(p.radius_mm)),
-        access: field!(radius_mm),
-        ..row("r", "Radius", "mm", number(0.01, 50.0, 0.001, true))
+        ..row(
+            "r",
+            "Radius",
+            "mm",
+            number(0.01, 50.0, 0.001, true),
+            field!(radius_mm),
+        )
     },
     Spec {
         group: Group::Material,
         help: "Initial height of the cylindrical tablet; Table 1 gives none, 3 mm is assumed",
         shapes: CYLINDER,
         preset: Some(|p| Value::Number(p.height_mm.unwrap_or(DEFAULT_CYLINDER_HEIGHT_MM))),
-        access: field!(height_mm),
         ..row(
             "h",
             "Height h (cylinder)",
             "mm",
             number(0.1, 50.0, 0.01, true),
+            field!(height_mm),
         )
     },
     Spec {
@@ -369,48 +391,63 @@ pub const PARAMS: &[Spec] = &[
         help: "Force of the platens on the tablet",
         effect: Effect::State,
         force: true,
-        access: field!(force_n),
-        ..row("F", "Axial force F", "N", number(0.0, 1.0e6, 0.0, false))
+        ..row(
+            "F",
+            "Axial force F",
+            "N",
+            number(0.0, 1.0e6, 0.0, false),
+            field!(force_n),
+        )
     },
     Spec {
         essential: true,
         help: "Eq. 5 as printed breaks continuity at yield by √2; the corrected form is continuous",
         shapes: SPHERE,
-        access: Access::Choice(
-            |p| p.yield_convention.id(),
-            |p, id| {
-                if let Some(c) = YieldConvention::from_id(id) {
-                    p.yield_convention = c;
-                }
-            },
-        ),
         ..row(
             "yield",
             "Yield point (Eq. 5)",
             "",
             Kind::Choice(CONVENTIONS),
+            Access::Choice(
+                |p| p.yield_convention.id(),
+                |p, id| {
+                    if let Some(c) = YieldConvention::from_id(id) {
+                        p.yield_convention = c;
+                    }
+                },
+            ),
         )
     },
     Spec {
         help: "Modes of the Bloor–Wilson series (Eq. 9); circles need only n = 1",
-        access: field!(modes as usize),
-        ..row("modes", "Fourier modes N", "", whole(1.0, 16.0))
+        ..row(
+            "modes",
+            "Fourier modes N",
+            "",
+            whole(1.0, 16.0),
+            field!(modes as usize),
+        )
     },
     Spec {
         help: "Divisions of u and w (v gets twice as many); 10 gives the paper's 2000 cells",
         effect: Effect::State,
-        access: field!(resolution as usize),
-        ..row("res", "Mesh resolution", "cells", whole(4.0, 64.0))
+        ..row(
+            "res",
+            "Mesh resolution",
+            "cells",
+            whole(4.0, 64.0),
+            field!(resolution as usize),
+        )
     },
     Spec {
         help: "0: frictionless platens, uniform radius (the paper); 1: ends held, barrelled",
         shapes: CYLINDER,
-        access: field!(friction),
         ..row(
             "fric",
             "Platen friction κ (cylinder)",
             "",
             number(0.0, 1.0, 0.01, false),
+            field!(friction),
         )
     },
     Spec {
@@ -418,29 +455,49 @@ pub const PARAMS: &[Spec] = &[
         essential: true,
         help: "Show v ∈ [π/2, 2π] so the interior cells of the solid are visible",
         effect: Effect::State,
-        access: Access::Toggle(|p| p.cutaway, |p, v| p.cutaway = v),
-        ..row("cut", "Cut-away (Fig. 5)", "", Kind::Toggle)
+        ..row(
+            "cut",
+            "Cut-away (Fig. 5)",
+            "",
+            Kind::Toggle,
+            Access::Toggle(|p| p.cutaway, |p, v| p.cutaway = v),
+        )
     },
     Spec {
         group: Group::View,
         help: "Camera angle around the tablet's axis",
         effect: Effect::View,
-        access: field!(view_azimuth_deg),
-        ..row("az", "View azimuth", "°", number(-180.0, 180.0, 1.0, false))
+        ..row(
+            "az",
+            "View azimuth",
+            "°",
+            number(-180.0, 180.0, 1.0, false),
+            field!(view_azimuth_deg),
+        )
     },
     Spec {
         group: Group::View,
         help: "Camera angle above the platen plane",
         effect: Effect::View,
-        access: field!(view_elevation_deg),
-        ..row("el", "View elevation", "°", number(-85.0, 85.0, 1.0, false))
+        ..row(
+            "el",
+            "View elevation",
+            "°",
+            number(-85.0, 85.0, 1.0, false),
+            field!(view_elevation_deg),
+        )
     },
     Spec {
         group: Group::View,
         help: "Magnification of the 3D view",
         effect: Effect::View,
-        access: field!(view_zoom),
-        ..row("zoom", "Zoom", "×", number(0.25, 8.0, 0.01, true))
+        ..row(
+            "zoom",
+            "Zoom",
+            "×",
+            number(0.25, 8.0, 0.01, true),
+            field!(view_zoom),
+        )
     },
     Spec {
         group: Group::Play,
@@ -449,12 +506,12 @@ pub const PARAMS: &[Spec] = &[
         effect: Effect::State,
         force: true,
         omit_zero: true,
-        access: field!(unload_from_n),
         ..row(
             "unload",
             "Unloading from F_max",
             "N",
             number(0.0, 1.0e6, 0.0, false),
+            field!(unload_from_n),
         )
     },
 ];
@@ -581,11 +638,6 @@ impl Params {
         }
     }
 
-    /// The value of one key as the query encodes it ([`Spec::text`]).
-    pub fn value_text(&self, key: &str) -> Option<String> {
-        spec(key).map(|s| s.text(self))
-    }
-
     /// True when the state is on the sphere's unloading branch (science.md §3.7).
     pub fn is_unloading(&self) -> bool {
         self.shape == Shape::Sphere && self.unload_from_n > self.force_n
@@ -635,54 +687,69 @@ impl Params {
     }
 }
 
-/// The largest force a typed, linked or scripted value may have for this material, in N: where
-/// the law stops describing a tablet. Spheres: the force that flattens the sphere by its radius
-/// (ω = r_s), the end of the range the law is defined on. Cylinders: the force whose Eq. 1 stroke
-/// is half the height (2.5 × past the law's 0.2·h validity limit, which the page shades).
-pub fn force_limit_n(params: &Params) -> f64 {
+/// The two force bounds of a material, in N: the slider's readable range and the largest force a
+/// typed, linked or scripted value may have (where the law stops describing a tablet).
+///
+/// Spheres: the range is ten times the plastic-onset force (the range of the paper's Fig. 7),
+/// rounded up for a readable slider; the limit is the force that flattens the sphere by its
+/// radius (ω = r_s), the end of the range the law is defined on, and the range never passes it.
+/// Cylinders: the range is the force whose Eq. 1 stroke is a quarter of the height (past the
+/// 0.2·h validity limit, so the warning can be seen), rounded up; the limit is a stroke of three
+/// quarters of the height, above any rounded range (at most 2.5 × a quarter).
+fn force_bounds_n(params: &Params) -> (f64, f64) {
     let fallback = 100.0;
     match params.shape {
-        Shape::Sphere => SphereLaw::new(params.sphere_material(), params.yield_convention)
-            .and_then(|law| law.force_n(params.radius_mm))
-            .unwrap_or(fallback),
-        Shape::Cylinder => match CylinderLaw::new(params.cylinder_material()) {
-            Ok(law) => match law.stroke_mm(1.0) {
-                Ok(per_newton) if per_newton.abs() > 0.0 => {
-                    0.5 * params.height_mm / per_newton.abs()
+        Shape::Sphere => match SphereLaw::new(params.sphere_material(), params.yield_convention) {
+            Ok(law) => {
+                let readable = nice_ceiling(10.0 * law.plastic_onset_force_n());
+                match law.force_n(params.radius_mm) {
+                    Ok(limit) => (readable.min(limit), limit),
+                    Err(_) => (readable, readable),
                 }
-                _ => fallback,
-            },
-            Err(_) => fallback,
+            }
+            Err(_) => (fallback, fallback),
         },
+        Shape::Cylinder => {
+            match CylinderLaw::new(params.cylinder_material()).and_then(|law| law.stroke_mm(1.0)) {
+                Ok(per_newton) if per_newton.abs() > 0.0 => {
+                    let full_height_n = params.height_mm / per_newton.abs();
+                    (nice_ceiling(0.25 * full_height_n), 0.75 * full_height_n)
+                }
+                _ => (fallback, fallback),
+            }
+        }
     }
 }
 
-/// The force range the slider and the charts offer for this material, in N: a readable range
-/// (see [`force_range_n`]), grown to include the current force when one was typed past it.
+/// The largest force a typed, linked or scripted value may have for this material, in N
+/// ([`force_bounds_n`]).
+pub fn force_limit_n(params: &Params) -> f64 {
+    force_bounds_n(params).1
+}
+
+/// The slider's range of a material, whatever its forces ([`force_bounds_n`]).
+pub fn force_range_n(params: &Params) -> f64 {
+    force_bounds_n(params).0
+}
+
+/// The force range the slider and the charts offer, in N: the material's readable range, grown
+/// to include the forces of the state (the force, and a sphere's unloading F_max) when one was
+/// set past it, so that the charts hold the current point and the whole loop.
 pub fn force_max_n(params: &Params) -> f64 {
-    let range = force_range_n(params);
-    if params.force_n > range {
-        nice_ceiling(params.force_n)
-            .min(force_limit_n(params))
-            .max(params.force_n)
+    let (range, limit) = force_bounds_n(params);
+    let reached = PARAMS
+        .iter()
+        .filter(|s| s.force && s.shapes.contains(&params.shape))
+        .filter_map(|s| match s.get(params) {
+            Value::Number(f) => Some(f),
+            _ => None,
+        })
+        .fold(0.0, f64::max);
+    if reached > range {
+        nice_ceiling(reached).min(limit).max(reached)
     } else {
         range
     }
-}
-
-/// The slider's range of a material, whatever the force: spheres, ten times the plastic-onset
-/// force (the range of the paper's Fig. 7); cylinders, the force whose Eq. 1 stroke is a quarter
-/// of the height (past the 0.2·h validity limit, so the warning can be seen). Rounded up for a
-/// readable slider, never past [`force_limit_n`].
-pub fn force_range_n(params: &Params) -> f64 {
-    let limit = force_limit_n(params);
-    let readable = match params.shape {
-        Shape::Sphere => SphereLaw::new(params.sphere_material(), params.yield_convention)
-            .map(|law| 10.0 * law.plastic_onset_force_n())
-            .unwrap_or(limit),
-        Shape::Cylinder => 0.5 * limit,
-    };
-    nice_ceiling(readable).min(limit)
 }
 
 /// The force a material opens with, within its slider range.

@@ -79,7 +79,7 @@ impl Session {
         &self.state
     }
 
-    /// The notices of the last change (and of the curves computed since).
+    /// The notices of the last change (the curves' own, if they fail, is [`Self::curves_notice`]).
     pub fn notices(&self) -> &[Notice] {
         &self.notices
     }
@@ -142,7 +142,6 @@ impl Session {
                         key: "model".into(),
                         message: format!("{e}; the charts are empty"),
                     };
-                    self.notices.push(notice.clone());
                     self.curves_notice = Some(notice);
                     Curves {
                         key: Curves::key_of(&self.params),
@@ -164,7 +163,7 @@ impl Session {
     pub fn unloading_key(&self) -> Option<String> {
         let p = &self.params;
         (p.shape == Shape::Sphere && p.unload_from_n > 0.0)
-            .then(|| format!("{}|unload={}", self.curves_key(), p.unload_from_n))
+            .then(|| model::unloading_key(&self.curves_key(), p.unload_from_n))
     }
 
     /// The sphere's unloading branch from `unload` = F_max (science.md §3.7), or `None` on the

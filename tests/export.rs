@@ -149,7 +149,7 @@ fn csv_header_names_every_parameter_with_its_unit_and_the_state() {
     let lines: Vec<&str> = csv.lines().collect();
     assert!(lines[1].starts_with("# query,"));
     for s in PARAMS {
-        let v = p.value_text(s.key).unwrap();
+        let v = s.text(&p);
         let want = format!("# param,{},{v},{},", s.key, s.unit);
         assert!(lines.iter().any(|l| l.starts_with(&want)), "missing {want}");
     }

@@ -81,7 +81,7 @@ fn bad_values_are_clamped_or_defaulted_with_a_notice_naming_the_key() {
             "{q}: {}",
             notices[0].message
         );
-        let got: f64 = p.value_text(key).unwrap().parse().unwrap();
+        let got: f64 = spec(key).map(|s| s.text(&p)).unwrap().parse().unwrap();
         assert_eq!(got, *used, "{q}");
     }
 }
@@ -150,7 +150,7 @@ fn the_table_is_consistent() {
             assert!(min < max, "{}", s.key);
         }
         assert!(
-            Params::default().value_text(s.key).is_some(),
+            !s.text(&Params::default()).is_empty(),
             "{} has a value",
             s.key
         );
@@ -167,7 +167,7 @@ proptest! {
         let (p, _) = parse_query(&q);
         for s in PARAMS {
             if let Kind::Number { min, max, .. } = s.kind {
-                let v: f64 = p.value_text(s.key).unwrap().parse().unwrap();
+                let v: f64 = spec(s.key).map(|s| s.text(&p)).unwrap().parse().unwrap();
                 prop_assert!(v.is_finite());
                 if s.key != "F" {
                     prop_assert!(v >= min && v <= max, "{} = {}", s.key, v);

@@ -3,7 +3,12 @@
 
 use tablet_crushing_lab::contact::{Shape, YieldConvention};
 use tablet_crushing_lab::model::{compute_state, Curves};
-use tablet_crushing_lab::outputs::{self, output, Section, SpokenPart, CHARTS, OUTPUTS};
+use tablet_crushing_lab::outputs::{self, OutputSpec, Section, SpokenPart, CHARTS, OUTPUTS};
+
+/// The output row of an API key.
+fn output(key: &str) -> Option<&'static OutputSpec> {
+    OUTPUTS.iter().find(|o| o.key() == key)
+}
 use tablet_crushing_lab::params::{
     parse_query, spec, update, Effect, Params, Value, CUSTOM, PARAMS, SHELL_KEYS,
 };
@@ -58,7 +63,7 @@ fn every_row_writes_what_it_reads() {
         let mut q = Params::default();
         s.set(&mut q, s.get(&p));
         assert_eq!(s.get(&q), s.get(&p), "{}", s.key);
-        assert_eq!(q.value_text(s.key), Some(s.text(&p)), "{}", s.key);
+        assert_eq!(s.text(&q), s.text(&p), "{}", s.key);
         // The other rows are untouched.
         for t in PARAMS
             .iter()
@@ -133,8 +138,8 @@ fn rows_state_their_shapes_and_choices_consistently() {
         assert!(!s.help.is_empty() && !s.label.is_empty(), "{}", s.key);
     }
     assert_eq!(spec("preset").unwrap().text(&every_field_changed()), CUSTOM);
-    assert!(!spec("sy").unwrap().applies_to(Shape::Cylinder));
-    assert!(!spec("h").unwrap().applies_to(Shape::Sphere));
+    assert!(!spec("sy").unwrap().shapes.contains(&Shape::Cylinder));
+    assert!(!spec("h").unwrap().shapes.contains(&Shape::Sphere));
 }
 
 #[test]
@@ -240,13 +245,7 @@ fn the_spoken_sentence_follows_the_rows() {
 
 #[test]
 fn chart_series_are_curve_columns_and_their_points_outputs() {
-    let columns = [
-        "displacement_mm",
-        "contact_radius_mm",
-        "pde_contact_radius_mm",
-        "height_mm",
-        "hertz_displacement_mm",
-    ];
+    let columns: Vec<&str> = Curves::default().columns().iter().map(|c| c.0).collect();
     for c in CHARTS {
         assert!(columns.contains(&c.overlay), "{}", c.overlay);
         for s in c.series {

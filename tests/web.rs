@@ -112,14 +112,19 @@ fn the_query_restores_exactly_the_same_outputs() {
 fn curves_cross_as_float64_arrays() {
     let mut lab = Lab::new(None, "");
     // The key is known before the curves are computed (they are computed when first asked).
-    let key_before = lab.curves_key();
+    let key_of = |lab: &Lab| {
+        get(&lab.state().ok().unwrap(), &["curves_key"])
+            .as_string()
+            .unwrap()
+    };
+    let key_before = key_of(&lab);
     let c = lab.curves().ok().unwrap();
-    assert_eq!(key_before, lab.curves_key());
+    assert_eq!(key_before, key_of(&lab));
     let f: js_sys::Float64Array = get(&c, &["force_n"]).dyn_into().unwrap();
     let w: js_sys::Float64Array = get(&c, &["displacement_mm"]).dyn_into().unwrap();
     assert!(f.length() > 100);
     assert_eq!(f.length(), w.length());
-    assert_eq!(get(&c, &["key"]).as_string().unwrap(), lab.curves_key());
+    assert_eq!(get(&c, &["key"]).as_string().unwrap(), key_of(&lab));
 }
 
 #[wasm_bindgen_test]

@@ -3,7 +3,7 @@
 // Views that are not the shell's (the teaching layer) use its methods and two named lists:
 //   app.addOverlays(fn)  fn(state, curves) → overlay curves for the charts (before they draw)
 //   app.onShown(fn)      fn(state, curves) after each state is shown (readouts and charts)
-import { showNotices } from './notices.js';
+import { fatal, showNotices } from './notices.js';
 
 export class App {
   /** `lab`: the Lab; `Lab`: its class (schema, more Labs); `keys`: the ShellKeys; `state`:
@@ -35,15 +35,26 @@ export class App {
 
   /** Applies a partial change of parameters ({ key: value }); returns the new state. */
   apply(partial) {
-    this.state = this.lab.update(partial);
+    this.state = this.call(() => this.lab.update(partial));
     const keys = partial && typeof partial === 'object' ? Object.keys(partial) : [];
     return this.changed(keys.length > 0 && keys.every(k => this.viewKeys.has(k)));
   }
 
   /** Replaces the whole state from a query (Reset); returns it. */
   setQuery(query) {
-    this.state = this.lab.setQuery(query);
+    this.state = this.call(() => this.lab.setQuery(query));
     return this.changed(false);
+  }
+
+  // A call into the core that throws (its state could not be passed to the page) keeps the last
+  // state on screen and says so, instead of an uncaught error in an input handler.
+  call(f) {
+    try {
+      return f();
+    } catch (e) {
+      fatal(`The simulation could not pass its state to the page (${e && e.message ? e.message : e}). The last values stay on screen; reload the page to continue.`);
+      return this.state;
+    }
   }
 
   changed(viewOnly) {

@@ -5,16 +5,8 @@
 import './locale.js';
 import uPlot from './vendor/uPlot.esm.js';
 import { COLOR } from './palette.js';
+import { ROLE_COLOR, seriesStyle } from './series.js';
 
-// How a series looks, from its role in the core's chart table: the law in the model colour, the
-// PDE's read-outs in theirs, a reference line grey. The first series of a chart is solid, later
-// ones thinner and dashed so that curves on top of each other both show.
-const ROLE_COLOR = { model: COLOR.model, pde: COLOR.pde, reference: COLOR.hertz };
-export function seriesStyle(series, index) {
-  const stroke = ROLE_COLOR[series.role];
-  if (index === 0) return { stroke, width: 2 };
-  return { stroke, width: 1.5, dash: series.role === 'reference' ? [6, 4] : [4, 3] };
-}
 import { resample } from './resample.js';
 
 /** Draws one marker (circle or diamond, white rim) at canvas pixel (x, y); `scale` = device pixels per CSS pixel. */
@@ -123,7 +115,7 @@ export class Charts {
         { label: this.xLabel, size: 40, labelSize: 18 },
         { label: yLabel, size: 60, labelSize: 18 },
       ],
-      series: [{ label: 'F (N)' }, ...series],
+      series: [{ label: this.xLabel }, ...series],
       hooks: {
         drawClear: [u => drawValidity(u, self.validityLimit)],
         draw: [u => drawMarkers(u, self.markers[i])],

@@ -95,7 +95,7 @@ export class Controls {
     return row;
   }
 
-  // The force's range depends on the material; the others are the table's.
+  // A force's range depends on the material and the state (show); the others are the table's.
   range(spec) {
     return this.ranges.get(spec.key) || [spec.min, spec.max];
   }
@@ -103,10 +103,11 @@ export class Controls {
   show(state) {
     const p = state.params;
     this.state = state;
-    // The force's range grows to include a force typed past it; while its slider is in use the
-    // range stays, so the thumb does not jump under the pointer or the arrow keys.
-    const force = this.rows.get('F');
-    if (!force || document.activeElement !== force.slider) this.ranges.set('F', [0, state.outputs.force_max_n]);
+    // A force row's range is the state's (it grows to include a force typed past it); while its
+    // slider is in use the range stays, so the thumb does not jump under the pointer or the keys.
+    for (const [key, entry] of this.rows) {
+      if (entry.spec.force && document.activeElement !== entry.slider) this.ranges.set(key, [0, state.outputs.force_max_n]);
+    }
     for (const [key, entry] of this.rows) {
       const v = p[key];
       entry.row.classList.toggle('not-applicable', !appliesTo(entry.spec, p.shape));

@@ -1,13 +1,14 @@
 // The readouts: a <dl> of outputs, one of PDE coefficients, the yield convention and the core's
 // warnings. The rows are the Rust output table's (Lab.schema().outputs, sections `readouts` and
-// `coefficients`); each state brings its readouts (state.readouts: label for its shape, value,
-// unit), so nothing about an output is restated here.
+// `coefficients`: unit, digits, embed flag); each state brings its readouts (state.readouts: the
+// label for its shape, the value), so nothing about an output is restated here.
 import { $, setText } from './dom.js';
 import { formatNumber } from './format.js';
 
 function buildDl(dl, rows, prefix) {
   const cells = new Map();
-  for (const { key, label_sphere: label, essential } of rows) {
+  for (const row of rows) {
+    const { key, label_sphere: label, essential } = row;
     const dt = document.createElement('dt');
     dt.textContent = label;
     const dd = document.createElement('dd');
@@ -16,20 +17,21 @@ function buildDl(dl, rows, prefix) {
     dd.id = `${prefix}-${key}`;
     dd.dataset.key = key;
     dl.append(dt, dd);
-    cells.set(key, { dt, dd });
+    cells.set(key, { dt, dd, row });
   }
   return cells;
 }
 
-/** A readout's text: a number with its unit, a text value as it reads, '–' for none. Pure. */
-export const readoutText = r =>
-  typeof r.value === 'number' ? `${formatNumber(r.value, r.digits)}${r.unit ? ' ' + r.unit : ''}` : (r.text ?? r.value ?? '–');
+/** A readout's text: a number with its row's unit and digits, a text value as it reads, '–'
+ * for none. Pure. */
+export const readoutText = (r, row) =>
+  typeof r.value === 'number' ? `${formatNumber(r.value, row.digits)}${row.unit ? ' ' + row.unit : ''}` : (r.text ?? r.value ?? '–');
 
 function showValue(cell, r) {
   const na = !r || r.value === null || r.value === undefined;
   if (!na) {
     setText(cell.dt, r.label);
-    setText(cell.dd, readoutText(r));
+    setText(cell.dd, readoutText(r, cell.row));
   }
   const data = na ? '' : String(r.value);
   if (cell.dd.dataset.value !== data) cell.dd.dataset.value = data;

@@ -12,7 +12,7 @@
 //   lock=F,E    the parameter keys the student cannot change (fixed, kept in links)
 
 /** The keys this module reads: the Rust table SHELL_KEYS (src/params.rs) lists the same, so
- * that the parser passes them over; tests/e2e/api.test.mjs checks the two agree. */
+ * that the parser passes them over; tests/e2e/onesource.test.mjs checks the two agree. */
 export const SHELL_KEY_NAMES = ['embed', 'explain', 'pin', 'contrast', 'origin', 'show', 'lock'];
 /** The keys a course author sets in the link: fixed for the page's life and kept in its links. */
 const AUTHOR_KEYS = ['origin', 'show', 'lock'];

@@ -30,6 +30,8 @@ pub struct ParamRow {
     pub shapes: Vec<&'static str>,
     /// What a change recomputes: `curves`, `state` or `view` (camera only).
     pub effect: &'static str,
+    /// A force: its slider spans the state's `outputs.force_max_n`, not `min … max`.
+    pub force: bool,
 }
 
 #[derive(Serialize)]
@@ -38,7 +40,7 @@ pub struct Choice {
     pub label: &'static str,
 }
 
-pub fn param_table() -> Vec<ParamRow> {
+fn param_table() -> Vec<ParamRow> {
     PARAMS
         .iter()
         .map(|s| {
@@ -89,6 +91,7 @@ pub fn param_table() -> Vec<ParamRow> {
                     crate::params::Effect::State => "state",
                     crate::params::Effect::View => "view",
                 },
+                force: s.force,
             }
         })
         .collect()
@@ -192,18 +195,6 @@ impl Serialize for ParamsView<'_> {
     }
 }
 
-struct OutValue(Out);
-
-impl Serialize for OutValue {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        match self.0 {
-            Out::Number(v) => serializer.serialize_f64(v),
-            Out::Text { id, .. } => serializer.serialize_str(id),
-            Out::Missing => serializer.serialize_none(),
-        }
-    }
-}
-
 /// Every output under its API key; the coefficients nested as `coefficients`; the warnings.
 pub struct OutputsView<'a>(pub &'a State);
 
@@ -216,7 +207,7 @@ impl Serialize for Coefficients<'_> {
             .iter()
             .filter(|o| o.section == Section::Coefficients)
         {
-            map.serialize_entry(&o.key(), &OutValue((o.value)(self.0)))?;
+            map.serialize_entry(&o.key(), &(o.value)(self.0))?;
         }
         map.end()
     }
@@ -230,7 +221,7 @@ impl Serialize for OutputsView<'_> {
             .iter()
             .filter(|o| o.section != Section::Coefficients)
         {
-            map.serialize_entry(&o.key(), &OutValue((o.value)(s)))?;
+            map.serialize_entry(&o.key(), &(o.value)(s))?;
         }
         map.serialize_entry("coefficients", &Coefficients(s))?;
         let warnings: Vec<WarningView> = s
@@ -258,27 +249,16 @@ pub struct WarningView {
     pub flag: &'static str,
 }
 
-/// A readout as the page lists it: the row's label for this shape, the value and its format.
+/// A readout as the page lists it: the row's label for this shape and the value (its unit,
+/// digits, section and embed flag are the row's, in [`schema`]).
 #[derive(Serialize)]
 pub struct ReadoutView {
     pub key: String,
     pub label: &'static str,
-    pub unit: &'static str,
-    pub digits: u8,
-    pub section: &'static str,
-    pub essential: bool,
     /// A number, a text value's id, or `null` where undefined for this state.
-    pub value: OutValueView,
+    pub value: Out,
     /// How a text value reads (`elastic–plastic`); `null` for numbers.
     pub text: Option<&'static str>,
-}
-
-#[derive(Serialize)]
-#[serde(untagged)]
-pub enum OutValueView {
-    Number(f64),
-    Text(&'static str),
-    Missing(Option<()>),
 }
 
 /// The readouts of a state, in table order: the rows of the readout and coefficient sections
@@ -288,18 +268,14 @@ pub fn readouts(s: &State) -> Vec<ReadoutView> {
         .iter()
         .filter(|o| o.section != Section::Data && o.shapes.contains(&s.shape))
         .map(|o| {
-            let (value, text) = match (o.value)(s) {
-                Out::Number(v) => (OutValueView::Number(v), None),
-                Out::Text { id, label } => (OutValueView::Text(id), Some(label)),
-                Out::Missing => (OutValueView::Missing(None), None),
+            let value = (o.value)(s);
+            let text = match value {
+                Out::Text { label, .. } => Some(label),
+                _ => None,
             };
             ReadoutView {
                 key: o.key(),
                 label: o.label(s.shape),
-                unit: o.unit.symbol(),
-                digits: o.digits,
-                section: section_id(o.section),
-                essential: o.essential,
                 value,
                 text,
             }

@@ -90,13 +90,8 @@ impl Lab {
         lab
     }
 
-    /// The parameter table the shell builds its controls from.
-    #[wasm_bindgen(js_name = paramTable)]
-    pub fn param_table() -> Result<JsValue, JsError> {
-        to_js(&dto::param_table())
-    }
-
-    /// The tables the shell derives from: params, groups, shell keys, outputs.
+    /// The tables the shell builds its controls and readouts from: parameter rows, groups,
+    /// shell keys, output rows.
     pub fn schema() -> Result<JsValue, JsError> {
         to_js(&dto::schema())
     }
@@ -173,17 +168,7 @@ impl Lab {
         };
         let notice = self.session.curves_notice().map(|n| n.message.clone());
         let c = self.session.curves();
-        let out = float_arrays(
-            &[
-                ("force_n", &c.force_n),
-                ("displacement_mm", &c.displacement_mm),
-                ("contact_radius_mm", &c.contact_radius_mm),
-                ("pde_contact_radius_mm", &c.pde_contact_radius_mm),
-                ("height_mm", &c.height_mm),
-                ("hertz_displacement_mm", &c.hertz_displacement_mm),
-            ],
-            &c.key,
-        );
+        let out = float_arrays(&c.columns(), &c.key);
         set(
             &out,
             "validity_limit_force_n",
@@ -205,17 +190,7 @@ impl Lab {
     #[wasm_bindgen(js_name = unloadingCurves)]
     pub fn unloading_curves(&mut self) -> JsValue {
         match self.session.unloading_curves() {
-            Some(c) => float_arrays(
-                &[
-                    ("force_n", &c.force_n),
-                    ("displacement_mm", &c.displacement_mm),
-                    ("contact_radius_mm", &c.contact_radius_mm),
-                    ("pde_contact_radius_mm", &c.pde_contact_radius_mm),
-                    ("height_mm", &c.height_mm),
-                ],
-                &c.key,
-            )
-            .into(),
+            Some(c) => float_arrays(&c.columns(), &c.key).into(),
             None => JsValue::NULL,
         }
     }
@@ -242,12 +217,6 @@ impl Lab {
     #[wasm_bindgen(js_name = exportCsv)]
     pub fn export_csv(&mut self) -> String {
         self.session.export_csv()
-    }
-
-    /// Identifies the current curves: unchanged while only the force or the view moves.
-    #[wasm_bindgen(getter, js_name = curvesKey)]
-    pub fn curves_key(&self) -> String {
-        self.session.curves_key()
     }
 
     /// Sets the canvas size: CSS pixels and the device pixel ratio (sharp on high-DPI screens).

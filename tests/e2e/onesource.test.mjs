@@ -143,3 +143,20 @@ test('the shell reads its tables from the core', async () => {
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a crush to a maximum force past the slider plays to that force, and the charts hold its loop', async () => {
+  const { page, errors, context } = await open(env, '?E=500&nu=0.25&sy=30&r=0.5&F=1&unload=3');
+  const curves = await page.evaluate(() => { const c = window.tabletSim.getCurves(); return { top: c.force_n[c.force_n.length - 1] }; });
+  assert.ok(curves.top >= 3, `the loading curves reach the loop's F_max: ${curves.top} N`);
+  await page.fill('#play-max', '3');
+  await page.dispatchEvent('#play-max', 'change');
+  // Step through the whole crush: the maximum field keeps 3 N, the crush unloads from 3 N.
+  const steps = await page.evaluate(() => window.tabletSim.crush.steps);
+  for (let i = 0; i < steps; i++) await page.evaluate(() => window.tabletSim.crush.step(1));
+  const s = await getState(page);
+  assert.equal(await page.$eval('#play-max', e => e.value), '3');
+  assert.equal(s.params.unload, 3);
+  assert.equal(s.params.F, 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -94,19 +94,23 @@ test('a burst of changes writes the URL a few times, and the last state always',
     history.replaceState = (...a) => { window.__urlWrites++; return replace(...a); };
   });
   // 60 changes within about a second, as a drag makes them.
-  const last = await page.evaluate(async () => {
+  const { F: last, ms } = await page.evaluate(async () => {
     const sim = await window.tabletSim.ready;
     let F = 0;
+    const t0 = performance.now();
     for (let i = 1; i <= 60; i++) {
       F = Number((0.5 + i * 0.25).toFixed(2));
       sim.setParams({ F });
       await new Promise(r => requestAnimationFrame(r));
     }
-    return F;
+    return { F, ms: performance.now() - t0 };
   });
   assert.equal((await query(page)).F, String(last), 'the URL ends on the last force');
   const writes = await page.evaluate(() => window.__urlWrites);
-  assert.ok(writes >= 2 && writes <= 15, `${writes} URL writes for 60 changes`);
+  // At most one write per 300 ms of the burst (www/url.js), plus the first and the last: the
+  // rate limit, whatever the machine's speed (a loaded machine takes longer for the 60 frames).
+  const allowed = Math.ceil(ms / 300) + 2;
+  assert.ok(writes >= 2 && writes <= Math.min(allowed, 60), `${writes} URL writes for 60 changes in ${Math.round(ms)} ms (at most ${allowed})`);
 
   // Copy link during a burst copies the state on screen, not the last written URL.
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: env.base });

@@ -31,11 +31,12 @@ test('values with units, readouts with text values', () => {
   assert.equal(formatValue(12.5, ''), '12.5');
   assert.equal(formatValue(null, 'N'), '–');
   // Readouts as the core gives them (state.readouts).
-  assert.equal(readoutText({ value: 0.5, unit: 'mm', digits: 4 }), '0.5 mm');
-  assert.equal(readoutText({ value: 2000, unit: '', digits: 4 }), '2000');
-  assert.equal(readoutText({ value: 0.123456, unit: 'N', digits: 3 }), '0.123 N');
-  assert.equal(readoutText({ value: 'elastic-plastic', text: 'elastic–plastic', unit: '' }), 'elastic–plastic');
-  assert.equal(readoutText({ value: null, unit: 'mm' }), '–');
+  const mm = { unit: 'mm', digits: 4 };
+  assert.equal(readoutText({ value: 0.5 }, mm), '0.5 mm');
+  assert.equal(readoutText({ value: 2000 }, { unit: '', digits: 4 }), '2000');
+  assert.equal(readoutText({ value: 0.123456 }, { unit: 'N', digits: 3 }), '0.123 N');
+  assert.equal(readoutText({ value: 'elastic-plastic', text: 'elastic–plastic' }, { unit: '' }), 'elastic–plastic');
+  assert.equal(readoutText({ value: null }, mm), '–');
 });
 
 test('formatting does not depend on the locale, even an invalid one', () => {

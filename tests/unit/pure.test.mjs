@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { orbitRanges, orbitStep } from '../../www/orbit.js';
 import { embedSnippet } from '../../www/share.js';
 import { interactiveScaleFor } from '../../www/resolution.js';
-import { seriesStyle } from '../../www/charts.js';
+import { seriesStyle } from '../../www/series.js';
 import { paramsAt, phaseText, STEPS } from '../../www/teach/play.js';
 import { topicsFor } from '../../www/teach/explain.js';
 import { tableRows } from '../../www/teach/datatables.js';
@@ -13,7 +13,7 @@ import { nudgedForce } from '../../www/teach/keys.js';
 import { pinLabel } from '../../www/teach/pin.js';
 import { spokenState } from '../../www/teach/marks.js';
 
-// The rows of Lab.paramTable() the orbit uses (as src/params.rs gives them).
+// The parameter rows the orbit uses (Lab.schema().params, as src/params.rs gives them).
 const TABLE = [
   { key: 'az', kind: 'number', min: -180, max: 180 },
   { key: 'el', kind: 'number', min: -85, max: 85 },

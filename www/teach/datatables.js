@@ -7,11 +7,11 @@ import { resample } from '../resample.js';
 /** The forces a table lists: every tenth sample and the last. Pure. */
 export const tableRows = forces => forces.filter((_, j) => j % 10 === 0 || j === forces.length - 1);
 
-function buildTable(caption, rows, cols) {
+function buildTable(caption, xLabel, rows, cols) {
   const tbl = el('table');
   tbl.append(el('caption', {}, `${caption}: samples of the model curves (current point: see the readouts)`));
   const head = el('tr');
-  head.append(el('th', { scope: 'col' }, 'Force F (N)'));
+  head.append(el('th', { scope: 'col' }, xLabel));
   for (const [label] of cols) head.append(el('th', { scope: 'col' }, label));
   const thead = el('thead');
   thead.append(head);
@@ -50,7 +50,7 @@ export function createDataTables(charts) {
     const rows = tableRows(Array.from(curves.force_n));
     tables.forEach((t, i) => {
       t.key = key;
-      t.box.replaceChildren(buildTable(t.caption, rows, cols[i]));
+      t.box.replaceChildren(buildTable(t.caption, curves.charts[i].x_label, rows, cols[i]));
     });
   };
 }

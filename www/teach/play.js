@@ -28,13 +28,14 @@ export function phaseText(position, o, fmax) {
 
 const phaseOf = pos => (pos >= STEPS ? 'done' : pos === HALF ? 'max' : pos > HALF ? 'unloading' : pos > 0 ? 'loading' : 'ready');
 
-// The maximum force field follows the material's range; empty or out of range, it takes the
-// current force (or half the range).
+// The maximum force field accepts what the law does (up to outputs.force_limit_n, like a typed
+// force); empty or past the limit, it takes the current force (or half the slider's range).
 function syncMaxInput(maxInput, state) {
-  setProp(maxInput, 'max', String(state.outputs.force_max_n));
-  if (!(Number(maxInput.value) > 0) || Number(maxInput.value) > state.outputs.force_max_n) {
+  const limit = state.outputs.force_limit_n;
+  setProp(maxInput, 'max', String(limit));
+  if (!(Number(maxInput.value) > 0) || Number(maxInput.value) > limit) {
     const f = state.params.F > 0 ? state.params.F : state.outputs.force_max_n / 2;
-    maxInput.value = String(Number(Math.min(f, state.outputs.force_max_n).toPrecision(4)));
+    maxInput.value = String(Number(Math.min(f, limit).toPrecision(4)));
   }
 }
 
@@ -70,8 +71,8 @@ export function createPlay(app) {
 
   function readMax() {
     const v = Number(maxInput.value);
-    const top = app.getState().outputs.force_max_n;
-    fmax = Number.isFinite(v) && v > 0 ? Math.min(v, top) : top / 2;
+    const o = app.getState().outputs;
+    fmax = Number.isFinite(v) && v > 0 ? Math.min(v, o.force_limit_n) : o.force_max_n / 2;
   }
   function goTo(position) {
     pos = Math.max(0, Math.min(STEPS, position));

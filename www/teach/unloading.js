@@ -4,19 +4,17 @@ import { formatNumber } from '../format.js';
 import { COLOR } from '../palette.js';
 
 export function addUnloadingOverlay(app) {
-  let cached = null;
+  // The core names the branch it would compute (state.unloading_key): fetched once per key,
+  // kept even when there is none to draw, so a failed branch is not asked for on every change.
+  let cached = { key: null, curves: null };
   app.addOverlays((state, curves) => {
-    const p = state.params;
-    if (!state.unloading_key) {
-      cached = null;
-      return [];
-    }
-    // The core names the branch it would compute (state.unloading_key): fetched when that changes.
-    if (!cached || cached.key !== state.unloading_key) cached = app.lab.unloadingCurves();
-    const u = cached;
+    const key = state.unloading_key;
+    if (!key) return [];
+    if (cached.key !== key) cached = { key, curves: app.lab.unloadingCurves() };
+    const u = cached.curves;
     if (!u) return [];
     return [{
-      key: u.key, label: `unloading from ${formatNumber(p.unload)} N`, color: COLOR.unloading, width: 2.5,
+      key: u.key, label: `unloading from ${formatNumber(state.params.unload)} N`, color: COLOR.unloading, width: 2.5,
       band: COLOR.unloadingBand, force_n: u.force_n, ys: curves.charts.map(chart => u[chart.overlay]),
     }];
   });
