@@ -10,15 +10,21 @@ export function startApi() {
   window.tabletSim = { ready };
 }
 
+/** The API's view of a state: `{ params, outputs }`, a copy. */
+export const copyState = s => ({ params: { ...s.params }, outputs: structuredClone(s.outputs) });
+
+/** Applies `partial` as `source` ('page': the page's own script; 'host': the course page through
+ * the message API, www/messages.js); returns `{ params, outputs, warnings, notices }`. Rust
+ * checks the argument: anything but an object gives a notice and changes nothing. */
+export function setParams(app, partial, source) {
+  const s = app.apply(partial, { source });
+  return { ...copyState(s), warnings: s.outputs.warnings, notices: s.notices };
+}
+
 /** Adds getState / setParams / getCurves, on the app's own paths (www/app.js). */
 export function publishApi(app) {
-  const copy = s => ({ params: { ...s.params }, outputs: structuredClone(s.outputs) });
-  window.tabletSim.getState = () => copy(app.getState());
-  // Rust checks the argument: anything but an object gives a notice and changes nothing.
-  window.tabletSim.setParams = partial => {
-    const s = app.apply(partial);
-    return { ...copy(s), warnings: s.outputs.warnings, notices: s.notices };
-  };
+  window.tabletSim.getState = () => copyState(app.getState());
+  window.tabletSim.setParams = partial => setParams(app, partial, 'page');
   window.tabletSim.getCurves = () => app.lab.curves();
 }
 

@@ -1,6 +1,6 @@
 // The shell's views around the app (www/app.js), set up once the first tablet frame is drawn:
 // controls, readouts, charts, the link, interactive resolution, the frame loop, orbit, share and
-// the scripting API.
+// the scripting API (on the page and, in a frame, by messages).
 import { $ } from './dom.js';
 import { Controls } from './controls.js';
 import { createReadouts } from './readouts.js';
@@ -10,6 +10,9 @@ import { createFrameLoop } from './frame.js';
 import { attachOrbit, orbitRanges, orbitStep } from './orbit.js';
 import { attachShare } from './share.js';
 import { publishApi } from './api.js';
+import { watchHeight } from './docheight.js';
+import { startAutoHeight } from './autoheight.js';
+import { startMessages } from './messages.js';
 
 function showWebglError(lab, canvas) {
   if (!lab.webglError) return;
@@ -54,5 +57,9 @@ export function startShell({ app, surface, Charts, markFirstFrame }) {
   });
   attachShare({ getQuery: () => app.getState().query, flushUrl: url.flush });
   publishApi(app);
+  // In a frame: the course page's message API and the LMS resizer protocols.
+  const heights = watchHeight();
+  startMessages(app, { allowed: app.keys.initial.origin, heights });
+  startAutoHeight(heights);
   return () => whenIdle(() => { resolution.calibrate(); requestFrame(); });
 }
