@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Tablet Crushing Lab: build, serve, test, bench. One script, no bundler.
+# Tablet Crushing Lab: build, serve, test, bench, dist. One script; no bundler for the page itself
+# (esbuild only makes the single-file copy in dist/).
 #
 #   ./build.sh            build the page (wasm core + JS shell) so that serving the repo root works
 #   ./build.sh serve [P]  build, then serve http://127.0.0.1:${P:-8000}/ (or PORT=P)
 #   ./build.sh test       everything CI runs: fmt, clippy (host + wasm32), cargo test,
 #                         wasm-bindgen-test in headless Chromium, JS unit tests, browser end-to-end tests
 #   ./build.sh bench      the performance table (see README); builds the page with --features bench
+#   ./build.sh dist       build, then write dist/: the static site (relative paths, any sub-path) and
+#                         dist/tablet-crushing-lab.html, one self-contained file (README: Publishing as files)
 #
 # On a fresh machine it installs what is missing (rustup target, wasm-bindgen CLI at the exact
 # version in Cargo.lock, Debian packages, npm ci) and skips whatever is already there.
@@ -116,6 +119,18 @@ build() {
   log "built: $(du -b "$PKG_DIR/${CRATE}_bg.wasm" | cut -f1) bytes of wasm"
 }
 
+write_dist() {
+  # After build: tools/dist.mjs derives the files from index.html and the module graph.
+  ensure_npm
+  log "dist/ (tools/dist.mjs)"
+  node tools/dist.mjs
+}
+
+dist() {
+  build
+  write_dist
+}
+
 serve() {
   local port=${1:-${PORT:-8000}}
   build
@@ -146,6 +161,7 @@ test_all() {
     CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
     WASM_BINDGEN_TEST_TIMEOUT=120 \
     cargo test --target "$WASM_TARGET" --test web
+  write_dist
   log "JS unit tests"; node --test tests/unit/
   log "browser end-to-end tests"
   node --test --test-concurrency=1 tests/e2e/
@@ -175,5 +191,6 @@ case "${1:-build}" in
   serve) shift; serve "$@" ;;
   test) test_all ;;
   bench) bench ;;
-  *) echo "usage: $0 [build|serve [port]|test|bench]" >&2; exit 2 ;;
+  dist) dist ;;
+  *) echo "usage: $0 [build|serve [port]|test|bench|dist]" >&2; exit 2 ;;
 esac
