@@ -142,7 +142,8 @@ function walk(dir) {
   return out;
 }
 
-export async function writeDist({ root = ROOT, out = join(ROOT, 'dist') } = {}) {
+export async function writeDist({ root = ROOT, out = join(ROOT, 'dist'), quiet = false } = {}) {
+  const say = quiet ? () => {} : log;
   const indexPath = join(root, 'index.html');
   const html = readFileSync(indexPath, 'utf8');
   const problems = absolutePaths('index.html', html);
@@ -225,7 +226,7 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist') } = {}) 
     for (const k of ['src', 'href', 'poster', 'data']) {
       const v = a.get(k);
       if (v === undefined || !isLocal(v)) continue;
-      if (m[1].toLowerCase() === 'a') log(`warning: ${SINGLE}: <a href="${v}"> leads to a file that is not in it`);
+      if (m[1].toLowerCase() === 'a') say(`warning: ${SINGLE}: <a href="${v}"> leads to a file that is not in it`);
       else problems.push(`${SINGLE}: <${m[1]} ${k}="${v}"> still refers to a file`);
     }
   }
@@ -237,8 +238,8 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist') } = {}) 
   const site = siteFiles.reduce((s, p) => { const b = readFileSync(join(out, p)); return { bytes: s.bytes + b.length, gzip: s.gzip + gz(b) }; }, { bytes: 0, gzip: 0 });
   const one = Buffer.from(single);
   const kb = n => `${(n / 1024).toFixed(1)} KB`;
-  log(`dist/: ${siteFiles.length} files the page loads, ${kb(site.bytes)} (${kb(site.gzip)} gzipped)`);
-  log(`dist/${SINGLE}: ${kb(one.length)} (${kb(gz(one))} gzipped)`);
+  say(`dist/: ${siteFiles.length} files the page loads, ${kb(site.bytes)} (${kb(site.gzip)} gzipped)`);
+  say(`dist/${SINGLE}: ${kb(one.length)} (${kb(gz(one))} gzipped)`);
   return { site: { files: siteFiles, ...site }, single: { bytes: one.length, gzip: gz(one) } };
 }
 

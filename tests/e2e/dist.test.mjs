@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { gzipSync, constants } from 'node:zlib';
 import net from 'node:net';
-import { start, open, canvasStats, getState, ARTIFACTS } from './harness.mjs';
+import { start, open, canvasStats, getState, href, ARTIFACTS } from './harness.mjs';
 import { writeDist, SINGLE } from '../../tools/dist.mjs';
 
 // README, "Publishing as files": each of the two, gzipped (level 9).
@@ -32,7 +32,7 @@ function freePort() {
 
 before(async () => {
   tmp = mkdtempSync(join(tmpdir(), 'tcl-dist-'));
-  await writeDist({ out: join(tmp, SUB) });
+  await writeDist({ out: join(tmp, SUB), quiet: true });
   const port = await freePort();
   server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1'], { cwd: tmp, stdio: 'ignore' });
   subBase = `http://127.0.0.1:${port}/${SUB}/`;
@@ -96,6 +96,9 @@ test('the single file opened from file:// draws the tablet and answers getState(
   assert.equal(state.params.F, 2, 'the query of a file:// URL is read');
   assertFiniteOutputs(state);
   assert.deepEqual(state, reference);
+  // A change is written to the file:// URL's query as on a served page (history.replaceState).
+  await page.evaluate(() => window.tabletSim.setParams({ F: 5 }));
+  assert.equal(new URL(await href(page)).searchParams.get('F'), '5');
   // Self-contained: it asked for nothing but itself (data: URLs are inline too).
   const others = requests.filter(r => !r.startsWith('data:') && r.split('?')[0] !== url.split('?')[0]);
   assert.deepEqual(others, []);
