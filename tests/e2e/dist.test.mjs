@@ -141,3 +141,26 @@ test(`dist/ served from a sub-path (/${SUB}/) works, loads nothing from outside 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// README, "Publishing as files": what an LMS that serves uploaded files with a Content Security
+// Policy must allow. Served here from a made-up LMS origin and path (Playwright answers for it).
+const LMS_CSP = "default-src 'none'; script-src 'unsafe-inline' 'wasm-unsafe-eval'; style-src 'unsafe-inline'; img-src data: blob:";
+
+test('the single file served by an LMS with a strict CSP (inline scripts and wasm allowed) works', async () => {
+  const body = readFileSync(join(tmp, SUB, SINGLE));
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
+  await context.route('https://lms.example/**', r => r.fulfill({
+    status: 200, contentType: 'text/html; charset=utf-8', headers: { 'content-security-policy': LMS_CSP }, body,
+  }));
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', m => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', e => errors.push(String(e)));
+  await page.goto(`https://lms.example/pluginfile.php/12/mod_resource/content/1/${SINGLE}${QUERY}`);
+  await page.waitForFunction(() => document.body.dataset.ready === '1' || !document.getElementById('fatal').hidden, null, { timeout: 30000 });
+  assert.equal(await page.locator('#fatal').isHidden(), true, await page.locator('#fatal').textContent());
+  await page.waitForFunction(() => Number(document.getElementById('view').dataset.frames || 0) > 0, null, { timeout: 30000 });
+  assert.deepEqual(await getState(page), reference);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
