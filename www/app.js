@@ -4,6 +4,11 @@
 //   app.addOverlays(fn)  fn(state, curves) → overlay curves for the charts (before they draw)
 //   app.onShown(fn)      fn(state, curves) after each state is shown (readouts and charts)
 import { showNotices } from './notices.js';
+import { resolveLock, filterLocked, unknownLockNotices } from './lock.js';
+import { embedPanels, panelNotices } from './panels.js';
+
+/** `state` with `notices` added to its own. */
+const withNotices = (state, notices) => (notices.length ? { ...state, notices: [...notices, ...state.notices] } : state);
 
 export class App {
   /** `lab`: the Lab; `Lab`: its class (schema, more Labs); `keys`: the ShellKeys; `state`:
@@ -14,7 +19,11 @@ export class App {
     this.schema = Lab.schema();
     // The keys whose change alone only turns the camera: nothing to show but a new frame.
     this.viewKeys = new Set(this.schema.params.filter(s => s.effect === 'view').map(s => s.key));
-    this.state = state;
+    /** The link's lock= (www/lock.js): `{ keys, why, unknown }`. */
+    this.lock = resolveLock(keys.initial.lock, this.schema.params);
+    // What the link's show= and lock= name but the page does not know: said with the link's state.
+    this.linkNotices = [...panelNotices(embedPanels(keys.initial).unknown), ...unknownLockNotices(this.lock)];
+    this.state = withNotices(state, this.linkNotices);
     this.curves = lab.curves();
     this.overlayProviders = [];
     this.shownListeners = [];
@@ -33,16 +42,23 @@ export class App {
   addOverlays(fn) { this.overlayProviders.push(fn); }
   onShown(fn) { this.shownListeners.push(fn); }
 
-  /** Applies a partial change of parameters ({ key: value }); returns the new state. */
-  apply(partial) {
-    this.state = this.lab.update(partial);
-    const keys = partial && typeof partial === 'object' ? Object.keys(partial) : [];
+  /** Whether the student may not change `key` (lock=, www/lock.js). */
+  locked(key) { return this.lock.keys.has(key); }
+
+  /** Applies a partial change of parameters ({ key: value }); returns the new state. The locked
+   * keys are dropped from it, with a notice, unless `source` is 'host' (the host page). */
+  apply(partial, { source } = {}) {
+    const allowed = filterLocked(partial, this.lock, this.state.params, source);
+    const keys = allowed.partial && typeof allowed.partial === 'object' ? Object.keys(allowed.partial) : [];
+    // Nothing left to change: the state stays, with the notices of what was refused.
+    const next = allowed.notices.length && !keys.length ? { ...this.state, notices: [] } : this.lab.update(allowed.partial);
+    this.state = withNotices(next, allowed.notices);
     return this.changed(keys.length > 0 && keys.every(k => this.viewKeys.has(k)));
   }
 
   /** Replaces the whole state from a query (Reset); returns it. */
   setQuery(query) {
-    this.state = this.lab.setQuery(query);
+    this.state = withNotices(this.lab.setQuery(query), this.linkNotices);
     return this.changed(false);
   }
 

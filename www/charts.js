@@ -64,6 +64,14 @@ function drawValidity(u, limit) {
   ctx.restore();
 }
 
+/** A plot's height for width `w`: 0.6 × w within 140 … 220 px, or at most the container's CSS
+ * `--chart-max-height` (px; the embed layout sets it so the first chart fits an 800 × 600 frame). */
+export function chartHeight(container, w) {
+  const cap = parseFloat(getComputedStyle(container).getPropertyValue('--chart-max-height'));
+  const h = Math.max(140, Math.min(220, w * 0.6));
+  return Number.isFinite(cap) && cap > 0 ? Math.min(h, cap) : h;
+}
+
 export class Charts {
   constructor(containers, onForce) {
     this.onForce = onForce;
@@ -115,7 +123,7 @@ export class Charts {
     return {
       title: '',
       width: Math.max(200, c.clientWidth),
-      height: Math.max(140, Math.min(220, c.clientWidth * 0.6)),
+      height: chartHeight(c, Math.max(200, c.clientWidth)),
       scales: { x: { time: false } },
       legend: { show: true, live: false },
       cursor: { sync: { key: this.sync.key }, drag: { x: false, y: false }, points: { show: false } },
@@ -126,7 +134,8 @@ export class Charts {
       series: [{ label: 'F (N)' }, ...series],
       hooks: {
         drawClear: [u => drawValidity(u, self.validityLimit)],
-        draw: [u => drawMarkers(u, self.markers[i])],
+        // uPlot commits a new size or data in a microtask: the current points follow its draw.
+        draw: [u => drawMarkers(u, self.markers[i]), () => { if (self.plots.length) self.placePoints(); }],
         ready: [u => self.attachPointer(u)],
       },
     };
@@ -257,7 +266,7 @@ export class Charts {
   resize() {
     this.plots.forEach((p, i) => {
       const w = Math.max(200, this.containers[i].clientWidth);
-      p.setSize({ width: w, height: Math.max(140, Math.min(220, w * 0.6)) });
+      p.setSize({ width: w, height: chartHeight(this.containers[i], w) });
     });
     this.placePoints();
   }

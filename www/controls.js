@@ -95,6 +95,22 @@ export class Controls {
     return row;
   }
 
+  /** Disables the controls of the locked keys (`keys`: a Set, www/lock.js) and says so next to
+   * each label: "set by the course author", also their description (aria-describedby). */
+  lock(keys, note) {
+    for (const [key, entry] of this.rows) {
+      if (!keys.has(key)) continue;
+      const id = `param-${key}`;
+      const text = el('small', { id: `${id}-locked`, class: 'locked-note' }, note);
+      entry.row.querySelector('label').after(text);
+      entry.row.classList.add('locked');
+      for (const input of [entry.slider, entry.field, entry.select, entry.box].filter(Boolean)) {
+        input.disabled = true;
+        input.setAttribute('aria-describedby', `${id}-locked ${id}-help`);
+      }
+    }
+  }
+
   // The force's range depends on the material; the others are the table's.
   range(spec) {
     return this.ranges.get(spec.key) || [spec.min, spec.max];

@@ -11,6 +11,7 @@ import { ShellKeys } from './shellkeys.js';
 import { Surface } from './surface.js';
 import { App } from './app.js';
 import { startShell } from './shell.js';
+import { applyPanels } from './panels.js';
 
 startApi();
 const keys = new ShellKeys(location.search);
@@ -40,7 +41,10 @@ async function loadWasm() {
 }
 
 async function main() {
-  if (keys.embed) document.body.classList.add('embed');
+  if (keys.embed) {
+    document.body.classList.add('embed');
+    applyPanels(document.body, keys.initial);
+  }
   if (!await loadWasm()) return;
   const canvas = $('view');
   const surface = new Surface(canvas, $('canvas-box'));

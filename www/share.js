@@ -1,14 +1,9 @@
-// Share and embed: copy the page's link, or an iframe snippet of the current state in embed mode.
+// Share and embed: copy the page's link; the Embed dialog builds an embed link (www/builder.js).
 import { $ } from './dom.js';
+import { attachBuilder } from './builder.js';
 
-/** The iframe snippet for a state's query on this page (attribute values escaped). Pure. */
-export function embedSnippet(origin, pathname, query) {
-  const src = `${origin}${pathname}?${query}&embed=1`;
-  return `<iframe src="${src.replace(/&/g, '&amp;').replace(/"/g, '&quot;')}" width="800" height="600" style="border:0;max-width:100%" title="Tablet Crushing Lab" loading="lazy"></iframe>`;
-}
-
-/** `getQuery()`: the state's query; `flushUrl()` writes a pending link now. */
-export function attachShare({ getQuery, flushUrl }) {
+/** `getQuery()`: the state's query; `flushUrl()` writes a pending link now; `app` (www/app.js). */
+export function attachShare({ getQuery, flushUrl, app }) {
   $('copy-link').addEventListener('click', async () => {
     flushUrl();
     const url = location.href;
@@ -19,13 +14,5 @@ export function attachShare({ getQuery, flushUrl }) {
       $('copy-status').textContent = `Copy this link: ${url}`;
     }
   });
-  const dialog = $('embed-dialog');
-  $('embed-button').addEventListener('click', () => {
-    $('embed-snippet').value = embedSnippet(location.origin, location.pathname, getQuery());
-    dialog.showModal();
-  });
-  $('embed-close').addEventListener('click', () => dialog.close());
-  $('embed-copy').addEventListener('click', async () => {
-    try { await navigator.clipboard.writeText($('embed-snippet').value); } catch { $('embed-snippet').select(); }
-  });
+  attachBuilder(app, getQuery);
 }

@@ -10,6 +10,8 @@ import { createFrameLoop } from './frame.js';
 import { attachOrbit, orbitRanges, orbitStep } from './orbit.js';
 import { attachShare } from './share.js';
 import { publishApi } from './api.js';
+import { LOCK_NOTE } from './lock.js';
+import { attachFullscreen } from './fullscreen.js';
 
 function showWebglError(lab, canvas) {
   if (!lab.webglError) return;
@@ -25,7 +27,10 @@ export function startShell({ app, surface, Charts, markFirstFrame }) {
   const { lab, canvas, schema } = app;
   const readouts = createReadouts(schema);
   const controls = new Controls($('control-form'), schema, partial => app.apply(partial));
+  controls.lock(app.lock.keys, LOCK_NOTE);
   const charts = new Charts([$('chart-displacement'), $('chart-radius'), $('chart-height')], F => app.apply({ F }));
+  // A locked force: the charts say so under the pointer (a click is refused with a notice).
+  if (app.locked('F')) document.querySelector('.charts').classList.add('force-locked');
   showWebglError(lab, canvas);
 
   const url = createUrlWriter(() => app.getState().query + app.keys.query());
@@ -52,7 +57,8 @@ export function startShell({ app, surface, Charts, markFirstFrame }) {
   canvas.addEventListener('webglcontextrestored', () => {
     if (lab.restoreContext(canvas)) resize();
   });
-  attachShare({ getQuery: () => app.getState().query, flushUrl: url.flush });
+  attachShare({ getQuery: () => app.getState().query, flushUrl: url.flush, app });
+  attachFullscreen();
   publishApi(app);
   return () => whenIdle(() => { resolution.calibrate(); requestFrame(); });
 }

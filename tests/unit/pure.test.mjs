@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { orbitRanges, orbitStep } from '../../www/orbit.js';
-import { embedSnippet } from '../../www/share.js';
+import { embedSnippet, embedLink, frameSize } from '../../www/builder.js';
 import { interactiveScaleFor } from '../../www/resolution.js';
 import { seriesStyle } from '../../www/charts.js';
 import { paramsAt, phaseText, STEPS } from '../../www/teach/play.js';
@@ -43,9 +43,25 @@ test('interactive scale: 1 within budget, at least the minimum, less for costlie
   assert.equal(interactiveScaleFor(100, 6, 94), 0.3);
 });
 
-test('embed snippet: the state in embed mode, attribute-escaped', () => {
-  const s = embedSnippet('https://x.org', '/lab/', 'F=3&preset="a"');
+test('embed snippet: the state in embed mode, attribute-escaped, fullscreen allowed', () => {
+  // (embedSnippet moved from share.js to builder.js and takes the built link and the size.)
+  const s = embedSnippet(embedLink('https://x.org/lab/', 'F=3&preset="a"'));
   assert.ok(s.startsWith('<iframe src="https://x.org/lab/?F=3&amp;preset=&quot;a&quot;&amp;embed=1"'), s);
+  assert.match(s, / width="800" height="600" style="border:0;max-width:100%" title="Tablet Crushing Lab" allow="fullscreen" allowfullscreen loading="lazy"><\/iframe>$/);
+  const t = embedSnippet('https://x.org/?a=<b>', { width: 640, height: 480 });
+  assert.ok(t.startsWith('<iframe src="https://x.org/?a=&lt;b&gt;" width="640" height="480"'), t);
+});
+
+test('embed link: show= and lock= only when chosen; sizes clamped', () => {
+  assert.equal(embedLink('https://x.org/', 'F=3'), 'https://x.org/?F=3&embed=1');
+  assert.equal(embedLink('https://x.org/', 'F=3', { show: ['play', 'export'], lock: ['F', 'E'] }),
+    'https://x.org/?F=3&embed=1&show=play,export&lock=F,E');
+  assert.equal(embedLink('https://x.org/', 'F=3', { show: [], lock: [] }), 'https://x.org/?F=3&embed=1&show=');
+  assert.equal(frameSize('640', 'width'), 640);
+  assert.equal(frameSize('', 'width'), 800);
+  assert.equal(frameSize('abc', 'height'), 600);
+  assert.equal(frameSize('10', 'height'), 150);
+  assert.equal(frameSize('99999', 'width'), 4000);
 });
 
 test('a crush: loads to F_max at the half, unloads to 0 at the end', () => {

@@ -2,6 +2,7 @@
 // cylinder, the PDE), with the current values in them. Open with the link's explain=1.
 import { $, setText, setHidden } from '../dom.js';
 import { formatNumber, formatValue as fmt } from '../format.js';
+import { embedPanels } from '../panels.js';
 
 /** Which sections (data-topic) a state shows. Pure. */
 export function topicsFor(o) {
@@ -39,7 +40,8 @@ export function createExplain(app) {
   const box = $('explain-box');
   const details = $('explain');
   const { embed, initial } = app.keys;
-  box.hidden = embed && !initial.explain;
+  // In embed mode: shown when the link asks (explain=1, or show= lists it).
+  box.hidden = embed && !embedPanels(initial).shown.includes('explain');
   if (initial.explain) { details.open = true; app.keys.set('explain', '1'); }
   details.addEventListener('toggle', () => app.keys.set('explain', details.open ? '1' : null));
 

@@ -2,6 +2,7 @@
 // a state reached by the shell's own path (app.apply({ F, unload })).
 import { $, setProp } from '../dom.js';
 import { formatValue as fmt } from '../format.js';
+import { LOCK_NOTE } from '../lock.js';
 
 // Positions of the load–unload cycle: 0 … HALF loads to F_max, HALF … STEPS unloads to 0.
 export const STEPS = 80;
@@ -54,6 +55,18 @@ function attachPlayControls(crush, { toggle, progress, maxInput, status, reduced
   window.addEventListener('tablet-sim:change', crush.changed);
 }
 
+// A locked force (lock=F): a crush would change it, so the panel is disabled and says why.
+function lockPanel(note) {
+  const panel = $('play');
+  for (const c of panel.querySelectorAll('button, input, select')) c.disabled = true;
+  const p = document.createElement('p');
+  p.className = 'locked-note play-locked';
+  p.id = 'play-locked';
+  p.textContent = `The force is ${note}.`;
+  $('play-title').after(p);
+  panel.setAttribute('aria-describedby', p.id);
+}
+
 /** Returns { play, step(by), rewind(), syncMaxInput(state) } and publishes tabletSim.crush. */
 export function createPlay(app) {
   const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)');
@@ -73,7 +86,10 @@ export function createPlay(app) {
     const top = app.getState().outputs.force_max_n;
     fmax = Number.isFinite(v) && v > 0 ? Math.min(v, top) : top / 2;
   }
+  const locked = app.locked('F');
+  if (locked) lockPanel(LOCK_NOTE);
   function goTo(position) {
+    if (locked) return;
     pos = Math.max(0, Math.min(STEPS, position));
     if (pos === 0) readMax();
     driving = true;
@@ -103,6 +119,7 @@ export function createPlay(app) {
     requestAnimationFrame(tick);
   }
   function play() {
+    if (locked) return;
     if (pos >= STEPS || pos === 0) { readMax(); pos = 0; }
     // Reduced motion: no automatic animation, one step per press instead.
     if (reducedMotion.matches) { step(STEPS / 8); return; }

@@ -1,0 +1,105 @@
+// The Embed dialog as a link builder: the panels shown (show=), the keys locked (lock=), the
+// frame's size; a live preview, the iframe snippet and the link, each with a Copy button.
+import { $, el } from './dom.js';
+import { PANELS, DEFAULT_PANELS, showList } from './panels.js';
+
+const PREVIEW_DELAY_MS = 400;
+export const DEFAULT_SIZE = { width: 800, height: 600 };
+const SIZE_LIMITS = { width: [200, 4000], height: [150, 4000] };
+
+/** The embed link: the page at `base` with the state's `query`, embed=1, show= and lock= (each
+ * only when given: `show` null keeps the default panels, an empty `lock` locks nothing). Pure. */
+export function embedLink(base, query, { show = null, lock = [] } = {}) {
+  let link = `${base}?${query}&embed=1`;
+  if (show) link += `&show=${show.map(encodeURIComponent).join(',')}`;
+  if (lock.length) link += `&lock=${lock.map(encodeURIComponent).join(',')}`;
+  return link;
+}
+
+const attr = s => String(s).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+
+/** The iframe snippet for `src` (attribute values escaped). Pure. */
+export function embedSnippet(src, { width, height } = DEFAULT_SIZE) {
+  return `<iframe src="${attr(src)}" width="${attr(width)}" height="${attr(height)}" style="border:0;max-width:100%" title="Tablet Crushing Lab" allow="fullscreen" allowfullscreen loading="lazy"></iframe>`;
+}
+
+/** A typed size: a whole number within the limits, or the default. Pure. */
+export function frameSize(text, which) {
+  const v = Math.round(Number(text));
+  const [lo, hi] = SIZE_LIMITS[which];
+  return Number.isFinite(v) && String(text).trim() !== '' ? Math.min(hi, Math.max(lo, v)) : DEFAULT_SIZE[which];
+}
+
+function checkbox(name, value, text, checked) {
+  const id = `builder-${name}-${value}`;
+  const box = el('input', { type: 'checkbox', id, name, value });
+  box.checked = checked;
+  const label = el('label', { for: id }, text);
+  const choice = el('span', { class: 'builder-choice' });
+  choice.append(box, label);
+  return choice;
+}
+
+/** Fills the dialog's checkboxes from the page's link and the parameter rows that have controls. */
+function buildChoices(app) {
+  const { initial } = app.keys;
+  const shown = initial.show ?? DEFAULT_PANELS;
+  for (const p of PANELS) $('builder-panels').append(checkbox('panel', p, p, shown.includes(p)));
+  const groups = new Set(app.schema.groups.filter(g => g.controls).map(g => g.id));
+  const locked = new Set(initial.lock || []);
+  for (const spec of app.schema.params.filter(s => groups.has(s.group))) {
+    $('builder-locks').append(checkbox('lock', spec.key, `${spec.label} (${spec.key})`, locked.has(spec.key)));
+  }
+}
+
+const checked = name => [...document.querySelectorAll(`#embed-dialog input[name="${name}"]:checked`)].map(b => b.value);
+
+async function copy(text, field, done) {
+  try {
+    await navigator.clipboard.writeText(text);
+    $('embed-status').textContent = done;
+  } catch {
+    field.select();
+    $('embed-status').textContent = 'Press Ctrl+C to copy the selected text.';
+  }
+}
+
+/** The preview: the link in an iframe of the chosen size, scaled down to the dialog's box. */
+function showPreview({ link, width, height }) {
+  const frame = $('embed-preview');
+  const box = $('embed-preview-box');
+  const scale = Math.min(1, (box.clientWidth || 360) / width);
+  Object.assign(frame.style, { width: `${width}px`, height: `${height}px`, transform: `scale(${scale})` });
+  box.style.height = `${Math.ceil(height * scale)}px`;
+  if (frame.getAttribute('src') !== link) frame.setAttribute('src', link);
+}
+
+/** Wires the Embed button and its dialog; `getQuery()` gives the state's query. */
+export function attachBuilder(app, getQuery) {
+  const dialog = $('embed-dialog');
+  buildChoices(app);
+  let timer = null;
+  let built = null;
+  const update = () => {
+    const width = frameSize($('embed-width').value, 'width');
+    const height = frameSize($('embed-height').value, 'height');
+    const base = `${location.origin}${location.pathname}`;
+    const link = embedLink(base, getQuery(), { show: showList(checked('panel')), lock: checked('lock') });
+    built = { link, width, height };
+    $('embed-link').value = link;
+    $('embed-snippet').value = embedSnippet(link, { width, height });
+    clearTimeout(timer);
+    timer = setTimeout(() => { if (dialog.open) showPreview(built); }, PREVIEW_DELAY_MS);
+  };
+  dialog.addEventListener('input', e => { if (e.target.matches('input:not([readonly])')) update(); });
+  $('embed-button').addEventListener('click', () => {
+    $('embed-status').textContent = '';
+    update();
+    dialog.showModal();
+  });
+  // A closed dialog runs no lab in its preview.
+  dialog.addEventListener('close', () => { clearTimeout(timer); $('embed-preview').setAttribute('src', 'about:blank'); });
+  $('embed-close').addEventListener('click', () => dialog.close());
+  $('embed-copy').addEventListener('click', () => copy($('embed-snippet').value, $('embed-snippet'), 'Snippet copied.'));
+  $('embed-link-copy').addEventListener('click', () => copy($('embed-link').value, $('embed-link'), 'Link copied.'));
+}
