@@ -66,8 +66,9 @@ async function copy(text, field, done) {
 
 /** The preview: the link in an iframe of the chosen size, scaled down to the dialog's box. */
 function showPreview({ link, width, height }) {
-  const frame = $('embed-preview');
   const box = $('embed-preview-box');
+  // Made on first use: the page holds no iframe until the builder previews a link.
+  const frame = $('embed-preview') || box.appendChild(el('iframe', { id: 'embed-preview', title: 'Preview of the embedded lab', allow: 'fullscreen' }));
   const scale = Math.min(1, (box.clientWidth || 360) / width);
   Object.assign(frame.style, { width: `${width}px`, height: `${height}px`, transform: `scale(${scale})` });
   box.style.height = `${Math.ceil(height * scale)}px`;
@@ -98,7 +99,7 @@ export function attachBuilder(app, getQuery) {
     dialog.showModal();
   });
   // A closed dialog runs no lab in its preview.
-  dialog.addEventListener('close', () => { clearTimeout(timer); $('embed-preview').setAttribute('src', 'about:blank'); });
+  dialog.addEventListener('close', () => { clearTimeout(timer); $('embed-preview')?.setAttribute('src', 'about:blank'); });
   $('embed-close').addEventListener('click', () => dialog.close());
   $('embed-copy').addEventListener('click', () => copy($('embed-snippet').value, $('embed-snippet'), 'Snippet copied.'));
   $('embed-link-copy').addEventListener('click', () => copy($('embed-link').value, $('embed-link'), 'Link copied.'));

@@ -55,11 +55,12 @@ test('the fullscreen button: shown at the top level and toggling; hidden in an i
   assert.equal(await button.textContent(), 'Fullscreen');
   await button.click();
   await page.waitForFunction(() => document.fullscreenElement === document.documentElement);
-  assert.equal(await button.textContent(), 'Exit fullscreen');
+  // The label follows the fullscreenchange event, which comes after fullscreenElement is set.
+  await page.waitForFunction(() => document.getElementById('fullscreen-button').textContent === 'Exit fullscreen');
   assert.equal(await button.getAttribute('aria-pressed'), 'true');
   await button.click();
   await page.waitForFunction(() => document.fullscreenElement === null);
-  assert.equal(await button.textContent(), 'Fullscreen');
+  await page.waitForFunction(() => document.getElementById('fullscreen-button').textContent === 'Fullscreen');
 
   // A host page's iframes: without allow="fullscreen" the button is hidden, with it shown.
   const host = await context.newPage();

@@ -104,7 +104,7 @@ async function openBuilder(page) {
   return previewOf(page);
 }
 async function previewOf(page) {
-  await page.waitForFunction(() => document.getElementById('embed-preview').getAttribute('src') === document.getElementById('embed-link').value, null, { timeout: 5000 });
+  await page.waitForFunction(() => document.getElementById('embed-preview')?.getAttribute('src') === document.getElementById('embed-link').value, null, { timeout: 5000 });
   const frame = await (await page.$('#embed-preview')).contentFrame();
   await frame.waitForFunction(() => document.body?.dataset.ready === '1', null, { timeout: 30000 });
   return frame;
