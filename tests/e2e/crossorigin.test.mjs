@@ -273,3 +273,21 @@ test('the example course page checks both answers', async () => {
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('with lock=F the student cannot move the force, the course page can', async () => {
+  const { page, context, errors, lab } = await openHost(labLink('&lock=F'));
+  await connectSim(page);
+  const f0 = await lab.evaluate(() => window.tabletSim.getState().params.F);
+  // The student: the page's own API and the slider leave F alone.
+  const own = await lab.evaluate(() => window.tabletSim.setParams({ F: 1 }));
+  assert.equal(own.params.F, f0);
+  assert.ok(own.notices.some(n => n.key === 'F'), JSON.stringify(own.notices));
+  assert.equal(await lab.$eval('#param-F', e => e.disabled), true);
+  // The course page, by messages: it sets the force the exercise needs.
+  const r = await page.evaluate(() => window.sim.setParams({ F: 5 }));
+  assert.equal(r.params.F, 5);
+  assert.equal(await lab.evaluate(() => window.tabletSim.getState().params.F), 5);
+  assert.equal(await lab.$eval('#param-F-field', e => e.value), '5');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
