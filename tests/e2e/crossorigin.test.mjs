@@ -241,11 +241,11 @@ test('the example course page checks both answers', async () => {
   const yieldForce = await lab.evaluate(() => window.tabletSim.getState().outputs.yield_force_n);
 
   await page.fill('#yield-answer', String(yieldForce * 1.1));
-  await page.click('#task-yield button');
+  await page.press('#yield-answer', 'Enter'); // not a click: the frame may still be growing under it
   await page.waitForFunction(() => document.getElementById('yield-feedback').dataset.result === 'wrong');
   assert.match(await page.textContent('#yield-feedback'), /Not yet/);
   await page.fill('#yield-answer', (yieldForce * 1.01).toPrecision(4));
-  await page.click('#task-yield button');
+  await page.press('#yield-answer', 'Enter'); // not a click: the frame may still be growing under it
   await page.waitForFunction(() => document.getElementById('yield-feedback').dataset.result === 'right');
   assert.match(await page.textContent('#yield-feedback'), /Right/);
 
