@@ -7,14 +7,20 @@ const PREVIEW_DELAY_MS = 400;
 export const DEFAULT_SIZE = { width: 800, height: 600 };
 const SIZE_LIMITS = { width: [200, 4000], height: [150, 4000] };
 
-/** The embed link: the page at `base` with the state's `query`, embed=1, show= and lock= (each
- * only when given: `show` null keeps the default panels, an empty `lock` locks nothing). Pure. */
-export function embedLink(base, query, { show = null, lock = [] } = {}) {
+/** The embed link: the page at `base` with the state's `query`, embed=1, origin=, show= and
+ * lock= (each only when given: `origin` null lets any parent script it, `show` null keeps the
+ * default panels, an empty `lock` locks nothing). Pure. */
+export function embedLink(base, query, { origin = null, show = null, lock = [] } = {}) {
   let link = `${base}?${query}&embed=1`;
+  if (origin) link += `&origin=${origin.map(encodeURIComponent).join(',')}`;
   if (show) link += `&show=${show.map(encodeURIComponent).join(',')}`;
   if (lock.length) link += `&lock=${lock.map(encodeURIComponent).join(',')}`;
   return link;
 }
+
+/** The page's address without its query and fragment: also right for a file:// page, whose
+ * location.origin is "null". Pure. */
+export const pageBase = href => href.split(/[?#]/)[0];
 
 const attr = s => String(s).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 
@@ -84,8 +90,9 @@ export function attachBuilder(app, getQuery) {
   const update = () => {
     const width = frameSize($('embed-width').value, 'width');
     const height = frameSize($('embed-height').value, 'height');
-    const base = `${location.origin}${location.pathname}`;
-    const link = embedLink(base, getQuery(), { show: showList(checked('panel')), lock: checked('lock') });
+    // The origins allowed to script this page (origin=) stay allowed in the frame.
+    const link = embedLink(pageBase(location.href), getQuery(),
+      { origin: app.keys.initial.origin, show: showList(checked('panel')), lock: checked('lock') });
     built = { link, width, height };
     $('embed-link').value = link;
     $('embed-snippet').value = embedSnippet(link, { width, height });

@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { orbitRanges, orbitStep } from '../../www/orbit.js';
-import { embedSnippet, embedLink, frameSize } from '../../www/builder.js';
+import { embedSnippet, embedLink, frameSize, pageBase } from '../../www/builder.js';
 import { interactiveScaleFor } from '../../www/resolution.js';
 import { seriesStyle } from '../../www/series.js';
 import { paramsAt, phaseText, STEPS } from '../../www/teach/play.js';
@@ -57,6 +57,12 @@ test('embed link: show= and lock= only when chosen; sizes clamped', () => {
   assert.equal(embedLink('https://x.org/', 'F=3', { show: ['play', 'export'], lock: ['F', 'E'] }),
     'https://x.org/?F=3&embed=1&show=play,export&lock=F,E');
   assert.equal(embedLink('https://x.org/', 'F=3', { show: [], lock: [] }), 'https://x.org/?F=3&embed=1&show=');
+  // The page's own origin= (who may script it by messages) is kept in the frame's link.
+  assert.equal(embedLink('https://x.org/', 'F=3', { origin: ['https://lms.example.edu'] }),
+    'https://x.org/?F=3&embed=1&origin=https%3A%2F%2Flms.example.edu');
+  // A page opened from disk has no origin ("null"): the link is its file address.
+  assert.equal(pageBase('file:///home/t/tablet-crushing-lab.html?F=2#x'), 'file:///home/t/tablet-crushing-lab.html');
+  assert.equal(pageBase('https://x.org/courses/lab/index.html?F=2'), 'https://x.org/courses/lab/index.html');
   assert.equal(frameSize('640', 'width'), 640);
   assert.equal(frameSize('', 'width'), 800);
   assert.equal(frameSize('abc', 'height'), 600);
