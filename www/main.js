@@ -9,8 +9,6 @@ import { fatal, showNotices } from './notices.js';
 import { startApi, apiReady, apiFailed } from './api.js';
 import { ShellKeys } from './shellkeys.js';
 import { Surface } from './surface.js';
-import { App } from './app.js';
-import { startShell } from './shell.js';
 import { applyPanels } from './panels.js';
 
 startApi();
@@ -58,10 +56,13 @@ async function main() {
   surface.fit(lab);
   if (lab.render()) markFirstFrame();
   const state = lab.state();
-  // uPlot and the teaching layer are imported after the first 3D frame: parsing them before it
-  // competed with the context creation on a two-core machine (tests/bench: ~40 ms).
+  // The shell (controller, views, message API), uPlot and the teaching layer are imported after
+  // the first 3D frame: loading them before it competed with the context creation on a two-core
+  // machine (tests/bench: uPlot and teach ~40 ms; the shell's ~20 modules more).
+  const shellModules = Promise.all([import('./app.js'), import('./shell.js')]);
   const chartsModule = import('./charts.js');
   const teachModule = import('./teach.js');
+  const [{ App }, { startShell }] = await shellModules;
   const app = new App({ lab, Lab, canvas, keys, state });
   const { Charts } = await chartsModule;
   const calibrateWhenIdle = startShell({ app, surface, Charts, markFirstFrame });
