@@ -161,6 +161,72 @@ pub const NOTICES: &[(&str, &str)] = &[
     ),
 ];
 
+/// The page's texts that the state chooses between ([`crate::views::applies`]): Play's sentences,
+/// the line under the readouts, the pinned curve's law, the energy line. Their one English home
+/// (the page receives them in its language from the state).
+pub const UI_TEXTS: &[(&str, &str)] = &[
+    (
+        "ui.play_ready",
+        "Ready: loads from 0 to the maximum force, then unloads.",
+    ),
+    (
+        "ui.play_ready_diametral",
+        "Ready: loads across the diameter from 0 to the maximum force.",
+    ),
+    (
+        "ui.play_unloaded_sphere",
+        "Unloaded: a residual displacement of {displacement} stays; the loop's area, {energy}, \
+         was absorbed.",
+    ),
+    (
+        "ui.play_unloaded_cylinder",
+        "Unloaded: the cylinder law is linear, so the tablet returned to its initial height.",
+    ),
+    (
+        "ui.play_unloaded_biconvex",
+        "Unloaded: the lab has no unloading law for a biconvex crown; it retraced its loading \
+         curve to the initial height.",
+    ),
+    (
+        "ui.play_broken",
+        "Broken at {force}: the tablet split along the loaded diameter.",
+    ),
+    (
+        "ui.play_holds",
+        "At the maximum force {force}, below the breaking force {breaking}: the tablet holds.",
+    ),
+    ("ui.pin_law_sphere", "{convention}"),
+    ("ui.pin_law_crown", "crown as a sphere, {convention}"),
+    ("ui.pin_law_cylinder", "Eq. 1"),
+    ("ui.pin_law_diametral", "diametral, Fell & Newton"),
+    ("ui.pin_law_diametral_biconvex", "diametral, Pitt et al."),
+    (
+        "ui.model_diametral_cylinder",
+        "Diametral test: Hertz line contact (approach after Johnson §5.6), tensile stress by \
+         Fell & Newton.",
+    ),
+    (
+        "ui.model_diametral_biconvex",
+        "Diametral test of a biconvex tablet: Hertz line contact on the band, tensile stress by \
+         the empirical fit of Pitt et al. (1988).",
+    ),
+    (
+        "ui.cylinder_law",
+        "Cylinder: Ahmat law, Eq. 1 (linear, no yield).",
+    ),
+    ("ui.yield_point", "Yield point: {description}"),
+    (
+        "ui.energy_loop",
+        "Hysteresis loop (shaded on the first chart): energy absorbed {energy}, residual \
+         displacement {residual}.",
+    ),
+    (
+        "ui.energy_would",
+        "Unloading from here would leave {residual} and absorb {energy} (Play a crush draws the \
+         loop).",
+    ),
+];
+
 /// The English template of a notice code ("" for an unknown code).
 pub fn notice_template(code: &str) -> &'static str {
     NOTICES
@@ -399,6 +465,9 @@ pub fn english() -> Vec<(String, &'static str)> {
     }
     for (code, template) in NOTICES {
         add(format!("notice.{code}"), template);
+    }
+    for (id, text) in UI_TEXTS {
+        add(id.to_string(), text);
     }
     out
 }

@@ -12,6 +12,8 @@
 //! - [`model`]: `compute(&Params) -> Output`, the one pure function the page calls.
 //! - [`i18n`]: the English catalogue of the tables' strings by id; notice templates and arguments.
 //! - [`outputs`]: the one output table (labels, units, formats, places) and the chart table.
+//! - [`views`]: what the page shows of a state, derived natively (which panels, controls and
+//!   texts apply).
 //! - [`session`]: the page's state machine (current params, caches, notices), natively tested.
 //! - `web` (wasm32 only): the wasm handle and the three-d renderer; the only module that names
 //!   web crates.
@@ -27,6 +29,7 @@ pub mod pde;
 pub mod session;
 pub mod shape;
 pub mod units;
+pub mod views;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -78,7 +78,7 @@ pub struct State {
     pub broken: bool,
     /// Diametral: Hertz line-contact half-width b at min(F, F_b) (mm).
     pub contact_half_width_mm: Option<f64>,
-    /// The batch's breaking forces and summary, when `batch` > 0 (round tablets).
+    /// The batch's breaking forces and summary, when `batch` > 0 (the diametral test).
     pub batch: Option<Batch>,
 }
 
@@ -198,7 +198,8 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
             Shape::Cylinder => cylinder_state(params)?,
         }
     };
-    state.batch = if params.shape.is_round_tablet() {
+    // The batch is the breaking-force test's: none in the axial test.
+    state.batch = if params.is_diametral() {
         Batch::test(
             &params.tablet_geometry(),
             params.tensile_strength_mpa,

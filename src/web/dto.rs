@@ -26,6 +26,11 @@ pub fn set_catalogue(catalogue: Catalogue) {
     CATALOGUE.with(|c| *c.borrow_mut() = catalogue);
 }
 
+/// Runs `f` with the page's catalogue.
+pub fn with_catalogue<R>(f: impl FnOnce(&Catalogue) -> R) -> R {
+    CATALOGUE.with(|c| f(&c.borrow()))
+}
+
 /// The text of catalogue id `id` in the page's language, or `en`.
 pub fn tr(id: &str, en: &'static str) -> &'static str {
     CATALOGUE.with(|c| c.borrow().get(id, en))
@@ -60,6 +65,10 @@ pub struct ParamRow {
     pub effect: &'static str,
     /// A force: its slider spans the state's `outputs.force_max_n`, not `min … max`.
     pub force: bool,
+    /// The keys a `lock=` of this key locks too ([`crate::views::applies::lock_implies`]).
+    pub locks: Vec<&'static str>,
+    /// A change of it reloads the material: a lock keeps the locked keys at their values.
+    pub reloads_material: bool,
 }
 
 #[derive(Serialize)]
@@ -126,6 +135,8 @@ fn param_table() -> Vec<ParamRow> {
                     crate::params::Effect::View => "view",
                 },
                 force: s.force,
+                locks: crate::views::applies::lock_implies(s),
+                reloads_material: crate::views::applies::MATERIAL_CHOICES.contains(&s.key),
             }
         })
         .collect()

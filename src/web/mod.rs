@@ -142,7 +142,7 @@ impl Lab {
     }
 
     /// `{ params, outputs, readouts, spoken, query, notices, curves_key, unloading_key, webgl,
-    /// webgl_error }`.
+    /// webgl_error, ui }` (`ui`: what applies, [`crate::views::applies`]).
     pub fn state(&self) -> Result<JsValue, JsError> {
         #[derive(serde::Serialize)]
         struct View<'a> {
@@ -156,6 +156,7 @@ impl Lab {
             unloading_key: Option<String>,
             webgl: bool,
             webgl_error: Option<String>,
+            ui: crate::views::applies::Applies,
         }
         let s = &self.session;
         to_js(&View {
@@ -169,6 +170,7 @@ impl Lab {
             unloading_key: s.unloading_key(),
             webgl: self.renderer.is_some(),
             webgl_error: self.webgl_error.clone(),
+            ui: dto::with_catalogue(|c| crate::views::applies::applies(s.params(), s.state(), c)),
         })
     }
 

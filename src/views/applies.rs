@@ -1,0 +1,331 @@
+//! What applies to a state, for the shell to show rather than derive: the panels (the batch of
+//! the breaking-force test, its CSV), Play's mode, default maximum and sentences, the line under
+//! the readouts, the pinned curve's law, the energy line, the explanation's topics and the
+//! controls that do not apply (and why). Plus the lock groups of the parameter table: which keys
+//! a locked key locks too. Pure: params, state and catalogue in, a serialisable view out.
+//!
+//! The texts are [`UI_TEXTS`]' (their one English home), given in the catalogue's language as a
+//! template with arguments: the page fills them with numbers in its own format.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use crate::contact::{LoadTest, Shape};
+use crate::i18n::{Arg, Args, Catalogue, UI_TEXTS};
+use crate::model::State;
+use crate::params::{spec, Params, Spec, PARAMS};
+use crate::units::Unit;
+
+/// A text of [`UI_TEXTS`] in the catalogue's language, `{name}`s still to fill from `args`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Text {
+    pub id: &'static str,
+    pub template: &'static str,
+    pub args: Args,
+}
+
+impl Text {
+    fn new(catalogue: &Catalogue, id: &'static str, args: Vec<(&'static str, Arg)>) -> Text {
+        let english = UI_TEXTS
+            .iter()
+            .find(|(k, _)| *k == id)
+            .map_or(id, |(_, t)| t);
+        Text {
+            id,
+            template: catalogue.get(id, english),
+            args: args.into(),
+        }
+    }
+
+    /// The text with its arguments in English number format (tests, the scripting API).
+    pub fn render(&self) -> String {
+        crate::i18n::render(self.template, &self.args)
+    }
+}
+
+/// Why a control does not apply to a state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum NotUsed {
+    /// Its row's model does not read it for this shape.
+    Shape,
+    /// Not in this test (a sphere is always loaded axially).
+    Test,
+}
+
+/// Play a crush in this state.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Play {
+    /// A diametral test only loads (a broken tablet is not unloaded); otherwise load, unload.
+    pub loads_only: bool,
+    /// The maximum force a crush goes to when none is typed (N): the breaking force rounded up
+    /// (so it does break), else the current force, else half the slider's range; within the
+    /// force limit, to 4 significant digits.
+    pub default_max_force_n: f64,
+    /// What the status says before a crush.
+    pub ready: Text,
+    /// What it says at the end of a crush, in this (the end) state.
+    pub end: Text,
+}
+
+/// What applies to a state (`state.ui` of the scripting API).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Applies {
+    /// The panel of the breaking-force test of a batch (the `batch` row applies).
+    pub batch_panel: bool,
+    /// The batch CSV export: there is a batch.
+    pub batch_csv: bool,
+    pub play: Play,
+    /// The law of a pinned curve of this state.
+    pub law: Text,
+    /// The line under the readouts: which law gives these numbers.
+    pub model_line: Text,
+    /// The energy of the hysteresis loop, where the unloading law applies.
+    pub energy_line: Option<Text>,
+    /// The explanation's sections (`data-topic`) that this state shows, in the page's order.
+    pub topics: Vec<&'static str>,
+    /// The controls that do not apply, by key, and why.
+    pub not_used: BTreeMap<&'static str, NotUsed>,
+}
+
+/// Why `spec` does not apply to these params, or `None` when it does.
+pub fn not_used(spec: &Spec, params: &Params) -> Option<NotUsed> {
+    if !spec.shapes.contains(&params.shape) {
+        Some(NotUsed::Shape)
+    } else if !spec.tests.contains(&params.effective_test()) {
+        Some(NotUsed::Test)
+    } else {
+        None
+    }
+}
+
+/// Whether the row `key` applies to these params.
+fn row_applies(key: &str, params: &Params) -> bool {
+    spec(key).is_some_and(|s| not_used(s, params).is_none())
+}
+
+/// `x` > 0 rounded up to 4 significant figures (a crush to it reaches `x`).
+fn round_up_4(x: f64) -> f64 {
+    if !(x.is_finite() && x > 0.0) {
+        return x;
+    }
+    let unit = 10f64.powi(x.log10().floor() as i32 - 3);
+    to_4_digits((x / unit - 1e-9).ceil() * unit)
+}
+
+/// `x` to 4 significant figures.
+fn to_4_digits(x: f64) -> f64 {
+    format!("{x:.3e}").parse().unwrap_or(x)
+}
+
+fn quantity(number: f64, unit: Unit) -> Arg {
+    Arg::Quantity {
+        number,
+        unit: unit.symbol(),
+    }
+}
+
+fn play(params: &Params, state: &State, c: &Catalogue) -> Play {
+    let loads_only = state.test == LoadTest::Diametral;
+    let fmax = match state.breaking_force_n.filter(|_| loads_only) {
+        Some(fb) => round_up_4(fb),
+        None if params.force_n > 0.0 => params.force_n,
+        None => state.force_max_n / 2.0,
+    };
+    let ready = if loads_only {
+        "ui.play_ready_diametral"
+    } else {
+        "ui.play_ready"
+    };
+    let end = match (loads_only, state.shape, &state.unloading) {
+        (true, _, _) if state.broken => Text::new(
+            c,
+            "ui.play_broken",
+            vec![(
+                "force",
+                quantity(state.breaking_force_n.unwrap_or(0.0), Unit::N),
+            )],
+        ),
+        (true, _, _) => Text::new(
+            c,
+            "ui.play_holds",
+            vec![
+                ("force", quantity(state.force_n, Unit::N)),
+                (
+                    "breaking",
+                    quantity(state.breaking_force_n.unwrap_or(0.0), Unit::N),
+                ),
+            ],
+        ),
+        // The unloading law (science.md §3.7) is the sphere's (the `unload` row).
+        (false, _, Some(u)) if row_applies("unload", params) => Text::new(
+            c,
+            "ui.play_unloaded_sphere",
+            vec![
+                ("displacement", quantity(state.displacement_mm, Unit::Mm)),
+                ("energy", quantity(u.energy_absorbed_nmm, Unit::Nmm)),
+            ],
+        ),
+        (false, Shape::Cylinder, _) => Text::new(c, "ui.play_unloaded_cylinder", vec![]),
+        (false, _, _) => Text::new(c, "ui.play_unloaded_biconvex", vec![]),
+    };
+    Play {
+        loads_only,
+        default_max_force_n: to_4_digits(fmax.min(state.force_limit_n)),
+        ready: Text::new(c, ready, vec![]),
+        end,
+    }
+}
+
+/// The pinned curve's law: the sphere law's convention (a biconvex crown's too), Eq. 1, or the
+/// diametral test's stress formula.
+fn law(params: &Params, state: &State, c: &Catalogue) -> Text {
+    let convention = || vec![("convention", Arg::text(params.yield_convention.id()))];
+    match (state.test, state.shape) {
+        (LoadTest::Diametral, Shape::Biconvex) => {
+            Text::new(c, "ui.pin_law_diametral_biconvex", vec![])
+        }
+        (LoadTest::Diametral, _) => Text::new(c, "ui.pin_law_diametral", vec![]),
+        (LoadTest::Axial, Shape::Cylinder) => Text::new(c, "ui.pin_law_cylinder", vec![]),
+        (LoadTest::Axial, Shape::Biconvex) => Text::new(c, "ui.pin_law_crown", convention()),
+        (LoadTest::Axial, Shape::Sphere) => Text::new(c, "ui.pin_law_sphere", convention()),
+    }
+}
+
+fn model_line(state: &State, c: &Catalogue) -> Text {
+    match (state.test, state.shape) {
+        (LoadTest::Diametral, Shape::Biconvex) => {
+            Text::new(c, "ui.model_diametral_biconvex", vec![])
+        }
+        (LoadTest::Diametral, _) => Text::new(c, "ui.model_diametral_cylinder", vec![]),
+        (LoadTest::Axial, Shape::Cylinder) => Text::new(c, "ui.cylinder_law", vec![]),
+        // A sphere law: its yield point.
+        (LoadTest::Axial, _) => {
+            let conv = state.convention;
+            let id = crate::i18n::output_text("convention_description", conv.id());
+            let description = c.get(&id, conv.description());
+            Text::new(
+                c,
+                "ui.yield_point",
+                vec![("description", Arg::text(description))],
+            )
+        }
+    }
+}
+
+fn energy_line(params: &Params, state: &State, c: &Catalogue) -> Option<Text> {
+    let u = state
+        .unloading
+        .as_ref()
+        .filter(|_| row_applies("unload", params))?;
+    let id = if state.unloading_branch {
+        "ui.energy_loop"
+    } else {
+        "ui.energy_would"
+    };
+    Some(Text::new(
+        c,
+        id,
+        vec![
+            ("energy", quantity(u.energy_absorbed_nmm, Unit::Nmm)),
+            ("residual", quantity(u.residual_displacement_mm, Unit::Mm)),
+        ],
+    ))
+}
+
+/// The explanation's sections for this state: a sphere law's (a sphere, a biconvex crown), the
+/// cylinder's, the breaking-force test's, Pitt's fit (biconvex), the PDE's contact radius (axial).
+fn topics(state: &State) -> Vec<&'static str> {
+    use crate::contact::{Regime, SphereModel};
+    let sphere_law = state.law.is_some();
+    let diametral = state.test == LoadTest::Diametral;
+    let loading = !state.unloading_branch;
+    [
+        (
+            "hertz",
+            sphere_law && state.regime == Regime::Elastic && loading,
+        ),
+        ("yield", sphere_law),
+        // Eq. 3 is Antonyuk's: the other laws' plastic branch is in `laws`.
+        (
+            "plastic",
+            state.regime == Regime::ElasticPlastic && state.law == Some(SphereModel::Antonyuk),
+        ),
+        ("unloading", sphere_law && !loading),
+        ("convention", sphere_law),
+        ("laws", sphere_law),
+        ("cylinder", state.shape == Shape::Cylinder && !diametral),
+        ("breaking", diametral),
+        ("tensile", diametral),
+        ("line", diametral),
+        ("pitt", state.shape == Shape::Biconvex),
+        // The PDE's contact radius (Eq. 26) is the platen flat of an axial test.
+        ("pde", !diametral),
+    ]
+    .into_iter()
+    .filter_map(|(topic, shown)| shown.then_some(topic))
+    .collect()
+}
+
+/// What applies to `state` of `params`, its texts in `catalogue`'s language.
+pub fn applies(params: &Params, state: &State, catalogue: &Catalogue) -> Applies {
+    Applies {
+        batch_panel: row_applies("batch", params),
+        batch_csv: state.batch.is_some(),
+        play: play(params, state, catalogue),
+        law: law(params, state, catalogue),
+        model_line: model_line(state, catalogue),
+        energy_line: energy_line(params, state, catalogue),
+        topics: topics(state),
+        not_used: PARAMS
+            .iter()
+            .filter_map(|s| Some((s.key, not_used(s, params)?)))
+            .collect(),
+    }
+}
+
+/// The keys whose change reloads the material (and resets the forces): see
+/// [`crate::params::update`]. A lock of any key keeps them at their values.
+pub const MATERIAL_CHOICES: [&str; 2] = ["preset", "shape"];
+
+/// The keys locked with `spec` (`lock=` of a link): a change of one of them would change it.
+/// A material value (a preset sets it) locks the material choice; the preset locks the shape and
+/// the material values; the shape locks the preset; a force locks the other force (a played crush
+/// sets both, a force set alone clears `unload`).
+pub fn lock_implies(spec: &Spec) -> Vec<&'static str> {
+    let material_values = || {
+        PARAMS
+            .iter()
+            .filter(|s| s.is_material() && !MATERIAL_CHOICES.contains(&s.key))
+            .map(|s| s.key)
+    };
+    let others = |keys: Vec<&'static str>| keys.into_iter().filter(|k| *k != spec.key).collect();
+    if spec.key == "preset" {
+        others(std::iter::once("shape").chain(material_values()).collect())
+    } else if spec.key == "shape" {
+        vec!["preset"]
+    } else if spec.is_material() {
+        MATERIAL_CHOICES.to_vec()
+    } else if spec.force {
+        others(PARAMS.iter().filter(|s| s.force).map(|s| s.key).collect())
+    } else {
+        Vec::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::round_up_4;
+
+    #[test]
+    fn rounds_up_to_4_significant_digits() {
+        assert_eq!(round_up_4(50.4721), 50.48);
+        assert_eq!(round_up_4(56.5486677), 56.55);
+        assert_eq!(round_up_4(12.34), 12.34);
+        assert_eq!(round_up_4(0.0012341), 0.001235);
+        for x in [50.4721, 1234.5678, 0.98765, 7.0] {
+            assert!(round_up_4(x) >= x, "{x}");
+        }
+    }
+}

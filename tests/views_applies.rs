@@ -1,0 +1,157 @@
+//! What applies to a state (src/views/applies.rs): the shell shows these and derives none of them.
+
+use std::collections::BTreeMap;
+
+use tablet_crushing_lab::i18n::{Catalogue, UI_TEXTS};
+use tablet_crushing_lab::model::compute_state;
+use tablet_crushing_lab::params::{parse_query, spec, PARAMS};
+use tablet_crushing_lab::views::applies::{applies, lock_implies, Applies, NotUsed};
+
+fn of(query: &str, catalogue: &Catalogue) -> Applies {
+    let (p, _) = parse_query(query);
+    let (state, _) = compute_state(&p).expect("state");
+    applies(&p, &state, catalogue)
+}
+
+fn english(query: &str) -> Applies {
+    of(query, &Catalogue::default())
+}
+
+fn german() -> Catalogue {
+    let path = format!("{}/www/i18n/de.json", env!("CARGO_MANIFEST_DIR"));
+    let texts: BTreeMap<String, String> =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    Catalogue::new(texts)
+}
+
+#[test]
+fn a_sphere_has_no_batch_panel_whatever_its_test_says() {
+    // A sphere is loaded axially: test=diametral does not apply to it, nor does the batch.
+    let a = english("shape=sphere&test=diametral&batch=10");
+    assert!(!a.batch_panel && !a.batch_csv);
+    assert!(!a.play.loads_only);
+    assert_eq!(a.not_used.get("test"), Some(&NotUsed::Shape));
+    assert_eq!(a.not_used.get("batch"), Some(&NotUsed::Shape));
+    assert_eq!(a.not_used.get("law"), None);
+    let d = english("shape=cylinder&test=diametral&batch=10");
+    assert!(d.batch_panel && d.batch_csv && d.play.loads_only);
+    assert_eq!(d.not_used.get("batch"), None);
+    assert_eq!(d.not_used.get("fric"), Some(&NotUsed::Test));
+}
+
+#[test]
+fn an_axial_cylinder_has_no_batch_csv() {
+    let a = english("shape=cylinder&batch=3");
+    assert!(!a.batch_panel, "the batch panel is the diametral test's");
+    assert!(!a.batch_csv, "no batch computed in the axial test");
+    assert_eq!(a.not_used.get("batch"), Some(&NotUsed::Test));
+    let (p, _) = parse_query("shape=cylinder&batch=3");
+    assert!(compute_state(&p).unwrap().0.batch.is_none());
+}
+
+#[test]
+fn a_biconvex_tablet_has_its_own_law_and_end_of_play() {
+    let cylinder = english("shape=cylinder");
+    assert_eq!(cylinder.law.render(), "Eq. 1");
+    assert_eq!(cylinder.play.end.id, "ui.play_unloaded_cylinder");
+    let biconvex = english("shape=biconvex");
+    assert_ne!(biconvex.law.render(), "Eq. 1");
+    assert_eq!(biconvex.law.render(), "crown as a sphere, continuous");
+    assert_ne!(biconvex.play.end.id, cylinder.play.end.id);
+    assert!(!biconvex.play.end.render().contains("cylinder law"));
+    assert_eq!(biconvex.model_line.id, "ui.yield_point");
+    assert!(
+        biconvex.energy_line.is_none(),
+        "no unloading law for a crown"
+    );
+    let diametral = english("shape=biconvex&test=diametral");
+    assert_eq!(diametral.law.render(), "diametral, Pitt et al.");
+    assert_eq!(diametral.model_line.id, "ui.model_diametral_biconvex");
+    assert!(diametral.topics.contains(&"pitt") && diametral.topics.contains(&"breaking"));
+    assert!(!diametral.topics.contains(&"pde"));
+    assert_eq!(english("shape=cylinder").model_line.id, "ui.cylinder_law");
+    let sphere = english("F=0&unload=5");
+    assert_eq!(sphere.play.end.id, "ui.play_unloaded_sphere");
+    assert_eq!(sphere.energy_line.as_ref().unwrap().id, "ui.energy_loop");
+    assert!(sphere.topics.contains(&"unloading") && !sphere.topics.contains(&"hertz"));
+}
+
+#[test]
+fn plays_default_maximum_is_the_breaking_force_rounded_up() {
+    let (p, _) = parse_query("shape=cylinder&test=diametral");
+    let (s, _) = compute_state(&p).unwrap();
+    let fb = s.breaking_force_n.unwrap();
+    let a = english("shape=cylinder&test=diametral");
+    // Rounded up to 4 significant digits: at or above F_b, less than one unit of the 4th digit.
+    let unit = 10f64.powi(fb.log10().floor() as i32 - 3);
+    assert!(a.play.default_max_force_n >= fb && a.play.default_max_force_n - fb < unit);
+    assert_eq!(a.play.end.id, "ui.play_holds");
+    assert_eq!(a.play.ready.id, "ui.play_ready_diametral");
+    // An axial test goes to the current force.
+    let axial = english("shape=cylinder&F=2.5");
+    assert_eq!(axial.play.default_max_force_n, 2.5);
+    assert_eq!(axial.play.ready.id, "ui.play_ready");
+    let broken = english(&format!("shape=cylinder&test=diametral&F={}", fb * 1.5));
+    assert!(broken.play.end.render().starts_with("Broken at "));
+}
+
+#[test]
+fn band_is_no_material_value_of_the_lock_groups() {
+    let preset = lock_implies(spec("preset").unwrap());
+    assert!(!preset.contains(&"band"), "{preset:?}");
+    for key in ["shape", "E", "nu", "sy", "r", "h", "ts"] {
+        assert!(preset.contains(&key), "{key} in {preset:?}");
+    }
+    assert!(lock_implies(spec("band").unwrap()).is_empty());
+    assert_eq!(lock_implies(spec("E").unwrap()), ["preset", "shape"]);
+    assert_eq!(lock_implies(spec("shape").unwrap()), ["preset"]);
+    assert_eq!(lock_implies(spec("F").unwrap()), ["unload"]);
+    assert_eq!(lock_implies(spec("unload").unwrap()), ["F"]);
+    // Each implied key is a row of the table.
+    for s in PARAMS {
+        for k in lock_implies(s) {
+            assert!(spec(k).is_some() && k != s.key, "{} → {k}", s.key);
+        }
+    }
+}
+
+#[test]
+fn the_texts_are_in_the_catalogues_language() {
+    let de = german();
+    let a = of("shape=biconvex&test=diametral", &de);
+    assert_eq!(
+        a.model_line.template,
+        de.get("ui.model_diametral_biconvex", "")
+    );
+    assert!(
+        a.model_line.render().starts_with("Diametrale Druckprüfung"),
+        "{}",
+        a.model_line.render()
+    );
+    assert_eq!(a.law.render(), "diametral, Pitt u. a.");
+    assert_eq!(
+        a.play.ready.render(),
+        "Bereit: belastet über den Durchmesser von 0 bis zur Maximalkraft."
+    );
+    let s = of("shape=cylinder", &de);
+    assert_eq!(s.law.render(), "Gl. 1");
+    // Every text the views can choose has its English in UI_TEXTS.
+    for q in [
+        "",
+        "shape=cylinder",
+        "shape=biconvex",
+        "F=0&unload=5",
+        "shape=cylinder&test=diametral&F=1000",
+    ] {
+        let a = english(q);
+        for t in [&a.play.ready, &a.play.end, &a.law, &a.model_line] {
+            assert!(
+                UI_TEXTS
+                    .iter()
+                    .any(|(id, en)| *id == t.id && *en == t.template),
+                "{}",
+                t.id
+            );
+        }
+    }
+}
