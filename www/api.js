@@ -10,8 +10,8 @@ export function startApi() {
   window.tabletSim = { ready };
 }
 
-/** The API's view of a state: `{ params, outputs }`, a copy. */
-export const copyState = s => ({ params: { ...s.params }, outputs: structuredClone(s.outputs) });
+/** The API's view of a state: `{ params, outputs, ui }` (ui: what applies, README), a copy. */
+export const copyState = s => ({ params: { ...s.params }, outputs: structuredClone(s.outputs), ui: structuredClone(s.ui) });
 
 /** Applies `partial` as `source` ('page': the page's own script; 'host': the course page through
  * the message API, www/messages.js); returns `{ params, outputs, warnings, notices }`. Rust

@@ -25,16 +25,10 @@ export function fromSlider(spec, min, max, s) {
   return Number(v.toPrecision(4));
 }
 
-/** Whether a parameter row applies to a tablet of `shape` (a control that does not is dimmed). */
-export const appliesTo = (spec, shape) => spec.shapes.includes(shape);
-
-/** Why a row does not apply to these params: 'shape', 'test' (its row's `tests`: a sphere is
- * always loaded axially), or null when it does. Pure. */
-export function notUsedBecause(spec, p) {
-  if (!appliesTo(spec, p.shape)) return 'shape';
-  const test = p.shape === 'sphere' ? 'axial' : (p.test || 'axial');
-  return spec.tests && !spec.tests.includes(test) ? 'test' : null;
-}
+/** Why a row does not apply to `state` (a control that does not is dimmed): 'shape', 'test'
+ * (a sphere is always loaded axially), or null when it does; the state says (state.ui.not_used).
+ * Pure. */
+export const notUsedBecause = (spec, state) => state.ui.not_used[spec.key] ?? null;
 
 export class Controls {
   /** `schema`: Lab.schema() (the parameter rows and their groups). */
@@ -144,7 +138,7 @@ export class Controls {
     }
     for (const [key, entry] of this.rows) {
       const v = p[key];
-      const why = notUsedBecause(entry.spec, p);
+      const why = notUsedBecause(entry.spec, state);
       entry.row.classList.toggle('not-applicable', why !== null);
       if ((entry.row.dataset.why ?? null) !== why) { if (why) entry.row.dataset.why = why; else delete entry.row.dataset.why; }
       if (entry.slider) {

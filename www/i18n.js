@@ -119,6 +119,9 @@ export const shellNotice = (key, code, args) => ({ key, code, args, message: fil
 /** A notice or warning from the core ({ code, args, message }) in the page's language. */
 export const noticeText = n => (n.code ? t(`notice.${n.code}`, n.args, n.message) : n.message);
 export const warningText = w => t(`warning.${w.id}.message`, w.args, w.message);
+/** A text the state gives ({ id, template, args }: the template already in the page's language,
+ * state.ui), its numbers in the page's format. Pure but for the mark. */
+export const textOf = m => (m ? fill(m.template, m.args) : '');
 
 /** An element's English as a template: its text, each child element a {1}, {2}, … Pure. */
 export function templateOf(element) {

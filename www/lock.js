@@ -4,34 +4,27 @@
 // is not filtered. Pure: tests/unit/lock.test.mjs.
 //
 // Keys a change of another key would change are locked with it (README, "Prepared exercises"):
-//   E, nu, sy, r or h  → preset and shape too (a material choice sets all five)
-//   preset             → shape and the five material values (changing one makes it "custom")
-//   shape              → preset (a preset has a shape)
-//   F ⇄ unload         (a played crush sets both; a force set alone clears unload)
-// A preset or shape change that is allowed keeps every locked key at its value (it would reset F).
+// each parameter row says which (Lab.schema().params[].locks, from the Rust preset table: a
+// material value locks the preset and shape, the preset locks the shape and the material values,
+// the shape the preset, F and unload each other), and whether a change of it reloads the
+// material (`reloads_material`: preset, shape). A reload that is allowed keeps every locked key
+// at its value (it would reset F).
 
 import { shellNotice } from './i18n.js';
 
-const MATERIAL_CHOICE = ['preset', 'shape'];
-
 /** Resolves the link's list against the parameter rows (Lab.schema().params):
- * `{ keys: Set, why: Map(key → the locked key that implies it), unknown: [names] }`. */
+ * `{ keys: Set, why: Map(key → the locked key that implies it), unknown: [names], reloads: Set }`. */
 export function resolveLock(names, rows) {
-  const known = new Set(rows.map(r => r.key));
-  const values = rows.filter(r => r.group === 'material' && !MATERIAL_CHOICE.includes(r.key)).map(r => r.key);
+  const byKey = new Map(rows.map(r => [r.key, r]));
   const list = names || [];
-  const unknown = [...new Set(list.filter(n => !known.has(n)))];
-  const direct = [...new Set(list.filter(n => known.has(n)))];
+  const unknown = [...new Set(list.filter(n => !byKey.has(n)))];
+  const direct = [...new Set(list.filter(n => byKey.has(n)))];
   const why = new Map();
-  const imply = (key, by) => { if (known.has(key) && !direct.includes(key) && !why.has(key)) why.set(key, by); };
   for (const k of direct) {
-    if (values.includes(k)) MATERIAL_CHOICE.forEach(m => imply(m, k));
-    if (k === 'preset') ['shape', ...values].forEach(m => imply(m, k));
-    if (k === 'shape') imply('preset', k);
-    if (k === 'F') imply('unload', k);
-    if (k === 'unload') imply('F', k);
+    for (const m of byKey.get(k).locks || []) if (byKey.has(m) && !direct.includes(m) && !why.has(m)) why.set(m, k);
   }
-  return { keys: new Set([...direct, ...why.keys()]), why, unknown };
+  const reloads = new Set(rows.filter(r => r.reloads_material).map(r => r.key));
+  return { keys: new Set([...direct, ...why.keys()]), why, unknown, reloads };
 }
 
 /** The notice for a refused change of `key`. */
@@ -56,7 +49,7 @@ export function filterLocked(partial, lock, params, source) {
     if (lock.keys.has(k)) notices.push(lockedNotice(k, lock));
     else out[k] = v;
   }
-  if (MATERIAL_CHOICE.some(k => k in out)) {
+  if ([...(lock.reloads || [])].some(k => k in out)) {
     for (const k of lock.keys) if (params && k in params) out[k] = params[k];
   }
   return { partial: out, notices };

@@ -4,7 +4,7 @@
 // label for its shape, the value), so nothing about an output is restated here.
 import { $, setText } from './dom.js';
 import { formatNumber } from './format.js';
-import { t, warningText } from './i18n.js';
+import { textOf, warningText } from './i18n.js';
 
 function buildDl(dl, rows, prefix) {
   const cells = new Map();
@@ -53,18 +53,6 @@ function showWarnings(list, warnings) {
   }
 }
 
-/** The line under the readouts: which law gives these numbers (a sphere law: its yield point).
- * Pure but for the page's language. */
-export function modelLine(o) {
-  if (o.breaking_force_n !== null && o.breaking_force_n !== undefined) {
-    return t(o.shape === 'biconvex' ? 'ui.model_diametral_biconvex' : 'ui.model_diametral_cylinder');
-  }
-  if (o.shape === 'cylinder') return t('ui.cylinder_law');
-  // The API's convention_description is English; the page says its catalogue's.
-  const description = t(`output.convention_description.value.${o.convention}`, null, o.convention_description);
-  return t('ui.yield_point', { description });
-}
-
 /** Builds the readout lists from the output rows of `schema`; returns `show(state)`. */
 export function createReadouts(schema) {
   const lists = { readouts: [], coefficients: [] };
@@ -77,7 +65,8 @@ export function createReadouts(schema) {
     const shown = new Map(state.readouts.map(r => [r.key, r]));
     for (const [key, cell] of cells) showValue(cell, shown.get(key));
     const o = state.outputs;
-    setText($('convention'), modelLine(o));
+    // The line under the readouts: which law gives these numbers (the state's ui.model_line).
+    setText($('convention'), textOf(state.ui.model_line));
     showWarnings($('warnings'), o.warnings);
     if ($('app').dataset.regime !== o.regime) $('app').dataset.regime = o.regime;
   };

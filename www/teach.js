@@ -58,7 +58,7 @@ function lazyBatch(app) {
     show(state) {
       last = state;
       if (batch) batch.show(state);
-      else if (state.params.test === 'diametral') load().catch(() => {});
+      else if (state.ui.batch_panel) load().catch(() => {});
     },
     reset() { batch?.reset(); },
   };

@@ -151,6 +151,49 @@ test('a biconvex tablet on its edge and along its axis', async () => {
   await context.close();
 });
 
+test('the page shows what the state says applies: no batch for a sphere, no batch CSV axially, a biconvex law', async () => {
+  // A sphere is loaded axially whatever test= says: no batch panel, no batch CSV.
+  const sphere = await open(env, '?shape=sphere&test=diametral&batch=10');
+  const batchShown = page => page.evaluate(() => !document.getElementById('batch').hidden || Boolean(document.getElementById('batch-run')));
+  const csvShown = page => page.$eval('[data-export="batch-csv"]', b => !b.hidden);
+  let s = await getState(sphere.page);
+  assert.equal(s.ui.batch_panel, false);
+  assert.equal(await batchShown(sphere.page), false, 'no batch control in an axial state');
+  assert.equal(await csvShown(sphere.page), false);
+  assert.equal(await sphere.page.$eval('.param[data-key="batch"]', e => e.dataset.why), 'shape');
+  // The same link for a cylinder: the batch applies, its panel and CSV are there.
+  await setAndDraw(sphere.page, { shape: 'cylinder', test: 'diametral', batch: 10 });
+  await sphere.page.waitForSelector('#batch-run', { state: 'visible', timeout: 30000 });
+  assert.equal(await csvShown(sphere.page), true);
+  assert.deepEqual(sphere.errors, []);
+  await sphere.context.close();
+
+  // An axial cylinder with batch=3: no batch computed, no CSV of it.
+  const axial = await open(env, '?shape=cylinder&batch=3');
+  s = await getState(axial.page);
+  assert.equal(s.outputs.batch, null);
+  assert.equal(await csvShown(axial.page), false);
+  assert.equal(await batchShown(axial.page), false);
+  assert.equal(await axial.page.$eval('.param[data-key="batch"]', e => e.dataset.why), 'test');
+  await axial.context.close();
+
+  // A biconvex tablet's pinned law is its crown's, and Play does not end on the cylinder law.
+  const bi = await open(env, '?preset=lactose-cylinder-4mm&shape=biconvex&F=1');
+  await bi.page.click('#pin-button');
+  const label = await bi.page.textContent('#pin-label');
+  assert.match(label, /crown as a sphere/);
+  assert.doesNotMatch(label, /Eq\. 1/);
+  assert.match(await bi.page.textContent('#convention'), /^Yield point: /);
+  await bi.page.selectOption('#play-speed', '16');
+  await bi.page.click('#play-toggle');
+  await bi.page.waitForFunction(() => document.getElementById('play-status').dataset.phase === 'done', null, { timeout: 30000 });
+  const end = await bi.page.textContent('#play-status');
+  assert.doesNotMatch(end, /cylinder law/);
+  assert.equal(end, (await getState(bi.page)).ui.play.end.template);
+  assert.deepEqual(bi.errors, []);
+  await bi.context.close();
+});
+
 async function batchTable(page) {
   return page.$$eval('#batch-table tbody tr', trs => trs.map(tr => [...tr.cells].map(c => c.dataset.value ?? c.textContent)));
 }

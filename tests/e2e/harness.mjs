@@ -70,9 +70,10 @@ export async function open(env, query = '', { viewport = { width: 1280, height: 
   await page.waitForFunction(() => document.body.dataset.ready === '1' || !document.getElementById('fatal').hidden, null, { timeout: 30000 });
   // The first frame is drawn on the next animation frame.
   await page.waitForFunction(() => Number(document.getElementById('view').dataset.frames || 0) > 0 || document.getElementById('view').hidden, null, { timeout: 30000 });
-  // The batch panel's module loads with the first diametral state (www/teach.js): its button.
+  // The batch panel's module loads with the first state it applies to (state.ui.batch_panel, a
+  // round tablet in the diametral test; www/teach.js): its button.
   await page.waitForFunction(() => {
-    try { return window.tabletSim.getState().params.test !== 'diametral' || Boolean(document.getElementById('batch-run')); } catch { return true; }
+    try { return !window.tabletSim.getState().ui.batch_panel || Boolean(document.getElementById('batch-run')); } catch { return true; }
   }, null, { timeout: 30000 });
   return { page, errors, context: ctx };
 }

@@ -48,20 +48,25 @@ test('the breaking force of the curves: a number or a one-value column; none for
   assert.equal(breakingForce({ breaking_force_n: NaN }), null);
 });
 
-test('Play a crush in a diametral test: loads only, ends broken at the breaking force', async () => {
-  const { phaseText, loadsOnly, roundUp4, STEPS } = await import('../../www/teach/play.js');
-  const intact = { breaking_force_n: 50.4721, broken: false, broken_at_n: null, force_n: 20 };
-  const broken = { ...intact, broken: true, broken_at_n: 50.4721, force_n: 50.48 };
-  assert.equal(loadsOnly(intact), true);
-  assert.equal(loadsOnly({ breaking_force_n: null }), false);
-  assert.match(phaseText(0, intact, 50.48), /^Ready: loads across the diameter/);
+test('Play a crush in a diametral test: loads only, ends with the sentence the state gives', async () => {
+  const { phaseText, STEPS } = await import('../../www/teach/play.js');
+  // state.ui.play as the core gives it (src/views/applies.rs; its choices: tests/views_applies.rs).
+  const text = (id, template, args = {}) => ({ id, template, args });
+  const play = {
+    loads_only: true, default_max_force_n: 50.48,
+    ready: text('ui.play_ready_diametral', 'Ready: loads across the diameter.'),
+    end: text('ui.play_broken', 'Broken at {force}: split.', { force: { number: 50.4721, unit: 'N' } }),
+  };
+  const intact = { outputs: { broken: false, force_n: 20 }, ui: { play } };
+  const broken = { outputs: { broken: true, force_n: 50.48 }, ui: { play } };
+  assert.equal(phaseText(0, intact, 50.48), 'Ready: loads across the diameter.');
   assert.match(phaseText(STEPS / 4, intact, 50.48), /^Loading: 20 N of 50\.48 N/);
-  assert.match(phaseText(STEPS / 2, broken, 50.48), /^Broken at 50\.47 N: the tablet split/);
-  assert.match(phaseText(STEPS / 2, { ...intact, force_n: 40 }, 40), /below the breaking force 50\.47 N: the tablet holds/);
-  // The default maximum is the breaking force rounded up: the crush reaches it.
-  assert.equal(roundUp4(50.4721), 50.48);
-  assert.equal(roundUp4(56.5486677), 56.55);
-  assert.equal(roundUp4(12.34), 12.34);
-  assert.equal(roundUp4(0.0012341), 0.001235);
-  for (const x of [50.4721, 1234.5678, 0.98765, 7]) assert.ok(roundUp4(x) >= x);
+  // Broken before the maximum: the end sentence at once; its number in the page's format.
+  assert.equal(phaseText(STEPS / 4, broken, 50.48), 'Broken at 50.4721 N: split.');
+  assert.equal(phaseText(STEPS / 2, broken, 50.48), 'Broken at 50.4721 N: split.');
+  // A crush that loads and unloads says the end sentence only at the end.
+  const both = { outputs: { broken: false, force_n: 0, displacement_mm: 0.1 }, ui: { play: { ...play, loads_only: false, end: text('x', 'Unloaded.') } } };
+  assert.match(phaseText(STEPS / 2, both, 10), /^At the maximum force/);
+  assert.match(phaseText(STEPS * 3 / 4, both, 10), /^Unloading/);
+  assert.equal(phaseText(STEPS, both, 10), 'Unloaded.');
 });

@@ -5,12 +5,13 @@ import assert from 'node:assert/strict';
 import { resolveLock, filterLocked, lockedNotice, unknownLockNotices } from '../../www/lock.js';
 import { embedPanels, panelNotices, showList, DEFAULT_PANELS } from '../../www/panels.js';
 
-// The parameter rows' keys and groups, as Lab.schema().params has them.
+// The parameter rows' keys and lock groups, as Lab.schema().params has them (`locks`, from the
+// Rust preset table: tests/views_applies.rs; `band` is a material row no preset sets).
+const VALUES = ['E', 'nu', 'sy', 'r', 'h'];
 const ROWS = [
-  ['shape', 'material'], ['preset', 'material'], ['E', 'material'], ['nu', 'material'], ['sy', 'material'],
-  ['r', 'material'], ['h', 'material'], ['F', 'load'], ['yield', 'model'], ['modes', 'model'], ['res', 'model'],
-  ['fric', 'model'], ['cut', 'view'], ['az', 'view'], ['el', 'view'], ['zoom', 'view'], ['unload', 'play'],
-].map(([key, group]) => ({ key, group }));
+  ['shape', ['preset'], true], ['preset', ['shape', ...VALUES], true], ...VALUES.map(k => [k, ['preset', 'shape']]),
+  ['band', []], ['F', ['unload']], ['yield'], ['modes'], ['res'], ['fric'], ['cut'], ['az'], ['el'], ['zoom'], ['unload', ['F']],
+].map(([key, locks = [], reloads = false]) => ({ key, group: 'x', locks, reloads_material: reloads }));
 const PARAMS = { shape: 'sphere', preset: 'kostrolith-sphere', E: 820, F: 3.44, unload: 0, az: 35, yield: 'continuous' };
 const sorted = set => [...set].sort();
 
@@ -19,6 +20,9 @@ test('lock=: known keys, the keys they imply, unknown names', () => {
   assert.deepEqual(sorted(resolveLock(['E'], ROWS).keys), ['E', 'preset', 'shape']);
   assert.deepEqual(sorted(resolveLock(['preset'], ROWS).keys), ['E', 'h', 'nu', 'preset', 'r', 'shape', 'sy']);
   assert.deepEqual(sorted(resolveLock(['shape'], ROWS).keys), ['preset', 'shape']);
+  // The rows say what a key locks: a row that locks nothing locks itself only.
+  assert.deepEqual(sorted(resolveLock(['band'], ROWS).keys), ['band']);
+  assert.deepEqual(sorted(resolveLock(['E', 'preset'], ROWS).why), [['h', 'preset'], ['nu', 'preset'], ['r', 'preset'], ['shape', 'E'], ['sy', 'preset']]);
   assert.deepEqual(sorted(resolveLock(['az', 'az'], ROWS).keys), ['az']);
   assert.deepEqual(sorted(resolveLock(null, ROWS).keys), []);
   const l = resolveLock(['F', 'bogus', 'f'], ROWS);

@@ -76,8 +76,9 @@ test('a crush: loads to F_max at the half, unloads to 0 at the end', () => {
   assert.deepEqual(paramsAt(STEPS / 2, 10), { F: 10, unload: 0 });
   assert.deepEqual(paramsAt(STEPS * 3 / 4, 10), { F: 5, unload: 10 });
   assert.deepEqual(paramsAt(STEPS, 10), { F: 0, unload: 10 });
-  assert.match(phaseText(0, {}, 10), /^Ready/);
-  assert.match(phaseText(STEPS, { shape: 'cylinder' }, 10), /returned to its initial height/);
+  const play = { loads_only: false, ready: { template: 'Ready.', args: {} }, end: { template: 'Back at {h}.', args: { h: { number: 3, unit: 'mm' } } } };
+  assert.equal(phaseText(0, { outputs: {}, ui: { play } }, 10), 'Ready.');
+  assert.equal(phaseText(STEPS, { outputs: {}, ui: { play } }, 10), 'Back at 3 mm.');
 });
 
 test('series style: the first of a chart solid, later ones thinner and dashed, the reference grey', () => {
@@ -88,14 +89,17 @@ test('series style: the first of a chart solid, later ones thinner and dashed, t
 });
 
 test('explanation topics, data table rows, nudges, pin labels, the spoken state', () => {
-  const t = topicsFor({ shape: 'sphere', regime: 'elastic', branch: 'loading' });
-  assert.equal(t.hertz && t.yield && !t.plastic && !t.cylinder && t.pde, true);
-  assert.equal(topicsFor({ shape: 'cylinder', regime: 'elastic', branch: 'loading' }).cylinder, true);
+  // The state's topics (src/views/applies.rs), as a set.
+  const t = topicsFor({ ui: { topics: ['hertz', 'yield', 'pde'] } });
+  assert.equal(t.has('hertz') && t.has('yield') && !t.has('plastic') && !t.has('cylinder') && t.has('pde'), true);
   assert.deepEqual(tableRows([...Array(25).keys()]), [0, 10, 20, 24]);
   assert.equal(nudgedForce(9.5, 10, 0.1), 10);
   assert.equal(nudgedForce(0.5, 10, -0.1), 0);
-  assert.equal(pinLabel({ preset: 'mcc', shape: 'sphere', yield: 'paper' }, id => id.toUpperCase()), 'pinned: MCC, paper');
-  assert.equal(pinLabel({ preset: 'custom', shape: 'cylinder', E: 1200 }, id => id), 'pinned: custom cylinder, E 1200 MPa, Eq. 1');
+  // The law is the state's (ui.law: the core's text, tests/views_applies.rs).
+  const law = template => ({ ui: { law: { template, args: {} } } });
+  assert.equal(pinLabel({ params: { preset: 'mcc', shape: 'sphere' }, ...law('paper') }, id => id.toUpperCase()), 'pinned: MCC, paper');
+  assert.equal(pinLabel({ params: { preset: 'custom', shape: 'cylinder', E: 1200 }, ...law('Eq. 1') }, id => id), 'pinned: custom cylinder, E 1200 MPa, Eq. 1');
+  assert.equal(pinLabel({ params: { preset: 'mcc-typical', shape: 'biconvex' }, ...law('crown as a sphere, continuous') }, id => id), 'pinned: mcc-typical, crown as a sphere, continuous');
   // The parts as the core gives them (state.spoken), numbers formatted here.
   const state = {
     outputs: { force_n: 5, displacement_mm: 0.012345, contact_radius_mm: 0.2 },

@@ -1,7 +1,7 @@
 // Slider position <-> value (www/controls.js): linear, logarithmic, integer, degenerate ranges.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { toSlider, fromSlider, SLIDER_STEPS, appliesTo, notUsedBecause } from '../../www/controls.js';
+import { toSlider, fromSlider, SLIDER_STEPS, notUsedBecause } from '../../www/controls.js';
 
 test('linear: ends, middle, clamped outside the range', () => {
   const spec = { log: false };
@@ -44,20 +44,9 @@ test('an empty or inverted range puts the slider at 0', () => {
   assert.equal(toSlider({}, 5, 1, 3), 0);
 });
 
-test('a parameter applies to the shapes its row names', () => {
-  assert.equal(appliesTo({ shapes: ['cylinder'] }, 'cylinder'), true);
-  assert.equal(appliesTo({ shapes: ['cylinder'] }, 'sphere'), false);
-  assert.equal(appliesTo({ shapes: ['sphere', 'cylinder'] }, 'sphere'), true);
-});
-
-test('a row not used in this test says so; a sphere is always loaded axially', () => {
-  const law = { shapes: ['sphere', 'biconvex'], tests: ['axial'] };
-  const ts = { shapes: ['cylinder', 'biconvex'], tests: ['diametral'] };
-  assert.equal(notUsedBecause(law, { shape: 'biconvex', test: 'diametral' }), 'test');
-  assert.equal(notUsedBecause(law, { shape: 'biconvex', test: 'axial' }), null);
-  assert.equal(notUsedBecause(law, { shape: 'sphere', test: 'diametral' }), null);
-  assert.equal(notUsedBecause(law, { shape: 'cylinder', test: 'axial' }), 'shape');
-  assert.equal(notUsedBecause(ts, { shape: 'cylinder', test: 'diametral' }), null);
-  assert.equal(notUsedBecause(ts, { shape: 'cylinder', test: 'axial' }), 'test');
-  assert.equal(notUsedBecause({ shapes: ['sphere'] }, { shape: 'sphere' }), null);
+test('a row not used says why, as the state says (state.ui.not_used: tests/views_applies.rs)', () => {
+  const state = { params: { shape: 'sphere', test: 'diametral' }, ui: { not_used: { batch: 'shape', fric: 'shape' } } };
+  assert.equal(notUsedBecause({ key: 'batch', shapes: ['cylinder', 'biconvex'], tests: ['diametral'] }, state), 'shape');
+  assert.equal(notUsedBecause({ key: 'law', shapes: ['sphere', 'biconvex'], tests: ['axial'] }, state), null);
+  assert.equal(notUsedBecause({ key: 'ts' }, { ui: { not_used: { ts: 'test' } } }), 'test');
 });

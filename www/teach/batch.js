@@ -258,9 +258,10 @@ export function createBatch(app) {
   }
 
   function show(state) {
-    const diametral = state.params.test === 'diametral';
-    setProp(box, 'hidden', !diametral);
-    if (!diametral) return;
+    // Shown where the state says the batch applies (a round tablet in the diametral test).
+    const applies = state.ui.batch_panel;
+    setProp(box, 'hidden', !applies);
+    if (!applies) return;
     if (!running && state.params.batch > 0 && shown === Infinity) setText(ui.status, TEXT.fromLink(state.params.batch, state.params.seed));
     if (state.params.batch > 0) showResults(state);
     else setProp(ui.results, 'hidden', true);

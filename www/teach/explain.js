@@ -6,28 +6,8 @@ import { formatNumber, formatValue as fmt } from '../format.js';
 import { embedPanels } from '../panels.js';
 import { t } from '../i18n.js';
 
-/** Which sections (data-topic) a state shows. Pure. A sphere law is in use for a sphere and a
- * biconvex tablet's crown (outputs.law set); a diametral test has a breaking force. */
-export function topicsFor(o) {
-  const sphereLaw = o.shape === 'sphere' || (o.law !== null && o.law !== undefined);
-  const diametral = o.breaking_force_n !== null && o.breaking_force_n !== undefined;
-  return {
-    hertz: sphereLaw && o.regime === 'elastic' && o.branch === 'loading',
-    yield: sphereLaw,
-    // Eq. 3 is Antonyuk's: the other laws' plastic branch is in `laws`.
-    plastic: sphereLaw && o.regime === 'elastic-plastic' && (o.law ?? 'antonyuk') === 'antonyuk',
-    unloading: sphereLaw && o.branch === 'unloading',
-    convention: sphereLaw,
-    laws: sphereLaw,
-    cylinder: o.shape === 'cylinder' && !diametral,
-    breaking: diametral,
-    tensile: diametral,
-    line: diametral,
-    pitt: o.shape === 'biconvex',
-    // The PDE's contact radius (Eq. 26) is the platen flat of an axial test.
-    pde: !diametral,
-  };
-}
+/** Which sections (data-topic) a state shows: the state's ui.topics. Pure. */
+export const topicsFor = state => new Set(state.ui.topics);
 
 /** The words of the explanation's values (the prose is in index.html's panel), in the page's
  * language: "intact" is the core's readout word. */
@@ -80,13 +60,13 @@ export function createExplain(app) {
   function show(state) {
     if (box.hidden) return;
     const o = state.outputs;
-    const show = topicsFor(o);
-    for (const sec of document.querySelectorAll('#explain-body section[data-topic]')) setHidden(sec, !show[sec.dataset.topic]);
+    const shown = topicsFor(state);
+    for (const sec of document.querySelectorAll('#explain-body section[data-topic]')) setHidden(sec, !shown.has(sec.dataset.topic));
     // The attribute, not a property: <math> (MathML) has no `hidden` property.
     for (const m of document.querySelectorAll('#explain-body [data-convention]')) setHidden(m, m.dataset.convention !== state.params.yield);
     const values = explainValues(o, state.params, lawLabel);
     for (const span of document.querySelectorAll('#explain-body [data-x]')) setText(span, values[span.dataset.x] ?? '–');
-    const topics = Object.keys(show).filter(k => show[k]).join(' ');
+    const topics = state.ui.topics.join(' ');
     if (box.dataset.topics !== topics) box.dataset.topics = topics;
   }
   function reset() {

@@ -89,7 +89,7 @@ export function attachExports(app) {
     b.addEventListener('click', () => run(b.dataset.export));
   }
   if (!app.getState().webgl) document.querySelector('[data-export="png-view"]').disabled = true;
-  // The batch CSV while there is a batch (a diametral test with batch > 0).
+  // The batch CSV where the state offers it (state.ui.batch_csv: a diametral test with batch > 0).
   const batchButton = document.querySelector('[data-export="batch-csv"]');
-  app.onShown(state => { const none = !state.outputs.batch; if (batchButton.hidden !== none) batchButton.hidden = none; });
+  app.onShown(state => { const none = !state.ui.batch_csv; if (batchButton.hidden !== none) batchButton.hidden = none; });
 }

@@ -2,7 +2,7 @@
 // line of the hysteresis loop, and the spoken state (an aria-live sentence, after changes settle).
 import { $, el, setText, setProp } from '../dom.js';
 import { formatValue as fmt } from '../format.js';
-import { t, warningText } from '../i18n.js';
+import { t, warningText, textOf } from '../i18n.js';
 
 // The readout cells the state's warnings concern, as shown (hidden readouts get no flag).
 function flaggedCells(state) {
@@ -34,12 +34,11 @@ export function flagReadouts(state) {
 
 export function showEnergyLine(state) {
   const line = $('energy-line');
-  const o = state.outputs;
-  if (o.shape === 'sphere' && o.energy_absorbed_nmm !== null) {
-    setText(line, o.branch === 'unloading'
-      ? t('ui.energy_loop', { energy: fmt(o.energy_absorbed_nmm, 'N·mm'), residual: fmt(o.residual_displacement_mm, 'mm') })
-      : t('ui.energy_would', { energy: fmt(o.energy_absorbed_nmm, 'N·mm'), residual: fmt(o.residual_displacement_mm, 'mm') }));
-    line.dataset.value = String(o.energy_absorbed_nmm);
+  // Where the unloading law applies, the state says the loop's energy (state.ui.energy_line).
+  const energy = state.ui.energy_line;
+  if (energy) {
+    setText(line, textOf(energy));
+    line.dataset.value = String(state.outputs.energy_absorbed_nmm);
     setProp(line, 'hidden', false);
   } else {
     setProp(line, 'hidden', true);

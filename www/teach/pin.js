@@ -2,13 +2,14 @@
 import { $ } from '../dom.js';
 import { formatNumber } from '../format.js';
 import { COLOR } from '../palette.js';
-import { t, noticeText } from '../i18n.js';
+import { t, noticeText, textOf } from '../i18n.js';
 
-/** What the pinned curve is called: its preset (or custom material) and its law. Pure. */
-export function pinLabel(params, presetLabel, shapeLabel = id => id) {
-  const p = params;
+/** What the pinned curve of `state` is called: its preset (or custom material) and its law
+ * (the state's ui.law). Pure. */
+export function pinLabel(state, presetLabel, shapeLabel = id => id) {
+  const p = state.params;
   const what = p.preset !== 'custom' ? presetLabel(p.preset) : t('ui.pin_custom', { shape: shapeLabel(p.shape), E: formatNumber(p.E) });
-  return t('ui.pin_label', { what, law: p.shape === 'sphere' ? p.yield : t('ui.pin_law_cylinder') });
+  return t('ui.pin_label', { what, law: textOf(state.ui.law) });
 }
 
 /** Returns { pin(query), unpin(render = true), overlays() }; `contrast.on` picks the colour. */
@@ -26,7 +27,7 @@ export function createPin(app, contrast) {
     const s = plab.state();
     const curves = plab.curves();
     plab.free();
-    const label = pinLabel(s.params, presetLabel, shapeLabel);
+    const label = pinLabel(s, presetLabel, shapeLabel);
     pinned = { query: s.query, curves, label };
     app.keys.set('pin', s.query);
     // A pin link with bad values says what was used, like the page's own link.

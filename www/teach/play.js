@@ -3,7 +3,7 @@
 // a state reached by the shell's own path (app.apply({ F, unload })).
 import { $, setProp } from '../dom.js';
 import { formatValue as fmt } from '../format.js';
-import { t } from '../i18n.js';
+import { t, textOf } from '../i18n.js';
 
 // Positions of the load–unload cycle: 0 … HALF loads to F_max, HALF … STEPS unloads to 0.
 export const STEPS = 80;
@@ -17,47 +17,33 @@ export function paramsAt(position, fmax) {
   return position <= HALF ? { F, unload: 0 } : { F, unload: fmax };
 }
 
-/** Whether a crush of this state only loads: a diametral test loads to fracture (a broken
- * tablet is not unloaded). Pure. */
-export const loadsOnly = o => o.breaking_force_n !== null && o.breaking_force_n !== undefined;
-
-/** What the status line says at `position` (state `o` = outputs). Pure. */
-export function phaseText(position, o, fmax) {
+/** What the status line says at `position` of a crush in `state`: the state says whether the
+ * crush only loads (a diametral test loads to fracture) and what its start and end say
+ * (state.ui.play). Pure. */
+export function phaseText(position, state, fmax) {
+  const o = state.outputs;
+  const play = state.ui.play;
   const force = fmt(o.force_n, 'N');
-  if (loadsOnly(o)) {
-    if (position <= 0) return t('ui.play_ready_diametral');
-    if (position < HALF && !o.broken) return t('ui.play_loading', { force, fmax: fmt(fmax, 'N') });
-    return o.broken
-      ? t('ui.play_broken', { force: fmt(o.broken_at_n ?? o.breaking_force_n, 'N') })
-      : t('ui.play_holds', { force, breaking: fmt(o.breaking_force_n, 'N') });
+  if (position <= 0) return textOf(play.ready);
+  if (play.loads_only) {
+    return position < HALF && !o.broken ? t('ui.play_loading', { force, fmax: fmt(fmax, 'N') }) : textOf(play.end);
   }
-  if (position <= 0) return t('ui.play_ready');
   if (position < HALF) return t('ui.play_loading', { force, fmax: fmt(fmax, 'N') });
   if (position === HALF) return t('ui.play_max', { force, displacement: fmt(o.displacement_mm, 'mm') });
   if (position < STEPS) return t('ui.play_unloading', { force });
-  return o.shape === 'sphere'
-    ? t('ui.play_unloaded_sphere', { displacement: fmt(o.displacement_mm, 'mm'), energy: fmt(o.energy_absorbed_nmm, 'N·mm') })
-    : t('ui.play_unloaded_cylinder');
-}
-
-/** `x` > 0 rounded up to 4 significant figures. Pure. */
-export function roundUp4(x) {
-  const unit = 10 ** (Math.floor(Math.log10(x)) - 3);
-  return Number((Math.ceil(x / unit - 1e-9) * unit).toPrecision(4));
+  return textOf(play.end);
 }
 
 const phaseOf = pos => (pos >= STEPS ? 'done' : pos === HALF ? 'max' : pos > HALF ? 'unloading' : pos > 0 ? 'loading' : 'ready');
 
 // The maximum force field accepts what the law does (up to outputs.force_limit_n, like a typed
-// force); empty or past the limit, it takes the current force (or half the slider's range).
+// force); empty or past the limit, it takes the state's default (state.ui.play: a diametral
+// test's breaking force rounded up, so it does break; else the current force).
 function syncMaxInput(maxInput, state) {
   const limit = state.outputs.force_limit_n;
   setProp(maxInput, 'max', String(limit));
   if (!(Number(maxInput.value) > 0) || Number(maxInput.value) > limit) {
-    // A diametral test is crushed to its breaking force (rounded up, so it does break), unless
-    // a maximum is typed.
-    const f = loadsOnly(state.outputs) ? roundUp4(state.outputs.breaking_force_n) : state.params.F > 0 ? state.params.F : state.outputs.force_max_n / 2;
-    maxInput.value = String(Number(Math.min(f, limit).toPrecision(4)));
+    maxInput.value = String(state.ui.play.default_max_force_n);
   }
 }
 
@@ -112,7 +98,7 @@ export function createPlay(app) {
   const locked = app.locked('F');
   if (locked) lockPanel(t('ui.lock_note'));
   // The end of this crush: the maximum force for a diametral test, else back at 0.
-  const last = () => (loadsOnly(app.getState().outputs) ? HALF : STEPS);
+  const last = () => (app.getState().ui.play.loads_only ? HALF : STEPS);
   const ended = () => pos >= last();
   function goTo(position) {
     if (locked) return;
@@ -123,7 +109,7 @@ export function createPlay(app) {
     driving = false;
     progress.value = String(Math.round(pos));
     progress.setAttribute('aria-valuetext', t(pos <= HALF ? 'ui.play_valuetext_loading' : 'ui.play_valuetext_unloading', { force: fmt(state.outputs.force_n, 'N') }));
-    status.textContent = phaseText(pos, state.outputs, fmax);
+    status.textContent = phaseText(pos, state, fmax);
     status.dataset.phase = phaseOf(pos);
   }
   function setPlaying(on) {
@@ -190,7 +176,7 @@ export function createPlay(app) {
   // Before a crush, the status says what one does here (a diametral test only loads).
   const idle = state => {
     if (pos !== 0 || playing || reducedMotion.matches || status.dataset.phase) return;
-    const text = loadsOnly(state.outputs) ? phaseText(0, state.outputs, 0) : initialStatus;
+    const text = state.ui.play.loads_only ? phaseText(0, state, 0) : initialStatus;
     if (status.textContent !== text) status.textContent = text;
   };
   const initialStatus = status.textContent;
