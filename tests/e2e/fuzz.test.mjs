@@ -122,6 +122,10 @@ const CHECK = () => {
     nodes: document.getElementsByTagName('*').length,
     notices: [...document.querySelectorAll('#notices li[data-key]')].map(l => ({ key: l.dataset.key, text: l.textContent })),
     fatal: document.getElementById('fatal').hidden ? null : document.getElementById('fatal').textContent,
+    // The batch (panel, CSV) belongs to a round tablet in the diametral test (a sphere is always
+    // loaded axially): written out here from the params, not read from the state's ui.
+    batchInAxial: !(s.params.test === 'diametral' && s.params.shape !== 'sphere')
+      && (!document.getElementById('batch').hidden || !document.querySelector('[data-export="batch-csv"]').hidden),
   };
 };
 
@@ -216,6 +220,7 @@ for (const engine of engines()) {
           if (c.fatal) fail(`fatal: ${c.fatal}`);
           if (c.unflagged.length) fail(`non-finite outputs without a warning: ${c.unflagged}`);
           if (c.injected) fail(`${c.injected} elements made from fuzzed markup`);
+          if (c.batchInAxial) fail('a batch control in an axial state');
           if (step % 8 === 7 || step === STEPS - 1) {
             await href(page);
             const inPage = await page.evaluate(REOPENED_IN_PAGE);
