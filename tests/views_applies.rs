@@ -136,15 +136,18 @@ fn the_texts_are_in_the_catalogues_language() {
     let s = of("shape=cylinder", &de);
     assert_eq!(s.law.render(), "Gl. 1");
     // Every text the views can choose has its English in UI_TEXTS.
-    for q in [
+    let queries = [
         "",
+        "F=0&unload=5",
         "shape=cylinder",
         "shape=biconvex",
-        "F=0&unload=5",
+        "shape=biconvex&test=diametral",
         "shape=cylinder&test=diametral&F=1000",
-    ] {
+    ];
+    for q in queries {
         let a = english(q);
-        for t in [&a.play.ready, &a.play.end, &a.law, &a.model_line] {
+        let texts = [&a.play.ready, &a.play.end, &a.law, &a.model_line];
+        for t in texts.into_iter().chain(a.energy_line.as_ref()) {
             assert!(
                 UI_TEXTS
                     .iter()
