@@ -21,7 +21,7 @@ use crate::units::Unit;
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Text {
     pub id: &'static str,
-    pub template: &'static str,
+    pub template: String,
     pub args: Args,
 }
 
@@ -33,14 +33,14 @@ impl Text {
             .map_or(id, |(_, t)| t);
         Text {
             id,
-            template: catalogue.get(id, english),
+            template: catalogue.get(id, english).to_string(),
             args: args.into(),
         }
     }
 
     /// The text with its arguments in English number format (tests, the scripting API).
     pub fn render(&self) -> String {
-        crate::i18n::render(self.template, &self.args)
+        crate::i18n::render(&self.template, &self.args)
     }
 }
 
