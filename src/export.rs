@@ -28,9 +28,9 @@ use glam::{DVec3, Vec3};
 use crate::contact::Batch;
 use crate::mesh::TriangleMesh;
 use crate::model::{Curves, State};
-use crate::outputs::{Out, OUTPUTS};
 use crate::params::{Params, Value, PARAMS};
 use crate::pde::{BoundaryCurve, SolidGrid};
+use crate::report::{Out, OUTPUTS};
 use crate::shape::TabletShape;
 
 /// Fewest v divisions of an exported solid: the 48-gon has 99.7 % of the circle's area.

@@ -11,163 +11,14 @@
 //! the page renders them in its language with numbers in its format ([`Arg`]). The URL, the
 //! scripting API and exports keep the canonical English text.
 
-use serde::Serialize;
-
 use crate::contact::{LoadTest, Regime, Shape, SphereModel, ValidityWarning, YieldConvention};
-use crate::outputs::{
+use crate::params::{Group, Kind, PARAMS};
+use crate::report::{
     ChartSpec, OutputSpec, Section, SeriesSpec, Spoken, CHARTS, FORCE_AXIS_LABEL, OUTPUTS,
 };
-use crate::params::{Group, Kind, PARAMS};
-
-/// An argument of a template: the page formats numbers in its language.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(untagged)]
-pub enum Arg {
-    /// Said as it is (an id, a key, echoed input, an error of a law).
-    Text(String),
-    /// A number, written shortest (`0.05806`, `1e-7`).
-    Number(f64),
-    /// A number with a fixed count of decimals (`20.2` %).
-    Fixed { number: f64, decimals: u8 },
-    /// A number with its unit (`1.5 MPa`).
-    Quantity { number: f64, unit: &'static str },
-}
-
-impl Arg {
-    pub fn text(s: impl Into<String>) -> Arg {
-        Arg::Text(s.into())
-    }
-
-    /// The argument in English (the canonical text of notices and exports).
-    pub fn english(&self) -> String {
-        match self {
-            Arg::Text(s) => s.clone(),
-            Arg::Number(v) => crate::params::notice_number(*v),
-            Arg::Fixed { number, decimals } => format!("{number:.*}", *decimals as usize),
-            Arg::Quantity { number, unit: "" } => crate::params::notice_number(*number),
-            Arg::Quantity { number, unit } => {
-                format!("{} {unit}", crate::params::notice_number(*number))
-            }
-        }
-    }
-}
-
-/// Named arguments of a template, in order; they cross to the page as `{ name: value }`.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Args(pub Vec<(&'static str, Arg)>);
-
-impl Args {
-    pub fn iter(&self) -> std::slice::Iter<'_, (&'static str, Arg)> {
-        self.0.iter()
-    }
-}
-
-impl From<Vec<(&'static str, Arg)>> for Args {
-    fn from(v: Vec<(&'static str, Arg)>) -> Args {
-        Args(v)
-    }
-}
-
-impl Serialize for Args {
-    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        use serde::ser::SerializeMap;
-        let mut map = serializer.serialize_map(Some(self.0.len()))?;
-        for (k, v) in &self.0 {
-            map.serialize_entry(k, v)?;
-        }
-        map.end()
-    }
-}
-
-/// Fills `{name}` placeholders of `template` with the arguments in English; an unknown
-/// placeholder stays as written. One pass, as the page's `fill`: an argument that echoes input
-/// such as `{used}` is not filled in again.
-pub fn render(template: &str, args: &Args) -> String {
-    let mut out = String::with_capacity(template.len());
-    let mut rest = template;
-    while let Some(open) = rest.find('{') {
-        out.push_str(&rest[..open]);
-        let after = &rest[open + 1..];
-        let arg = after.find('}').and_then(|close| {
-            let name = &after[..close];
-            let (_, arg) = args.iter().find(|(n, _)| *n == name)?;
-            Some((arg.english(), close))
-        });
-        match arg {
-            Some((text, close)) => {
-                out.push_str(&text);
-                rest = &after[close + 1..];
-            }
-            None => {
-                out.push('{');
-                rest = after;
-            }
-        }
-    }
-    out.push_str(rest);
-    out
-}
-
-/// The notice templates: a code (the catalogue id is `notice.<code>`) and its English text.
-pub const NOTICES: &[(&str, &str)] = &[
-    (
-        "malformed_kept",
-        "{key} = \"{given}\" is not a valid value; kept {kept}",
-    ),
-    (
-        "malformed_replaced",
-        "{key} = \"{given}\" is not a valid value; used the later {key} = {used}",
-    ),
-    ("unknown_keys", "ignored unknown parameter(s): {keys}"),
-    (
-        "preset_shape",
-        "preset {preset} is a {preset_shape}; shape={shape} was asked for, so its material is used for a {shape}",
-    ),
-    (
-        "whole_number",
-        "{key} = {given} must be a whole number; used {used}",
-    ),
-    (
-        "not_choice",
-        "{key} = \"{given}\" is not one of {allowed}; used {used}",
-    ),
-    ("not_toggle", "{key} = \"{given}\" is not 0 or 1; used {used}"),
-    (
-        "out_of_range",
-        "{key} = {given} is outside {min} … {max}; used {used}",
-    ),
-    (
-        "not_number",
-        "{key} = \"{given}\" is not a finite number; used {used}",
-    ),
-    (
-        "open_failed",
-        "{error}; opened with the default tablet instead",
-    ),
-    ("curves_failed", "{error}; the charts are empty"),
-    ("update_failed", "{error}; kept the previous state"),
-    (
-        "update_not_object",
-        "setParams expects an object such as { F: 2.5 }; nothing changed",
-    ),
-    ("value_type", "{key} must be a number or a string; ignored"),
-    (
-        "band_too_thick",
-        "band = {given} must be thinner than the tablet (h = {height}); used {used}",
-    ),
-    (
-        "band_too_thin",
-        "band = {given} is too thin for Pitt's fit in the diametral test; used {used}",
-    ),
-];
-
-/// The English template of a notice code ("" for an unknown code).
-pub fn notice_template(code: &str) -> &'static str {
-    NOTICES
-        .iter()
-        .find(|(c, _)| *c == code)
-        .map_or("", |(_, t)| t)
-}
+use crate::text::NoticeCode;
+// The message leaf's items, where the catalogue's users have always found them.
+pub use crate::text::{notice_template, render, Arg, Args};
 
 /// A unit that is a word ("cells") is translated; symbols (mm, MPa, °) are not.
 fn is_word(unit: &str) -> bool {
@@ -359,17 +210,17 @@ pub fn english() -> Vec<(String, &'static str)> {
     for r in regimes() {
         add(
             output_text("regime", r.id()),
-            crate::outputs::regime_label(r),
+            crate::report::regime_label(r),
         );
     }
-    for b in crate::outputs::BRANCHES {
+    for b in crate::report::BRANCHES {
         add(output_text("branch", b), b);
     }
-    for b in crate::outputs::BROKEN_LABELS {
+    for b in crate::report::BROKEN_LABELS {
         add(output_text("broken", b), b);
     }
     for m in SphereModel::ALL {
-        add(output_text("law", m.id()), crate::outputs::law_label(m));
+        add(output_text("law", m.id()), crate::report::law_label(m));
     }
     for c in YieldConvention::ALL {
         add(
@@ -397,8 +248,8 @@ pub fn english() -> Vec<(String, &'static str)> {
             }
         }
     }
-    for (code, template) in NOTICES {
-        add(format!("notice.{code}"), template);
+    for code in NoticeCode::ALL {
+        add(format!("notice.{}", code.id()), code.template());
     }
     out
 }

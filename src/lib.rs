@@ -21,12 +21,14 @@ pub mod export;
 pub mod i18n;
 pub mod mesh;
 pub mod model;
-pub mod outputs;
 pub mod params;
 pub mod pde;
+pub mod report;
 pub mod session;
 pub mod shape;
+pub mod text;
 pub mod units;
+pub mod views;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -100,7 +100,7 @@ pub struct Curves {
 }
 
 impl Curves {
-    /// The columns under the names the page and the chart table ([`crate::outputs::CHARTS`])
+    /// The columns under the names the page and the chart table ([`crate::report::CHARTS`])
     /// use; a column a branch does not have is empty.
     pub fn columns(&self) -> [(&'static str, &[f64]); 6] {
         [

@@ -19,8 +19,9 @@ use crate::contact::{
     SphereMaterial, SphereModel, Tablet, YieldConvention, DEFAULT_CYLINDER_HEIGHT_MM, MAX_BATCH,
     PRESETS, TABLE1_TENSILE_STRENGTH_MPA,
 };
-use crate::i18n::{Arg, Args};
 use crate::shape::cup_radius_mm;
+pub use crate::text::notice_number;
+use crate::text::{render, round_sig, Arg, Args, NoticeCode};
 
 /// The validated state of the simulation: everything the model needs and the share link holds.
 #[derive(Clone, Debug, PartialEq)]
@@ -770,22 +771,18 @@ pub struct Notice {
     pub key: String,
     /// The sentence in English (the scripting API's), from the template of `code`.
     pub message: String,
-    /// Its template in [`crate::i18n::NOTICES`]: the page says it in its own language.
-    pub code: &'static str,
+    /// Its template ([`NoticeCode::template`]): the page says it in its own language.
+    pub code: NoticeCode,
     pub args: Args,
 }
 
 impl Notice {
     /// The notice of template `code` with `args`, its English sentence rendered.
-    pub fn new(
-        key: impl Into<String>,
-        code: &'static str,
-        args: Vec<(&'static str, Arg)>,
-    ) -> Notice {
+    pub fn new(key: impl Into<String>, code: NoticeCode, args: Vec<(&'static str, Arg)>) -> Notice {
         let args = Args(args);
         Notice {
             key: key.into(),
-            message: crate::i18n::render(crate::i18n::notice_template(code), &args),
+            message: render(code.template(), &args),
             code,
             args,
         }
@@ -1109,24 +1106,6 @@ fn nice_ceiling(x: f64) -> f64 {
     10.0 * p
 }
 
-fn round_sig(x: f64, digits: i32) -> f64 {
-    if x == 0.0 || !x.is_finite() {
-        return x;
-    }
-    let p = 10f64.powi(digits - 1 - x.abs().log10().floor() as i32);
-    (x * p).round() / p
-}
-
-/// A number as a notice shows it: as the user would write it, never 300 digits long.
-pub fn notice_number(v: f64) -> String {
-    let a = v.abs();
-    if a != 0.0 && !(1e-6..1e15).contains(&a) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
-
 /// Parses a URL query string (with or without the leading `?`).
 pub fn parse_query(query: &str) -> (Params, Vec<Notice>) {
     let q = query.strip_prefix('?').unwrap_or(query);
@@ -1151,7 +1130,7 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
                     // current state), so nothing already entered is lost.
                     Some(previous) if !well_formed(s, v) => notices.push(Notice::new(
                         s.key,
-                        "malformed_kept",
+                        NoticeCode::MalformedKept,
                         vec![
                             ("key", Arg::text(s.key)),
                             ("given", Arg::text(shorten(v))),
@@ -1166,7 +1145,7 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
                         {
                             notices.push(Notice::new(
                                 s.key,
-                                "malformed_replaced",
+                                NoticeCode::MalformedReplaced,
                                 vec![
                                     ("key", Arg::text(s.key)),
                                     ("given", Arg::text(shorten(previous))),
@@ -1187,7 +1166,7 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
         let names: Vec<String> = unknown.iter().map(|k| shorten(k)).collect();
         notices.push(Notice::new(
             names.join(", "),
-            "unknown_keys",
+            NoticeCode::UnknownKeys,
             vec![("keys", Arg::text(names.join(", ")))],
         ));
     }
@@ -1220,7 +1199,7 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
         if !p.shape.shares_material_with(s) && values.contains_key("preset") {
             notices.push(Notice::new(
                 "preset",
-                "preset_shape",
+                NoticeCode::PresetShape,
                 vec![
                     ("preset", Arg::text(p.id)),
                     ("preset_shape", Arg::text(p.shape.id())),
@@ -1272,7 +1251,7 @@ fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
         let mm = |number: f64| Arg::Quantity { number, unit: "mm" };
         notices.push(Notice::new(
             "band",
-            "band_too_thick",
+            NoticeCode::BandTooThick,
             vec![
                 ("given", mm(params.band_mm)),
                 ("height", mm(params.height_mm)),
@@ -1294,7 +1273,7 @@ fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
         let mm = |number: f64| Arg::Quantity { number, unit: "mm" };
         notices.push(Notice::new(
             "band",
-            "band_too_thin",
+            NoticeCode::BandTooThin,
             vec![("given", mm(params.band_mm)), ("used", mm(used))],
         ));
         params.band_mm = used;
@@ -1326,7 +1305,7 @@ fn parse_value(
                 let r = v.round();
                 notices.push(Notice::new(
                     s.key,
-                    "whole_number",
+                    NoticeCode::WholeNumber,
                     vec![
                         ("key", Arg::text(s.key)),
                         ("given", Arg::Number(v)),
@@ -1345,7 +1324,7 @@ fn parse_value(
             Some(b) => s.set(params, Value::Toggle(b)),
             None => notices.push(Notice::new(
                 s.key,
-                "not_toggle",
+                NoticeCode::NotToggle,
                 vec![
                     ("key", Arg::text(s.key)),
                     ("given", Arg::text(shorten(text))),
@@ -1392,7 +1371,7 @@ fn choice_notice(key: &str, given: &str, used: &str) -> Notice {
     };
     Notice::new(
         key,
-        "not_choice",
+        NoticeCode::NotChoice,
         vec![
             ("key", Arg::text(key)),
             ("given", Arg::text(shorten(given))),
@@ -1422,7 +1401,7 @@ fn parse_number_in(
                 let c = v.clamp(min, max);
                 notices.push(Notice::new(
                     key,
-                    "out_of_range",
+                    NoticeCode::OutOfRange,
                     vec![
                         ("key", Arg::text(key)),
                         ("given", with_unit(v)),
@@ -1439,7 +1418,7 @@ fn parse_number_in(
         _ => {
             notices.push(Notice::new(
                 key,
-                "not_number",
+                NoticeCode::NotNumber,
                 vec![
                     ("key", Arg::text(key)),
                     ("given", Arg::text(shorten(text))),

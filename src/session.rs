@@ -8,12 +8,12 @@
 
 use crate::contact::Shape;
 use crate::export;
-use crate::i18n::Arg;
 use crate::mesh::{self, TriangleMesh};
 use crate::model::{self, Curves, ModelError, State};
 use crate::params::{self, Notice, Params};
 use crate::pde::SolidGrid;
 use crate::shape::TabletShape;
+use crate::text::{Arg, NoticeCode};
 
 /// Where the tablet sits in the scene and how big the frame around it is (mm).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,7 +57,7 @@ impl Session {
             Err(e) => {
                 notices.push(Notice::new(
                     "query",
-                    "open_failed",
+                    NoticeCode::OpenFailed,
                     vec![("error", Arg::text(e.to_string()))],
                 ));
                 let p = Params::default();
@@ -166,7 +166,7 @@ impl Session {
                 Err(e) => {
                     let notice = Notice::new(
                         "model",
-                        "curves_failed",
+                        NoticeCode::CurvesFailed,
                         vec![("error", Arg::text(e.to_string()))],
                     );
                     self.curves_notice = Some(notice);
@@ -272,7 +272,7 @@ impl Session {
             }
             Err(e) => notices.push(Notice::new(
                 "model",
-                "update_failed",
+                NoticeCode::UpdateFailed,
                 vec![("error", Arg::text(e.to_string()))],
             )),
         }

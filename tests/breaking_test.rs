@@ -5,10 +5,11 @@
 use std::f64::consts::PI;
 use tablet_crushing_lab::contact::{LoadTest, Shape, SphereLaw, SphereModel, YieldConvention};
 use tablet_crushing_lab::model::{compute_curves, compute_state};
-use tablet_crushing_lab::outputs::{self, Out, SpokenPart, OUTPUTS};
 use tablet_crushing_lab::params::{parse_query, update, PARAMS};
+use tablet_crushing_lab::report::{Out, OUTPUTS};
 use tablet_crushing_lab::session::Session;
 use tablet_crushing_lab::shape::{biconvex_shape, biconvex_volume_mm3, BiconvexShapeInput};
+use tablet_crushing_lab::views::{self, SpokenPart};
 
 fn pairs(kv: &[(&str, String)]) -> Vec<(String, String)> {
     kv.iter().map(|(k, v)| (k.to_string(), v.clone())).collect()
@@ -54,13 +55,13 @@ fn a_diametral_crush_breaks_at_pi_d_t_ts_over_two() {
     assert!((past.tensile_stress_mpa.unwrap() / 1.5 - 1.0).abs() < 1e-14);
     // The sentence says "broken at … N" only once broken.
     let says_broken = |s| {
-        outputs::spoken(s).iter().any(|x| {
+        views::spoken(s).iter().any(|x| {
             matches!(x, SpokenPart::Number { phrase: "broken at", key, .. } if key == "broken_at_n")
         })
     };
     assert!(says_broken(&broken) && !says_broken(&below));
     // The contact half-width is said instead of a contact radius, the approach instead of a stroke.
-    let phrases: Vec<&str> = outputs::spoken(&below)
+    let phrases: Vec<&str> = views::spoken(&below)
         .iter()
         .filter_map(|x| match x {
             SpokenPart::Number { phrase, .. } => Some(*phrase),
@@ -255,7 +256,7 @@ fn a_band_too_thin_for_pitt_keeps_the_rest_of_the_link() {
     let (p, notices) = parse_query(query);
     assert_eq!(notices.len(), 1, "{notices:?}");
     assert_eq!(
-        (notices[0].key.as_str(), notices[0].code),
+        (notices[0].key.as_str(), notices[0].code.id()),
         ("band", "band_too_thin")
     );
     assert!(p.tablet_geometry().pitt_bracket().unwrap() > 0.0);

@@ -3,9 +3,10 @@
 use std::collections::{BTreeMap, BTreeSet};
 
 use tablet_crushing_lab::export::{curves_to_csv, curves_to_csv_styled, CsvStyle};
-use tablet_crushing_lab::i18n::{english, notice_template, render, Arg, Catalogue, NOTICES};
+use tablet_crushing_lab::i18n::{english, notice_template, render, Arg, Catalogue};
 use tablet_crushing_lab::model::compute;
 use tablet_crushing_lab::params::{parse_query, update, Params};
+use tablet_crushing_lab::text::NoticeCode;
 
 /// The `{name}` placeholders of a template.
 fn placeholders(t: &str) -> BTreeSet<String> {
@@ -48,8 +49,8 @@ fn ids_are_unique_and_cover_every_row() {
             s.key
         );
     }
-    for o in tablet_crushing_lab::outputs::OUTPUTS {
-        if o.section != tablet_crushing_lab::outputs::Section::Data {
+    for o in tablet_crushing_lab::report::OUTPUTS {
+        if o.section != tablet_crushing_lab::report::Section::Data {
             let id = if o.label.0 == o.label.1 {
                 format!("output.{}.label", o.name)
             } else {
@@ -58,8 +59,8 @@ fn ids_are_unique_and_cover_every_row() {
             assert!(ids.contains(id.as_str()), "{id}");
         }
     }
-    for (code, _) in NOTICES {
-        assert!(ids.contains(format!("notice.{code}").as_str()));
+    for code in NoticeCode::ALL {
+        assert!(ids.contains(format!("notice.{}", code.id()).as_str()));
     }
     assert!(ids.contains("warning.paper-yield-jump.message"));
     assert!(ids.contains("chart.height.y"));
@@ -152,12 +153,12 @@ fn notices_carry_their_code_and_canonical_arguments() {
         let (_, notices) = parse_query(q);
         assert!(!notices.is_empty(), "{q}");
         for n in notices {
-            let t = notice_template(n.code);
+            let t = notice_template(n.code.id());
             assert!(!t.is_empty(), "{q}: unknown code {}", n.code);
             let names: BTreeSet<String> = n.args.iter().map(|(k, _)| k.to_string()).collect();
             assert_eq!(placeholders(t), names, "{q}: {}", n.code);
             assert!(!n.message.contains('{'), "{q}: {}", n.message);
-            codes.insert(n.code);
+            codes.insert(n.code.id());
         }
     }
     assert!(codes.len() >= 7, "{codes:?}");
@@ -295,7 +296,8 @@ fn no_language_keeps_an_id_english_no_longer_has() {
 fn every_view_asks_for_ids_the_catalogue_has_in_every_shape_and_test() {
     use tablet_crushing_lab::contact::{LoadTest, Shape};
     use tablet_crushing_lab::i18n::output_label_for;
-    use tablet_crushing_lab::outputs::{charts_in, spoken_in, OUTPUTS};
+    use tablet_crushing_lab::report::OUTPUTS;
+    use tablet_crushing_lab::views::{charts_in, spoken_in};
     let ids: BTreeSet<String> = english().into_iter().map(|(k, _)| k).collect();
     let asked = std::cell::RefCell::new(Vec::new());
     let tr = |id: &str, en: &'static str| -> &'static str {
@@ -332,7 +334,7 @@ fn every_view_asks_for_ids_the_catalogue_has_in_every_shape_and_test() {
         // Data rows' labels are the API's and the CSV's only: they have no id.
         .filter(|id| {
             !OUTPUTS.iter().any(|o| {
-                o.section == tablet_crushing_lab::outputs::Section::Data
+                o.section == tablet_crushing_lab::report::Section::Data
                     && id.starts_with(&format!("output.{}.label", o.name))
             })
         })

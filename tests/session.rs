@@ -55,7 +55,7 @@ fn a_refused_change_keeps_the_last_good_state_with_a_notice() {
         &[],
         vec![tablet_crushing_lab::params::Notice::new(
             "F",
-            "value_type",
+            tablet_crushing_lab::text::NoticeCode::ValueType,
             vec![("key", tablet_crushing_lab::i18n::Arg::text("F"))],
         )],
     );

@@ -3,7 +3,8 @@
 
 use tablet_crushing_lab::contact::{LoadTest, Shape, SphereModel, YieldConvention};
 use tablet_crushing_lab::model::{compute_state, Curves};
-use tablet_crushing_lab::outputs::{self, OutputSpec, Section, SpokenPart, CHARTS, OUTPUTS};
+use tablet_crushing_lab::report::{Out, OutputSpec, Section, CHARTS, OUTPUTS};
+use tablet_crushing_lab::views::{self, SpokenPart};
 
 /// The output row of an API key.
 fn output(key: &str) -> Option<&'static OutputSpec> {
@@ -198,9 +199,9 @@ fn every_output_is_defined_where_its_row_says() {
                 && o.name != "energy_absorbed"
                 && o.name != "broken_at"
             {
-                assert!(v != outputs::Out::Missing, "{q}: {} missing", o.name);
+                assert!(v != Out::Missing, "{q}: {} missing", o.name);
             }
-            if let outputs::Out::Number(x) = v {
+            if let Out::Number(x) = v {
                 assert!(x.is_finite(), "{q}: {} = {x}", o.name);
             }
         }
@@ -230,7 +231,7 @@ fn warnings_concern_outputs_that_exist() {
 fn the_spoken_sentence_follows_the_rows() {
     let (p, _) = parse_query("");
     let (state, _) = compute_state(&p).unwrap();
-    let parts = outputs::spoken(&state);
+    let parts = views::spoken(&state);
     let keys: Vec<&str> = parts
         .iter()
         .filter_map(|x| match x {
@@ -249,7 +250,7 @@ fn the_spoken_sentence_follows_the_rows() {
     let (p, _) = parse_query("preset=lactose-cylinder-4mm");
     let (state, _) = compute_state(&p).unwrap();
     assert!(matches!(
-        outputs::spoken(&state)[1],
+        views::spoken(&state)[1],
         SpokenPart::Number {
             phrase: "stroke",
             ..
@@ -257,7 +258,7 @@ fn the_spoken_sentence_follows_the_rows() {
     ));
     let (p, _) = parse_query("preset=lactose-sphere&F=100");
     let (state, _) = compute_state(&p).unwrap();
-    let parts = outputs::spoken(&state);
+    let parts = views::spoken(&state);
     let said = SpokenPart::Text {
         text: "outside the small-strain range of the law",
     };
@@ -265,7 +266,7 @@ fn the_spoken_sentence_follows_the_rows() {
     // The unloading branch is said; loading is not.
     let (p, _) = parse_query("F=0.2&unload=0.5");
     let (state, _) = compute_state(&p).unwrap();
-    assert!(outputs::spoken(&state).contains(&SpokenPart::Text { text: "unloading" }));
+    assert!(views::spoken(&state).contains(&SpokenPart::Text { text: "unloading" }));
 }
 
 #[test]
@@ -281,9 +282,9 @@ fn chart_series_are_curve_columns_and_their_points_outputs() {
         }
     }
     let axial = LoadTest::Axial;
-    let sphere = outputs::charts(Shape::Sphere, YieldConvention::Continuous, axial);
-    let paper = outputs::charts(Shape::Sphere, YieldConvention::Paper, axial);
-    let cylinder = outputs::charts(Shape::Cylinder, YieldConvention::Continuous, axial);
+    let sphere = views::charts(Shape::Sphere, YieldConvention::Continuous, axial);
+    let paper = views::charts(Shape::Sphere, YieldConvention::Paper, axial);
+    let cylinder = views::charts(Shape::Cylinder, YieldConvention::Continuous, axial);
     assert_eq!(sphere[0].series.len(), 1);
     assert_eq!(
         paper[0].series.len(),
@@ -295,7 +296,7 @@ fn chart_series_are_curve_columns_and_their_points_outputs() {
     assert_eq!(cylinder[0].caption, "Displacement against force");
     // Diametral: approach, half-width and loaded diameter, one series each, for both shapes.
     for shape in [Shape::Cylinder, Shape::Biconvex] {
-        let d = outputs::charts(shape, YieldConvention::Paper, LoadTest::Diametral);
+        let d = views::charts(shape, YieldConvention::Paper, LoadTest::Diametral);
         assert_eq!(d[0].y_label, "approach Δ (mm)");
         assert_eq!(d[0].caption, "Platen approach against force");
         assert!(d.iter().all(|c| c.series.len() == 1), "{d:?}");

@@ -25,9 +25,8 @@
 
 use std::f64::consts::PI;
 
-use super::error::{self, ContactError};
+use super::error::{self, finite_or, ContactError};
 use super::series::Series;
-use super::sphere::finite_or;
 use super::validity::{Regime, ValidityWarning, CYLINDER_STROKE_LIMIT};
 
 /// The factor 100 printed in Eq. (1). It is not derivable from elasticity: without it the rim

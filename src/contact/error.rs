@@ -89,3 +89,17 @@ pub(crate) fn poisson(value: f64) -> Result<f64, ContactError> {
 pub(crate) fn derived_ok(x: f64) -> bool {
     x.is_finite() && x >= f64::MIN_POSITIVE
 }
+
+/// Rejects an overflowed result, blaming the input that produced it.
+pub(crate) fn finite_or(
+    parameter: &'static str,
+    input: f64,
+    output: f64,
+    allowed: &'static str,
+) -> Result<f64, ContactError> {
+    if output.is_finite() {
+        Ok(output)
+    } else {
+        Err(err(parameter, input, allowed))
+    }
+}

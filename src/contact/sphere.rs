@@ -27,11 +27,10 @@
 //! reference/science.md §§3.1–3.6.
 
 use super::antonyuk::{self, YieldConvention};
-use super::error::{self, derived_ok, ContactError};
+use super::error::{self, derived_ok, finite_or, ContactError};
 use super::hertz;
 use super::series::Series;
 use super::thornton_ning::{self, SphereModel};
-use super::unloading::{self, SphereUnloading};
 use super::validity::{Regime, ValidityWarning, SPHERE_STRAIN_LIMIT};
 
 /// Material and size of a spherical granule or tablet (one row of Table 1).
@@ -283,20 +282,6 @@ impl SphereLaw {
         })
     }
 
-    /// Unloading from F_max on the loading curve (science.md §3.7, Thornton–Ning style); see
-    /// [`SphereUnloading`] for the equations and the paper-convention clamp.
-    ///
-    /// Errors: F_max non-finite or < 0 (reported as `max_force_n`), or so large that ω or the
-    /// work overflows.
-    pub fn unloading_from(&self, max_force_n: f64) -> Result<SphereUnloading, ContactError> {
-        let f_max = error::non_negative("max_force_n", max_force_n, ">= 0 N")?;
-        let w_max = self.displacement_mm(f_max).map_err(|e| ContactError {
-            parameter: "max_force_n",
-            ..e
-        })?;
-        unloading::build(self, f_max, w_max)
-    }
-
     /// The loading curve from F = 0 to `max_force_n`, sampled uniformly in ω plus a geometric
     /// cluster on both sides of ω' so the kink at yield is resolved. Contains the yield point
     /// (ω', F_y) exactly and, in the paper convention, both ends of the vertical jump
@@ -402,19 +387,5 @@ impl SphereLaw {
             warnings.push(ValidityWarning::SphereBeyondDiameter { ratio });
         }
         warnings
-    }
-}
-
-/// Rejects an overflowed result, blaming the input that produced it.
-pub(crate) fn finite_or(
-    parameter: &'static str,
-    input: f64,
-    output: f64,
-    allowed: &'static str,
-) -> Result<f64, ContactError> {
-    if output.is_finite() {
-        Ok(output)
-    } else {
-        Err(error::err(parameter, input, allowed))
     }
 }

@@ -35,9 +35,9 @@
 //! unloading is Hertzian on the flattened cap. References: Thornton & Ning, Powder Technol. 99
 //! (1998) 154–162; reference/science.md §3.7.
 
-use super::error::ContactError;
+use super::error::{self, finite_or, ContactError};
 use super::hertz;
-use super::sphere::{finite_or, SphereLaw};
+use super::sphere::SphereLaw;
 
 /// Unloading branch from (ω_max, F_max), science.md §3.7 (equations in the module doc).
 ///
@@ -63,11 +63,25 @@ pub struct SphereUnloading {
     branch_top_force_n: f64,
 }
 
-pub(crate) fn build(
-    law: &SphereLaw,
-    f_max: f64,
-    w_max: f64,
-) -> Result<SphereUnloading, ContactError> {
+// The unloading branch is built from the sphere law, one way: this module imports the law,
+// the law does not import it (the method below is the law's, defined where it is built).
+impl SphereLaw {
+    /// Unloading from F_max on the loading curve (science.md §3.7, Thornton–Ning style); see
+    /// [`SphereUnloading`] for the equations and the paper-convention clamp.
+    ///
+    /// Errors: F_max non-finite or < 0 (reported as `max_force_n`), or so large that ω or the
+    /// work overflows.
+    pub fn unloading_from(&self, max_force_n: f64) -> Result<SphereUnloading, ContactError> {
+        let f_max = error::non_negative("max_force_n", max_force_n, ">= 0 N")?;
+        let w_max = self.displacement_mm(f_max).map_err(|e| ContactError {
+            parameter: "max_force_n",
+            ..e
+        })?;
+        build(self, f_max, w_max)
+    }
+}
+
+fn build(law: &SphereLaw, f_max: f64, w_max: f64) -> Result<SphereUnloading, ContactError> {
     let r = law.material().radius_mm;
     let e_star = law.effective_modulus_mpa();
     let (w_p, r_p, a_p, f_top) = if law.is_elastic_at(f_max) {

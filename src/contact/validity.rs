@@ -8,6 +8,8 @@
 //! - cylinder: h/c ≥ √((1−γ)/(2γ)), where Eq. (1) changes sign and predicts lengthening;
 //! - paper convention at or past yield: the √2 force jump of science.md §3.3.
 
+use crate::text::{Arg, Args};
+
 /// ω/d above which the sphere laws are flagged (science.md §6.3).
 pub const SPHERE_STRAIN_LIMIT: f64 = 0.1;
 /// |stroke|/h above which Eq. (1) is flagged (issue 2).
@@ -88,73 +90,10 @@ impl ValidityWarning {
         }
     }
 
-    /// A plain sentence for a student, with the numbers that triggered it (in English; the
-    /// page renders [`Self::template`] in its language with [`Self::args`]).
-    pub fn message(&self) -> String {
-        crate::i18n::render(self.template(), &self.args())
-    }
-
-    /// The sentence with `{name}` placeholders for [`Self::args`].
-    pub fn template(&self) -> &'static str {
-        match self {
-            ValidityWarning::SphereLargeStrain { .. } => {
-                "The sphere is compressed by {ratio_pct} % of its diameter; Hertz's law (Eq. 2) and \
-                 the elastic–plastic law (Eq. 3) assume small strains and are trusted only up to \
-                 about {limit_pct} %."
-            }
-            ValidityWarning::SphereBeyondDiameter { .. } => {
-                "The predicted displacement is {ratio_pct} % of the diameter: the sphere would be \
-                 squashed to less than zero thickness, so these numbers are no longer physical."
-            }
-            ValidityWarning::PaperYieldJump => {
-                "With Eq. 5 as printed (paper convention) the elastic–plastic law starts at \
-                 √2 ≈ {sqrt2} times the Hertz yield force, so the force jumps by {jump_pct} % at the \
-                 yield displacement; the continuous convention removes the jump."
-            }
-            ValidityWarning::CylinderLargeStroke { .. } => {
-                "The platen stroke is {ratio_pct} % of the tablet height; the linear cylinder law \
-                 (Eq. 1) is trusted only up to about {limit_pct} %."
-            }
-            ValidityWarning::CylinderSignChange { .. } => {
-                "This tablet is tall (height/radius = {aspect_ratio}, limit {limit}): there Eq. 1 \
-                 changes sign and predicts that the tablet gets longer when it is squeezed, which \
-                 is not physical."
-            }
-            ValidityWarning::DiametralWideContact { .. } => {
-                "The contact flat is {ratio_pct} % of the radius wide: the tensile stress 2F/(πDt) \
-                 assumes a narrow load and failure starting at the centre; wide or flattened \
-                 contacts lower and move the peak stress (Procopio, Zavaliangos & Cunningham \
-                 2003), so the breaking force is doubtful here (flagged above {limit_pct} %)."
-            }
-            ValidityWarning::DiametralPlasticContact { .. } => {
-                "The contact pressure under the platens peaks at {peak_pressure} MPa, past the \
-                 micro-yield strength s_y = {yield_strength} MPa: the contact flattens plastically \
-                 and widens, which the elastic line contact and the tensile-strength formula do \
-                 not include (Procopio, Zavaliangos & Cunningham 2003)."
-            }
-            ValidityWarning::PittOutsideFit { .. } => {
-                "Band/diameter W/D = {band_ratio} and thickness/diameter t/D = {thickness_ratio}: \
-                 Pitt's formula is an empirical fit to tablets with W/D {band_min}–{band_max} and \
-                 t/D {thickness_min}–{thickness_max}; outside them it is an extrapolation."
-            }
-            ValidityWarning::CrownBeyondDome { .. } => {
-                "The flat on the crown has reached {ratio_pct} % of the tablet's radius: the dome \
-                 is used up, the platen meets the band's edge, and the sphere law no longer \
-                 describes the contact."
-            }
-            ValidityWarning::CrownAsSphere { .. } => {
-                "Axially the domed face meets the platen as a sphere of the cup radius \
-                 R_cup = {cup_radius} mm does: the sphere law is used with r_s = R_cup while the \
-                 flat stays on the dome."
-            }
-        }
-    }
-
-    /// The numbers of [`Self::template`], with the decimals the sentence shows.
-    pub fn args(&self) -> crate::i18n::Args {
-        use crate::i18n::Arg;
+    /// The numbers of the warning's sentence (its template is in `crate::report::warnings`), with the decimals the sentence shows.
+    pub fn args(&self) -> Args {
         let fixed = |number: f64, decimals: u8| Arg::Fixed { number, decimals };
-        crate::i18n::Args(match *self {
+        Args(match *self {
             ValidityWarning::SphereLargeStrain { ratio } => vec![
                 ("ratio_pct", fixed(ratio * 100.0, 1)),
                 ("limit_pct", fixed(SPHERE_STRAIN_LIMIT * 100.0, 0)),

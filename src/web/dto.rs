@@ -1,5 +1,5 @@
 //! What crosses to JS: plain serialisable views of the tables, params, outputs and curves, all
-//! derived from the rows of [`crate::params::PARAMS`] and [`crate::outputs::OUTPUTS`].
+//! derived from the rows of [`crate::params::PARAMS`] and [`crate::report::OUTPUTS`].
 //!
 //! Field names are the scripting API's (`window.tabletSim.getState()`), documented in the README.
 
@@ -12,8 +12,8 @@ use crate::i18n::{self, Args, Catalogue};
 
 use crate::contact::{LoadTest, Shape};
 use crate::model::State;
-use crate::outputs::{Out, Section, OUTPUTS};
 use crate::params::{Group, Kind, Notice, Params, Value, PARAMS, SHELL_KEYS};
+use crate::report::{Out, Section, OUTPUTS};
 
 thread_local! {
     /// The page's language ([`set_catalogue`]); empty: English.
@@ -32,7 +32,7 @@ pub fn tr(id: &str, en: &'static str) -> &'static str {
 }
 
 /// A row's label for a shape in a test, in the page's language.
-fn output_label(o: &crate::outputs::OutputSpec, shape: Shape, test: LoadTest) -> &'static str {
+fn output_label(o: &crate::report::OutputSpec, shape: Shape, test: LoadTest) -> &'static str {
     let (id, english) = i18n::output_label_for(o, shape, test);
     tr(&id, english)
 }
@@ -347,7 +347,7 @@ impl From<&Notice> for NoticeView {
         NoticeView {
             key: n.key.clone(),
             message: n.message.clone(),
-            code: n.code,
+            code: n.code.id(),
             args: n.args.clone(),
         }
     }

@@ -17,6 +17,7 @@ use web_sys::HtmlCanvasElement;
 use crate::model;
 use crate::params::Notice;
 use crate::session::Session;
+use crate::text::NoticeCode;
 use dto::{NoticeView, OutputsView, ParamsView};
 use renderer::Renderer;
 
@@ -149,7 +150,7 @@ impl Lab {
             params: ParamsView<'a>,
             outputs: OutputsView<'a>,
             readouts: Vec<dto::ReadoutView>,
-            spoken: Vec<crate::outputs::SpokenPart>,
+            spoken: Vec<crate::views::SpokenPart>,
             query: String,
             notices: Vec<NoticeView>,
             curves_key: String,
@@ -162,7 +163,7 @@ impl Lab {
             params: ParamsView(s.params()),
             outputs: OutputsView(s.state()),
             readouts: dto::readouts(s.state()),
-            spoken: crate::outputs::spoken_in(s.state(), &dto::tr),
+            spoken: crate::views::spoken_in(s.state(), &dto::tr),
             query: s.params().to_query(),
             notices: s.notices().iter().map(NoticeView::from).collect(),
             curves_key: s.curves_key(),
@@ -182,7 +183,7 @@ impl Lab {
     /// be computed, the `notice` that says why.
     pub fn curves(&mut self) -> Result<JsValue, JsError> {
         let p = self.session.params();
-        let charts = to_js(&crate::outputs::charts_in(
+        let charts = to_js(&crate::views::charts_in(
             p.shape,
             p.yield_convention,
             p.effective_test(),
@@ -377,7 +378,11 @@ fn pairs_of(partial: &JsValue) -> (Vec<(String, String)>, Vec<Notice>) {
         .map(|v| v.unchecked_ref::<Object>())
         .filter(|o| is_plain(o))
     else {
-        notices.push(Notice::new("update", "update_not_object", Vec::new()));
+        notices.push(Notice::new(
+            "update",
+            NoticeCode::UpdateNotObject,
+            Vec::new(),
+        ));
         return (pairs, notices);
     };
     for entry in Object::entries(obj).iter() {
@@ -393,7 +398,7 @@ fn pairs_of(partial: &JsValue) -> (Vec<(String, String)>, Vec<Notice>) {
         } else {
             notices.push(Notice::new(
                 key.clone(),
-                "value_type",
+                NoticeCode::ValueType,
                 vec![("key", crate::i18n::Arg::text(key.clone()))],
             ));
             continue;

@@ -1,0 +1,202 @@
+//! The leaf of message text: template arguments ([`Arg`], [`Args`]), the one-pass template
+//! filler ([`render`]), the number formats of notices ([`notice_number`], [`round_sig`]) and
+//! the notice codes ([`NoticeCode`]) with their English templates.
+//!
+//! It imports nothing of the crate, so every layer may use it: the laws build their warnings'
+//! arguments here, the parameter parser its notices, the catalogue (`crate::i18n`, on top)
+//! lists the templates by the ids derived here.
+
+use serde::Serialize;
+
+/// An argument of a template: the page formats numbers in its language.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Arg {
+    /// Said as it is (an id, a key, echoed input, an error of a law).
+    Text(String),
+    /// A number, written shortest (`0.05806`, `1e-7`).
+    Number(f64),
+    /// A number with a fixed count of decimals (`20.2` %).
+    Fixed { number: f64, decimals: u8 },
+    /// A number with its unit (`1.5 MPa`).
+    Quantity { number: f64, unit: &'static str },
+}
+
+impl Arg {
+    pub fn text(s: impl Into<String>) -> Arg {
+        Arg::Text(s.into())
+    }
+
+    /// The argument in English (the canonical text of notices and exports).
+    pub fn english(&self) -> String {
+        match self {
+            Arg::Text(s) => s.clone(),
+            Arg::Number(v) => notice_number(*v),
+            Arg::Fixed { number, decimals } => format!("{number:.*}", *decimals as usize),
+            Arg::Quantity { number, unit: "" } => notice_number(*number),
+            Arg::Quantity { number, unit } => format!("{} {unit}", notice_number(*number)),
+        }
+    }
+}
+
+/// Named arguments of a template, in order; they cross to the page as `{ name: value }`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Args(pub Vec<(&'static str, Arg)>);
+
+impl Args {
+    pub fn iter(&self) -> std::slice::Iter<'_, (&'static str, Arg)> {
+        self.0.iter()
+    }
+}
+
+impl From<Vec<(&'static str, Arg)>> for Args {
+    fn from(v: Vec<(&'static str, Arg)>) -> Args {
+        Args(v)
+    }
+}
+
+impl Serialize for Args {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            map.serialize_entry(k, v)?;
+        }
+        map.end()
+    }
+}
+
+/// Fills `{name}` placeholders of `template` with the arguments in English; an unknown
+/// placeholder stays as written. One pass, as the page's `fill`: an argument that echoes input
+/// such as `{used}` is not filled in again.
+pub fn render(template: &str, args: &Args) -> String {
+    let mut out = String::with_capacity(template.len());
+    let mut rest = template;
+    while let Some(open) = rest.find('{') {
+        out.push_str(&rest[..open]);
+        let after = &rest[open + 1..];
+        let arg = after.find('}').and_then(|close| {
+            let name = &after[..close];
+            let (_, arg) = args.iter().find(|(n, _)| *n == name)?;
+            Some((arg.english(), close))
+        });
+        match arg {
+            Some((text, close)) => {
+                out.push_str(&text);
+                rest = &after[close + 1..];
+            }
+            None => {
+                out.push('{');
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// `x` rounded to `digits` significant digits (0 and non-finite values as given).
+pub fn round_sig(x: f64, digits: i32) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let p = 10f64.powi(digits - 1 - x.abs().log10().floor() as i32);
+    (x * p).round() / p
+}
+
+/// A number as a notice shows it: as the user would write it, never 300 digits long.
+pub fn notice_number(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && !(1e-6..1e15).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Declares [`NoticeCode`] from one list of (variant, code, English template).
+macro_rules! notice_codes {
+    ($($variant:ident => $code:literal, $template:expr;)*) => {
+        /// What a notice says, as a template the page renders in its language. The string
+        /// [`NoticeCode::id`] is what crosses to the page and the API (`out_of_range`); the
+        /// catalogue id is `notice.<id>`.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum NoticeCode {
+            $($variant,)*
+        }
+
+        impl NoticeCode {
+            /// Every code, in the catalogue's order.
+            pub const ALL: &'static [NoticeCode] = &[$(NoticeCode::$variant,)*];
+
+            /// The stable string code (`out_of_range`).
+            pub fn id(self) -> &'static str {
+                match self {
+                    $(NoticeCode::$variant => $code,)*
+                }
+            }
+
+            /// The English template, with `{name}` placeholders for the notice's arguments.
+            pub fn template(self) -> &'static str {
+                match self {
+                    $(NoticeCode::$variant => $template,)*
+                }
+            }
+        }
+    };
+}
+
+notice_codes! {
+    MalformedKept => "malformed_kept",
+        "{key} = \"{given}\" is not a valid value; kept {kept}";
+    MalformedReplaced => "malformed_replaced",
+        "{key} = \"{given}\" is not a valid value; used the later {key} = {used}";
+    UnknownKeys => "unknown_keys", "ignored unknown parameter(s): {keys}";
+    PresetShape => "preset_shape",
+        "preset {preset} is a {preset_shape}; shape={shape} was asked for, so its material is used for a {shape}";
+    WholeNumber => "whole_number", "{key} = {given} must be a whole number; used {used}";
+    NotChoice => "not_choice", "{key} = \"{given}\" is not one of {allowed}; used {used}";
+    NotToggle => "not_toggle", "{key} = \"{given}\" is not 0 or 1; used {used}";
+    OutOfRange => "out_of_range", "{key} = {given} is outside {min} … {max}; used {used}";
+    NotNumber => "not_number", "{key} = \"{given}\" is not a finite number; used {used}";
+    OpenFailed => "open_failed", "{error}; opened with the default tablet instead";
+    CurvesFailed => "curves_failed", "{error}; the charts are empty";
+    UpdateFailed => "update_failed", "{error}; kept the previous state";
+    UpdateNotObject => "update_not_object",
+        "setParams expects an object such as { F: 2.5 }; nothing changed";
+    ValueType => "value_type", "{key} must be a number or a string; ignored";
+    BandTooThick => "band_too_thick",
+        "band = {given} must be thinner than the tablet (h = {height}); used {used}";
+    BandTooThin => "band_too_thin",
+        "band = {given} is too thin for Pitt's fit in the diametral test; used {used}";
+}
+
+impl NoticeCode {
+    /// The code of a string id, `None` for an unknown one.
+    pub fn from_id(id: &str) -> Option<NoticeCode> {
+        NoticeCode::ALL.iter().copied().find(|c| c.id() == id)
+    }
+}
+
+impl PartialEq<&str> for NoticeCode {
+    fn eq(&self, other: &&str) -> bool {
+        self.id() == *other
+    }
+}
+
+impl Serialize for NoticeCode {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.id())
+    }
+}
+
+/// The English template of a notice code ("" for an unknown code).
+pub fn notice_template(code: &str) -> &'static str {
+    NoticeCode::from_id(code).map_or("", NoticeCode::template)
+}
+
+impl std::fmt::Display for NoticeCode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.id())
+    }
+}

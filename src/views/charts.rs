@@ -1,0 +1,87 @@
+//! The charts of a shape, convention and test as the page draws them: the series that apply,
+//! their labels in the catalogue's language.
+
+use serde::Serialize;
+
+use super::Tr;
+use crate::contact::{LoadTest, Shape, YieldConvention};
+use crate::i18n::{chart_caption, chart_series, chart_y, CHART_X};
+use crate::report::{CHARTS, FORCE_AXIS_LABEL};
+
+/// A chart as drawn for one shape and convention: only the series that apply, labels resolved.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ChartView {
+    pub id: &'static str,
+    pub caption: &'static str,
+    pub x_label: &'static str,
+    pub y_label: &'static str,
+    pub overlay: &'static str,
+    pub series: Vec<SeriesView>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SeriesView {
+    pub curve: &'static str,
+    pub label: &'static str,
+    pub role: &'static str,
+    pub point: bool,
+}
+
+/// The charts for a shape, yield convention and test (spheres: pass [`LoadTest::Axial`]).
+pub fn charts(shape: Shape, convention: YieldConvention, test: LoadTest) -> Vec<ChartView> {
+    charts_in(shape, convention, test, &|_, en| en)
+}
+
+/// [`charts`] in the language of `tr`.
+pub fn charts_in(
+    shape: Shape,
+    convention: YieldConvention,
+    test: LoadTest,
+    tr: Tr,
+) -> Vec<ChartView> {
+    let diametral = test == LoadTest::Diametral && shape.is_round_tablet();
+    let pick = |pair: (&'static str, &'static str)| match shape {
+        Shape::Sphere | Shape::Biconvex => pair.0,
+        Shape::Cylinder => pair.1,
+    };
+    CHARTS
+        .iter()
+        .map(|c| ChartView {
+            id: c.id,
+            caption: tr(
+                &chart_caption(c, diametral),
+                if diametral { c.caption.1 } else { c.caption.0 },
+            ),
+            x_label: tr(CHART_X, FORCE_AXIS_LABEL),
+            y_label: tr(
+                &chart_y(c, shape, diametral),
+                if diametral {
+                    c.y_diametral
+                } else {
+                    pick(c.y_label)
+                },
+            ),
+            overlay: c.overlay,
+            series: c
+                .series
+                .iter()
+                // Diametral: a series is drawn where it has a diametral label, for either shape.
+                .filter(|s| diametral || s.shapes.contains(&shape))
+                .filter(|s| s.convention.is_none_or(|k| k == convention))
+                .filter_map(|s| {
+                    let label = if diametral {
+                        s.diametral?
+                    } else {
+                        pick(s.label)
+                    };
+                    Some(SeriesView {
+                        curve: s.curve,
+                        label: tr(&chart_series(c, s, shape, diametral), label),
+                        role: s.role.id(),
+                        point: s.point,
+                    })
+                })
+                .collect(),
+        })
+        .collect()
+}
