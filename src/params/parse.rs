@@ -1,0 +1,293 @@
+//! Text → validated values: every input path ends here, each value not used as given noticed.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use crate::contact::{preset, Shape, PRESETS};
+use crate::text::{Arg, NoticeCode};
+
+use super::constraints::keep_band_inside;
+use super::limits::{default_force_n, force_limit_n};
+use super::presets::default_preset_for;
+use super::shell_keys::SHELL_KEYS;
+use super::table::{spec, Kind, Spec, Value, CUSTOM, PARAMS};
+use super::{Notice, Params};
+
+/// Parses key/value pairs into validated params. Later pairs win over earlier ones; a preset
+/// supplies the material, explicit values override it; every value not used as given is noticed.
+pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
+    let mut notices = Vec::new();
+    let mut values: BTreeMap<&str, &str> = BTreeMap::new();
+    let mut unknown: Vec<&str> = Vec::new();
+    for (k, v) in pairs {
+        match spec(k) {
+            Some(s) => {
+                let v = v.trim();
+                match values.get(s.key) {
+                    // A malformed value falls back to the key's earlier one (in an update: the
+                    // current state), so nothing already entered is lost.
+                    Some(previous) if !well_formed(s, v) => notices.push(Notice::new(
+                        s.key,
+                        NoticeCode::MalformedKept,
+                        vec![
+                            ("key", Arg::text(s.key)),
+                            ("given", Arg::text(shorten(v))),
+                            ("kept", Arg::text(*previous)),
+                        ],
+                    )),
+                    _ => {
+                        // A malformed value a later one replaces is named too (found by
+                        // tests/e2e/fuzz.test.mjs, seed 13 in WebKit: `h=--1&h=0.35` said nothing).
+                        if let Some(previous) =
+                            values.get(s.key).copied().filter(|p| !well_formed(s, p))
+                        {
+                            notices.push(Notice::new(
+                                s.key,
+                                NoticeCode::MalformedReplaced,
+                                vec![
+                                    ("key", Arg::text(s.key)),
+                                    ("given", Arg::text(shorten(previous))),
+                                    ("used", Arg::text(shorten(v))),
+                                ],
+                            ));
+                        }
+                        values.insert(s.key, v);
+                    }
+                }
+            }
+            None if SHELL_KEYS.iter().any(|s| s.key == k) => {}
+            None if unknown.contains(&k.as_str()) => {}
+            None => unknown.push(k),
+        }
+    }
+    if !unknown.is_empty() {
+        let names: Vec<String> = unknown.iter().map(|k| shorten(k)).collect();
+        notices.push(Notice::new(
+            names.join(", "),
+            NoticeCode::UnknownKeys,
+            vec![("keys", Arg::text(names.join(", ")))],
+        ));
+    }
+
+    // Shape and preset first: they decide the defaults of everything else.
+    let shape = match values.get("shape") {
+        Some(v) => match Shape::from_id(v) {
+            Some(s) => Some(s),
+            None => {
+                notices.push(choice_notice("shape", v, "sphere"));
+                None
+            }
+        },
+        None => None,
+    };
+    let custom = values.get("preset") == Some(&CUSTOM);
+    let chosen_preset = match values.get("preset") {
+        Some(&CUSTOM) | None => None,
+        Some(v) => match preset(v) {
+            Some(p) => Some(p),
+            None => {
+                let fallback = default_preset_for(shape);
+                notices.push(choice_notice("preset", v, fallback.id));
+                Some(fallback)
+            }
+        },
+    };
+    if let (Some(s), Some(p)) = (shape, chosen_preset) {
+        // The explicit shape wins; the preset's material still fills in what is not given.
+        if !p.shape.shares_material_with(s) && values.contains_key("preset") {
+            notices.push(Notice::new(
+                "preset",
+                NoticeCode::PresetShape,
+                vec![
+                    ("preset", Arg::text(p.id)),
+                    ("preset_shape", Arg::text(p.shape.id())),
+                    ("shape", Arg::text(s.id())),
+                ],
+            ));
+        }
+    }
+    let base = chosen_preset.unwrap_or_else(|| default_preset_for(shape));
+    let mut params = Params::from_preset(base);
+    if let Some(s) = shape {
+        params.shape = s;
+    }
+
+    // The rest in table order; the forces last, since their limit depends on all the others.
+    let later = |s: &&Spec| s.key != "shape" && s.key != "preset";
+    for s in PARAMS.iter().filter(later).filter(|s| !s.force) {
+        if let Some(text) = values.get(s.key) {
+            parse_value(s, text, None, &mut params, &mut notices);
+        }
+    }
+    keep_band_inside(&mut params, &mut notices);
+    let limit = force_limit_n(&params);
+    params.force_n = default_force_n(&params);
+    for s in PARAMS.iter().filter(later).filter(|s| s.force) {
+        if let Some(text) = values.get(s.key) {
+            parse_value(s, text, Some(limit), &mut params, &mut notices);
+        }
+    }
+
+    let chosen_preset = chosen_preset.filter(|p| params.matches_preset(p));
+    // An explicit "custom" stays custom, even when the values are those of a preset.
+    params.preset = match (chosen_preset, custom) {
+        (Some(p), _) => Some(p.id),
+        (None, true) => None,
+        (None, false) => PRESETS
+            .iter()
+            .find(|p| params.matches_preset(p))
+            .map(|p| p.id),
+    };
+    (params, notices)
+}
+
+/// Parses one row's text into `params`, or keeps its value with a notice. `max`: the upper
+/// limit of a force row, in place of the row's own.
+fn parse_value(
+    s: &Spec,
+    text: &str,
+    max: Option<f64>,
+    params: &mut Params,
+    notices: &mut Vec<Notice>,
+) {
+    match s.kind {
+        Kind::Number {
+            min,
+            max: row_max,
+            integer,
+            ..
+        } => {
+            let current = match s.get(params) {
+                Value::Number(v) => v,
+                _ => return,
+            };
+            let mut v = parse_number_in(s, text, current, min, max.unwrap_or(row_max), notices);
+            if integer && v.fract() != 0.0 {
+                let r = v.round();
+                notices.push(Notice::new(
+                    s.key,
+                    NoticeCode::WholeNumber,
+                    vec![
+                        ("key", Arg::text(s.key)),
+                        ("given", Arg::Number(v)),
+                        ("used", Arg::Number(r)),
+                    ],
+                ));
+                v = r;
+            }
+            s.set(params, Value::Number(v));
+        }
+        Kind::Choice(choices) => match choices.iter().find(|(id, _)| *id == text) {
+            Some((id, _)) => s.set(params, Value::Choice(id)),
+            None => notices.push(choice_notice(s.key, text, &s.text(params))),
+        },
+        Kind::Toggle => match parse_toggle(text) {
+            Some(b) => s.set(params, Value::Toggle(b)),
+            None => notices.push(Notice::new(
+                s.key,
+                NoticeCode::NotToggle,
+                vec![
+                    ("key", Arg::text(s.key)),
+                    ("given", Arg::text(shorten(text))),
+                    ("used", Arg::text(s.text(params))),
+                ],
+            )),
+        },
+    }
+}
+
+fn parse_toggle(text: &str) -> Option<bool> {
+    match text {
+        "1" | "true" | "on" | "yes" => Some(true),
+        "0" | "false" | "off" | "no" => Some(false),
+        _ => None,
+    }
+}
+
+/// Whether `text` is a value of the right kind for `spec` (in range or not).
+fn well_formed(spec: &Spec, text: &str) -> bool {
+    match spec.kind {
+        Kind::Number { .. } => text.parse::<f64>().is_ok_and(f64::is_finite),
+        Kind::Choice(choices) => choices.iter().any(|(id, _)| *id == text),
+        Kind::Toggle => parse_toggle(text).is_some(),
+    }
+}
+
+fn choice_notice(key: &str, given: &str, used: &str) -> Notice {
+    let allowed: Vec<&str> = match spec(key).map(|s| s.kind) {
+        Some(Kind::Choice(c)) => c.iter().map(|(id, _)| *id).collect(),
+        _ => Vec::new(),
+    };
+    Notice::new(
+        key,
+        NoticeCode::NotChoice,
+        vec![
+            ("key", Arg::text(key)),
+            ("given", Arg::text(shorten(given))),
+            ("allowed", Arg::text(allowed.join(", "))),
+            ("used", Arg::text(used)),
+        ],
+    )
+}
+
+/// Parses one number and clamps it to [min, max]; a malformed value gives `fallback`.
+fn parse_number_in(
+    s: &Spec,
+    text: &str,
+    fallback: f64,
+    min: f64,
+    max: f64,
+    notices: &mut Vec<Notice>,
+) -> f64 {
+    let key = s.key;
+    let with_unit = |number: f64| Arg::Quantity {
+        number,
+        unit: s.unit,
+    };
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() => {
+            if v < min || v > max {
+                let c = v.clamp(min, max);
+                notices.push(Notice::new(
+                    key,
+                    NoticeCode::OutOfRange,
+                    vec![
+                        ("key", Arg::text(key)),
+                        ("given", with_unit(v)),
+                        ("min", with_unit(min)),
+                        ("max", with_unit(max)),
+                        ("used", with_unit(c)),
+                    ],
+                ));
+                c
+            } else {
+                v
+            }
+        }
+        _ => {
+            notices.push(Notice::new(
+                key,
+                NoticeCode::NotNumber,
+                vec![
+                    ("key", Arg::text(key)),
+                    ("given", Arg::text(shorten(text))),
+                    ("used", with_unit(fallback)),
+                ],
+            ));
+            fallback
+        }
+    }
+}
+
+/// Keeps echoed input short in messages (it is shown as text, never as HTML).
+fn shorten(s: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in s.chars().enumerate() {
+        if i == 40 {
+            let _ = write!(out, "…");
+            break;
+        }
+        out.push(c);
+    }
+    out
+}

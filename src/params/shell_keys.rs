@@ -1,0 +1,46 @@
+//! The shell's own link keys: page state in the link that is not simulation state. The parser
+//! passes them over without a notice; the shell reads them from this list.
+
+/// Keys the page itself uses that are not simulation state (the shell's own link keys): the
+/// parser passes them over without a notice, and the shell reads them from this list.
+pub const SHELL_KEYS: &[ShellKey] = &[
+    ShellKey {
+        key: "embed",
+        help: "1: the page as a component of course material (fewer controls)",
+    },
+    ShellKey {
+        key: "explain",
+        help: "1: the explanation panel opens",
+    },
+    ShellKey {
+        key: "pin",
+        help: "a share-link query whose curves are drawn dotted for comparison",
+    },
+    ShellKey {
+        key: "contrast",
+        help: "1: high contrast (projector); 0: off even when the system asks for more contrast",
+    },
+    ShellKey {
+        key: "origin",
+        help: "a comma list of the origins whose pages may script the embedded lab by messages",
+    },
+    ShellKey {
+        key: "show",
+        help: "a comma list of the panels shown in embed mode (play, compare, export, explain, …)",
+    },
+    ShellKey {
+        key: "lock",
+        help: "a comma list of parameter keys the student cannot change (the host page still can)",
+    },
+    ShellKey {
+        key: "lang",
+        help: "the page's language (en, de, es, fr); without it the browser's preferred one",
+    },
+];
+
+/// A key of the page's own (not simulation state) that a link may carry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ShellKey {
+    pub key: &'static str,
+    pub help: &'static str,
+}
