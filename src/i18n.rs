@@ -256,30 +256,34 @@ pub fn english() -> Vec<(String, &'static str)> {
 
 /// A language's translations of the ids of [`english`]: a missing id reads in English.
 /// A few hundred texts, looked up a few dozen times per state: a list (no hashing code in the
-/// page's wasm).
+/// page's wasm). The views borrow their texts from it, so it owns them once (nothing leaks).
 #[derive(Clone, Debug, Default)]
 pub struct Catalogue {
-    texts: Vec<(String, &'static str)>,
+    texts: Vec<(String, String)>,
 }
+
+/// The catalogue of no translations: every text in English.
+pub static ENGLISH: Catalogue = Catalogue::empty();
 
 impl Catalogue {
     /// The catalogue of `pairs` (id, text); ids that are no table's are kept, never looked up.
-    /// The texts live as long as the page (a page loads one language once), so the views keep
-    /// their `&'static str` fields.
     pub fn new(pairs: impl IntoIterator<Item = (String, String)>) -> Catalogue {
-        let texts = pairs
-            .into_iter()
-            .map(|(k, v)| (k, &*Box::leak(v.into_boxed_str())))
-            .collect();
-        Catalogue { texts }
+        Catalogue {
+            texts: pairs.into_iter().collect(),
+        }
+    }
+
+    /// No translations (see [`ENGLISH`]).
+    pub const fn empty() -> Catalogue {
+        Catalogue { texts: Vec::new() }
     }
 
     /// The text of `id`, or `english` when the catalogue has none.
-    pub fn get(&self, id: &str, english: &'static str) -> &'static str {
+    pub fn get<'a>(&'a self, id: &str, english: &'a str) -> &'a str {
         self.texts
             .iter()
             .find(|(k, _)| k == id)
-            .map_or(english, |(_, t)| t)
+            .map_or(english, |(_, t)| t.as_str())
     }
 
     pub fn len(&self) -> usize {

@@ -297,12 +297,16 @@ fn every_view_asks_for_ids_the_catalogue_has_in_every_shape_and_test() {
     use tablet_crushing_lab::contact::{LoadTest, Shape};
     use tablet_crushing_lab::i18n::output_label_for;
     use tablet_crushing_lab::report::OUTPUTS;
-    use tablet_crushing_lab::views::{charts_in, spoken_in};
+    use tablet_crushing_lab::views::{charts_in, readouts, spoken_in, SpokenPart};
     let ids: BTreeSet<String> = english().into_iter().map(|(k, _)| k).collect();
-    let asked = std::cell::RefCell::new(Vec::new());
-    let tr = |id: &str, en: &'static str| -> &'static str {
-        asked.borrow_mut().push(id.to_string());
-        en
+    // Every id of the catalogue reads as itself in marks: a text the views show that is not
+    // marked was asked for under an id no catalogue has (it fell back to English).
+    let marked = Catalogue::new(ids.iter().map(|id| (id.clone(), format!("⟦{id}⟧"))));
+    let mut asked: Vec<String> = Vec::new();
+    let mut unmarked: Vec<String> = Vec::new();
+    let mut see = |text: &str| match text.strip_prefix('⟦').and_then(|t| t.strip_suffix('⟧')) {
+        Some(id) => asked.push(id.to_string()),
+        None => unmarked.push(text.to_string()),
     };
     for q in [
         "",
@@ -313,17 +317,34 @@ fn every_view_asks_for_ids_the_catalogue_has_in_every_shape_and_test() {
     ] {
         let (p, _) = parse_query(q);
         let out = compute(&p).unwrap();
-        charts_in(p.shape, p.yield_convention, p.effective_test(), &tr);
-        spoken_in(&out.state, &tr);
+        for c in charts_in(p.shape, p.yield_convention, p.effective_test(), &marked) {
+            see(c.caption);
+            see(c.x_label);
+            see(c.y_label);
+            c.series.iter().for_each(|s| see(s.label));
+        }
+        for part in spoken_in(&out.state, &marked) {
+            match part {
+                SpokenPart::Number { phrase, .. } => see(phrase),
+                SpokenPart::Text { text } => see(text),
+            }
+        }
+        for r in readouts(&out.state, &marked) {
+            see(r.label);
+            r.text.into_iter().for_each(&mut see);
+        }
     }
+    assert!(
+        unmarked.is_empty(),
+        "texts the views show without an id: {unmarked:?}"
+    );
     for o in OUTPUTS {
         for shape in Shape::ALL {
             for test in LoadTest::ALL {
-                asked.borrow_mut().push(output_label_for(o, shape, test).0);
+                asked.push(output_label_for(o, shape, test).0);
             }
         }
     }
-    let asked = asked.into_inner();
     assert!(asked
         .iter()
         .any(|id| id == "chart.radius.caption.diametral"));

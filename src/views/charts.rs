@@ -3,42 +3,46 @@
 
 use serde::Serialize;
 
-use super::Tr;
 use crate::contact::{LoadTest, Shape, YieldConvention};
-use crate::i18n::{chart_caption, chart_series, chart_y, CHART_X};
+use crate::i18n::{chart_caption, chart_series, chart_y, Catalogue, CHART_X, ENGLISH};
 use crate::report::{CHARTS, FORCE_AXIS_LABEL};
 
 /// A chart as drawn for one shape and convention: only the series that apply, labels resolved.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct ChartView {
+pub struct ChartView<'a> {
     pub id: &'static str,
-    pub caption: &'static str,
-    pub x_label: &'static str,
-    pub y_label: &'static str,
+    pub caption: &'a str,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
     pub overlay: &'static str,
-    pub series: Vec<SeriesView>,
+    pub series: Vec<SeriesView<'a>>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct SeriesView {
+pub struct SeriesView<'a> {
     pub curve: &'static str,
-    pub label: &'static str,
+    pub label: &'a str,
     pub role: &'static str,
     pub point: bool,
 }
 
 /// The charts for a shape, yield convention and test (spheres: pass [`LoadTest::Axial`]).
-pub fn charts(shape: Shape, convention: YieldConvention, test: LoadTest) -> Vec<ChartView> {
-    charts_in(shape, convention, test, &|_, en| en)
-}
-
-/// [`charts`] in the language of `tr`.
-pub fn charts_in(
+pub fn charts(
     shape: Shape,
     convention: YieldConvention,
     test: LoadTest,
-    tr: Tr,
-) -> Vec<ChartView> {
+) -> Vec<ChartView<'static>> {
+    charts_in(shape, convention, test, &ENGLISH)
+}
+
+/// [`charts`] in the language of `catalogue`.
+pub fn charts_in<'a>(
+    shape: Shape,
+    convention: YieldConvention,
+    test: LoadTest,
+    catalogue: &'a Catalogue,
+) -> Vec<ChartView<'a>> {
+    let tr = |id: &str, english: &'static str| -> &'a str { catalogue.get(id, english) };
     let diametral = test == LoadTest::Diametral && shape.is_round_tablet();
     let pick = |pair: (&'static str, &'static str)| match shape {
         Shape::Sphere | Shape::Biconvex => pair.0,

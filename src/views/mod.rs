@@ -1,12 +1,18 @@
-//! What the page shows, built natively from the state and the tables with the catalogue's texts:
-//! the spoken sentence and the charts' labels. Above the catalogue ([`crate::i18n`]), below the
-//! web shell, which only converts these views to JS values.
+//! What the page shows, built natively from the state and the tables with the catalogue passed
+//! in: the schema, the state's readouts, warnings and spoken sentence, the charts' labels and
+//! the curves. Above the catalogue ([`crate::i18n`]), below the web shell, which only converts
+//! these views to JS values; `cargo test` sees all of it (`tests/views.rs`).
 
 pub mod charts;
+pub mod curves;
+pub mod schema;
 pub mod spoken;
+pub mod state;
+pub mod warnings;
 
 pub use charts::{charts, charts_in, ChartView, SeriesView};
+pub use curves::{CurvesView, UnloadingView};
+pub use schema::{schema, Schema};
 pub use spoken::{spoken, spoken_in, SpokenPart};
-
-/// A translator: the text of a catalogue id ([`crate::i18n`]), or the English given.
-pub type Tr<'a> = &'a dyn Fn(&str, &'static str) -> &'static str;
+pub use state::{readouts, NoticeView, ReadoutView, StateView};
+pub use warnings::{flag_in, WarningView};

@@ -3,9 +3,8 @@
 
 use serde::Serialize;
 
-use super::Tr;
 use crate::contact::{LoadTest, Shape};
-use crate::i18n::{output_text, spoken_diametral, spoken_phrase, warning};
+use crate::i18n::{output_text, spoken_diametral, spoken_phrase, warning, Catalogue, ENGLISH};
 use crate::model::State;
 use crate::report::{Out, Spoken, OUTPUTS};
 
@@ -13,24 +12,25 @@ use crate::report::{Out, Spoken, OUTPUTS};
 /// phrase before it) or a text said as it is.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
-pub enum SpokenPart {
+pub enum SpokenPart<'a> {
     Number {
-        phrase: &'static str,
+        phrase: &'a str,
         key: String,
         unit: &'static str,
     },
     Text {
-        text: &'static str,
+        text: &'a str,
     },
 }
 
 /// The spoken sentence of a state, as parts (the page formats the numbers and joins them).
-pub fn spoken(state: &State) -> Vec<SpokenPart> {
-    spoken_in(state, &|_, en| en)
+pub fn spoken(state: &State) -> Vec<SpokenPart<'static>> {
+    spoken_in(state, &ENGLISH)
 }
 
-/// [`spoken`] in the language of `tr`.
-pub fn spoken_in(state: &State, tr: Tr) -> Vec<SpokenPart> {
+/// [`spoken`] in the language of `catalogue`.
+pub fn spoken_in<'a>(state: &State, catalogue: &'a Catalogue) -> Vec<SpokenPart<'a>> {
+    let tr = |id: &str, english: &'static str| -> &'a str { catalogue.get(id, english) };
     let mut parts = Vec::new();
     let mut spoken_keys = Vec::new();
     for o in OUTPUTS {

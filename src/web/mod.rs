@@ -6,20 +6,31 @@
 
 #[cfg(feature = "bench")]
 mod bench;
-mod dto;
 mod renderer;
 mod scene_material;
+
+use std::sync::{Mutex, MutexGuard};
 
 use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use crate::model;
+use crate::i18n::Catalogue;
 use crate::params::Notice;
 use crate::session::Session;
-use crate::text::NoticeCode;
-use dto::{NoticeView, OutputsView, ParamsView};
+use crate::text::{Arg, NoticeCode};
+use crate::views::{CurvesView, StateView, UnloadingView};
 use renderer::Renderer;
+
+/// The page's language, set by `Lab.setCatalogue` (a static call: the page sets it once for the
+/// class, before it reads the schema, which is static too). One owned value; the views borrow
+/// from it for the length of one call.
+static LANGUAGE: Mutex<Catalogue> = Mutex::new(Catalogue::empty());
+
+fn language() -> MutexGuard<'static, Catalogue> {
+    // A poisoned lock still holds a whole catalogue: the page's wasm aborts on panic anyway.
+    LANGUAGE.lock().unwrap_or_else(|e| e.into_inner())
+}
 
 /// A value as JS sees it; a failure is an exception in JS, never a silent `null`.
 fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
@@ -29,7 +40,7 @@ fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
 }
 
 /// `{ name: Float64Array, …, key }`: how series cross to the charts.
-fn float_arrays(fields: &[(&str, &[f64])], key: &str) -> Object {
+fn float_arrays(fields: &[(&'static str, &[f64])], key: &str) -> Object {
     let out = Object::new();
     for &(name, values) in fields {
         let _ = Reflect::set(&out, &name.into(), &Float64Array::from(values).into());
@@ -106,16 +117,16 @@ impl Lab {
                 .collect(),
             None => Vec::new(),
         };
-        let c = crate::i18n::Catalogue::new(pairs);
+        let c = Catalogue::new(pairs);
         let n = c.len();
-        dto::set_catalogue(c);
+        *language() = c;
         n
     }
 
     /// The tables the shell builds its controls and readouts from: parameter rows, groups,
     /// shell keys, output rows.
     pub fn schema() -> Result<JsValue, JsError> {
-        to_js(&dto::schema())
+        to_js(&crate::views::schema(&language()))
     }
 
     /// Why there is no 3D view, if there is none.
@@ -145,32 +156,19 @@ impl Lab {
     /// `{ params, outputs, readouts, spoken, query, notices, curves_key, unloading_key, webgl,
     /// webgl_error }`.
     pub fn state(&self) -> Result<JsValue, JsError> {
-        #[derive(serde::Serialize)]
-        struct View<'a> {
-            params: ParamsView<'a>,
-            outputs: OutputsView<'a>,
-            readouts: Vec<dto::ReadoutView>,
-            spoken: Vec<crate::views::SpokenPart>,
-            query: String,
-            notices: Vec<NoticeView>,
-            curves_key: String,
-            unloading_key: Option<String>,
-            webgl: bool,
-            webgl_error: Option<String>,
-        }
         let s = &self.session;
-        to_js(&View {
-            params: ParamsView(s.params()),
-            outputs: OutputsView(s.state()),
-            readouts: dto::readouts(s.state()),
-            spoken: crate::views::spoken_in(s.state(), &dto::tr),
-            query: s.params().to_query(),
-            notices: s.notices().iter().map(NoticeView::from).collect(),
-            curves_key: s.curves_key(),
-            unloading_key: s.unloading_key(),
-            webgl: self.renderer.is_some(),
-            webgl_error: self.webgl_error.clone(),
-        })
+        let catalogue = language();
+        let mut view = StateView::new(
+            s.params(),
+            s.state(),
+            s.notices(),
+            s.curves_key(),
+            s.unloading_key(),
+            &catalogue,
+        );
+        view.webgl = self.renderer.is_some();
+        view.webgl_error = self.webgl_error.clone();
+        to_js(&view)
     }
 
     /// The canonical share-link query of the current state.
@@ -182,37 +180,15 @@ impl Lab {
     /// them (`charts`), the force above which the laws are flagged and, if the curves could not
     /// be computed, the `notice` that says why.
     pub fn curves(&mut self) -> Result<JsValue, JsError> {
-        let p = self.session.params();
-        let charts = to_js(&crate::views::charts_in(
-            p.shape,
-            p.yield_convention,
-            p.effective_test(),
-            &dto::tr,
-        ))?;
-        let limit = {
-            let params = self.session.params().clone();
-            model::validity_limit_force_n(&params, self.session.curves())
-        };
+        // Computed first: a failure to compute them sets the notice.
+        self.session.curves();
         let notice = self.session.curves_notice().map(|n| n.message.clone());
-        let c = self.session.curves();
-        let out = float_arrays(&c.columns(), &c.key);
-        set(
-            &out,
-            "validity_limit_force_n",
-            limit.map_or(JsValue::NULL, JsValue::from_f64),
-        );
-        set(&out, "charts", charts);
-        // Diametral: where the curves end, for the chart's break marker (issue 14).
-        set(
-            &out,
-            "breaking_force_n",
-            c.breaking_force_n.map_or(JsValue::NULL, JsValue::from_f64),
-        );
-        set(
-            &out,
-            "notice",
-            notice.map_or(JsValue::NULL, |m| JsValue::from_str(&m)),
-        );
+        let params = self.session.params().clone();
+        let catalogue = language();
+        let view = CurvesView::new(&params, self.session.curves(), notice, &catalogue);
+        // The columns first, as typed arrays, then the view's other fields.
+        let out = float_arrays(&view.columns, view.key);
+        Object::assign(&out, &to_js(&view)?.unchecked_into());
         Ok(out.into())
     }
 
@@ -222,8 +198,8 @@ impl Lab {
     /// or for a cylinder (Eq. 1 retraces loading).
     #[wasm_bindgen(js_name = unloadingCurves)]
     pub fn unloading_curves(&mut self) -> JsValue {
-        match self.session.unloading_curves() {
-            Some(c) => float_arrays(&c.columns(), &c.key).into(),
+        match self.session.unloading_curves().map(UnloadingView::new) {
+            Some(view) => float_arrays(&view.columns, view.key).into(),
             None => JsValue::NULL,
         }
     }
@@ -353,10 +329,6 @@ impl Lab {
     }
 }
 
-fn set(obj: &Object, key: &str, value: JsValue) {
-    let _ = Reflect::set(obj, &key.into(), &value);
-}
-
 /// `{ … }` or `Object.create(null)`, from this realm or another (a course page's frame).
 fn is_plain(obj: &Object) -> bool {
     let proto = Object::get_prototype_of(obj);
@@ -399,7 +371,7 @@ fn pairs_of(partial: &JsValue) -> (Vec<(String, String)>, Vec<Notice>) {
             notices.push(Notice::new(
                 key.clone(),
                 NoticeCode::ValueType,
-                vec![("key", crate::i18n::Arg::text(key.clone()))],
+                vec![("key", Arg::text(key.clone()))],
             ));
             continue;
         };

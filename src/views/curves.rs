@@ -1,0 +1,63 @@
+//! The theory curves as the page reads them (`Lab.curves()`): the columns, the charts that draw
+//! them in the catalogue's language, the force above which the laws are flagged, the breaking
+//! force where the curves end, and the notice if they could not be computed.
+
+use serde::Serialize;
+
+use super::charts::{charts_in, ChartView};
+use crate::i18n::Catalogue;
+use crate::model::Curves;
+use crate::params::Params;
+
+/// The curves' one schema. The columns cross as typed arrays (the shell converts them, hence
+/// not serialised here); every other field as JSON, after them.
+#[derive(Serialize)]
+pub struct CurvesView<'a> {
+    #[serde(skip)]
+    pub columns: Vec<(&'static str, &'a [f64])>,
+    pub key: &'a str,
+    pub validity_limit_force_n: Option<f64>,
+    pub charts: Vec<ChartView<'a>>,
+    /// Diametral: where the curves end, for the chart's break marker (issue 14).
+    pub breaking_force_n: Option<f64>,
+    pub notice: Option<String>,
+}
+
+impl<'a> CurvesView<'a> {
+    /// The view of `curves` computed from `params`; `notice`: why they are empty, if they are.
+    pub fn new(
+        params: &Params,
+        curves: &'a Curves,
+        notice: Option<String>,
+        catalogue: &'a Catalogue,
+    ) -> CurvesView<'a> {
+        CurvesView {
+            columns: curves.columns().to_vec(),
+            key: &curves.key,
+            validity_limit_force_n: crate::model::validity_limit_force_n(params, curves),
+            charts: charts_in(
+                params.shape,
+                params.yield_convention,
+                params.effective_test(),
+                catalogue,
+            ),
+            breaking_force_n: curves.breaking_force_n,
+            notice,
+        }
+    }
+}
+
+/// The sphere's unloading branch (`Lab.unloadingCurves()`): its columns and key.
+pub struct UnloadingView<'a> {
+    pub columns: Vec<(&'static str, &'a [f64])>,
+    pub key: &'a str,
+}
+
+impl<'a> UnloadingView<'a> {
+    pub fn new(curves: &'a Curves) -> UnloadingView<'a> {
+        UnloadingView {
+            columns: curves.columns().to_vec(),
+            key: &curves.key,
+        }
+    }
+}

@@ -1,0 +1,168 @@
+//! The state as the page reads it (`Lab.state()`): the params under their URL keys, every
+//! output under its API key with the warnings, the readouts and the spoken sentence in the
+//! catalogue's language, the share-link query, the notices and the cache keys.
+
+use serde::ser::{SerializeMap, Serializer};
+use serde::Serialize;
+
+use super::schema::output_label;
+use super::spoken::{spoken_in, SpokenPart};
+use super::warnings::WarningView;
+use crate::i18n::{output_text, Catalogue};
+use crate::model::State;
+use crate::params::{Notice, Params, Value, PARAMS};
+use crate::report::{Out, Section, OUTPUTS};
+use crate::text::Args;
+
+/// `{ params, outputs, readouts, spoken, query, notices, curves_key, unloading_key, webgl,
+/// webgl_error }`: the one schema of the state.
+#[derive(Serialize)]
+pub struct StateView<'a> {
+    pub params: ParamsView<'a>,
+    pub outputs: OutputsView<'a>,
+    pub readouts: Vec<ReadoutView<'a>>,
+    pub spoken: Vec<SpokenPart<'a>>,
+    pub query: String,
+    pub notices: Vec<NoticeView>,
+    pub curves_key: String,
+    pub unloading_key: Option<String>,
+    /// Whether the page has a 3D view, and why not (set by the shell's renderer).
+    pub webgl: bool,
+    pub webgl_error: Option<String>,
+}
+
+impl<'a> StateView<'a> {
+    /// The view of `state` computed from `params`, with `notices`, in the language of
+    /// `catalogue`; `webgl` false until the caller says otherwise.
+    pub fn new(
+        params: &'a Params,
+        state: &'a State,
+        notices: &[Notice],
+        curves_key: String,
+        unloading_key: Option<String>,
+        catalogue: &'a Catalogue,
+    ) -> StateView<'a> {
+        StateView {
+            params: ParamsView(params),
+            outputs: OutputsView(state),
+            readouts: readouts(state, catalogue),
+            spoken: spoken_in(state, catalogue),
+            query: params.to_query(),
+            notices: notices.iter().map(NoticeView::from).collect(),
+            curves_key,
+            unloading_key,
+            webgl: false,
+            webgl_error: None,
+        }
+    }
+}
+
+/// Params under their URL keys, typed (numbers as numbers, toggles as booleans), in table order.
+pub struct ParamsView<'a>(pub &'a Params);
+
+impl Serialize for ParamsView<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(PARAMS.len()))?;
+        for s in PARAMS {
+            match s.get(self.0) {
+                Value::Number(v) => map.serialize_entry(s.key, &v)?,
+                Value::Choice(id) => map.serialize_entry(s.key, id)?,
+                Value::Toggle(b) => map.serialize_entry(s.key, &b)?,
+            }
+        }
+        map.end()
+    }
+}
+
+/// Every output under its API key; the coefficients nested as `coefficients`; the warnings.
+pub struct OutputsView<'a>(pub &'a State);
+
+struct Coefficients<'a>(&'a State);
+
+impl Serialize for Coefficients<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(None)?;
+        for o in OUTPUTS
+            .iter()
+            .filter(|o| o.section == Section::Coefficients)
+        {
+            map.serialize_entry(&o.key(), &(o.value)(self.0))?;
+        }
+        map.end()
+    }
+}
+
+impl Serialize for OutputsView<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let s = self.0;
+        let mut map = serializer.serialize_map(None)?;
+        for o in OUTPUTS
+            .iter()
+            .filter(|o| o.section != Section::Coefficients)
+        {
+            map.serialize_entry(&o.key(), &(o.value)(s))?;
+        }
+        map.serialize_entry("coefficients", &Coefficients(s))?;
+        // The batch's breaking forces and summary (issue 14), `null` without a batch.
+        map.serialize_entry("batch", &s.batch)?;
+        let warnings: Vec<WarningView> = s.warnings.iter().map(WarningView::from).collect();
+        map.serialize_entry("warnings", &warnings)?;
+        map.end()
+    }
+}
+
+/// A readout as the page lists it: the row's label for this shape and the value (its unit,
+/// digits, section and embed flag are the row's, in [`schema`]).
+#[derive(Serialize)]
+pub struct ReadoutView<'a> {
+    pub key: String,
+    pub label: &'a str,
+    /// A number, a text value's id, or `null` where undefined for this state.
+    pub value: Out,
+    /// How a text value reads (`elastic–plastic`); `null` for numbers.
+    pub text: Option<&'a str>,
+}
+
+/// The readouts of a state, in table order: the rows of the readout and coefficient sections
+/// that apply to its shape.
+pub fn readouts<'a>(s: &State, catalogue: &'a Catalogue) -> Vec<ReadoutView<'a>> {
+    let tr = |id: &str, english: &'static str| -> &'a str { catalogue.get(id, english) };
+    OUTPUTS
+        .iter()
+        .filter(|o| o.section != Section::Data && o.applies(s))
+        .map(|o| {
+            let value = (o.value)(s);
+            let text = match value {
+                Out::Text { id, label } => Some(tr(&output_text(o.name, id), label)),
+                Out::Flag { label, .. } => Some(tr(&output_text(o.name, label), label)),
+                _ => None,
+            };
+            ReadoutView {
+                key: o.key(),
+                label: output_label(o, s.shape, s.test, catalogue),
+                value,
+                text,
+            }
+        })
+        .collect()
+}
+
+#[derive(Serialize)]
+pub struct NoticeView {
+    pub key: String,
+    /// In English; the page says `notice.<code>` of its catalogue with `args`.
+    pub message: String,
+    pub code: &'static str,
+    pub args: Args,
+}
+
+impl From<&Notice> for NoticeView {
+    fn from(n: &Notice) -> Self {
+        NoticeView {
+            key: n.key.clone(),
+            message: n.message.clone(),
+            code: n.code.id(),
+            args: n.args.clone(),
+        }
+    }
+}
