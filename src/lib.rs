@@ -1,20 +1,24 @@
 //! Tablet Crushing Lab: a virtual tablet crushed between two platens.
 //!
-//! Module map (data flows one way: input → params → model → mesh and series → views):
+//! Module map, bottom up: each layer imports only from itself and the layers below, so data flows
+//! one way (input → params → model → report → views → the page). `tests/layers.rs` checks it
+//! against the layer table of `docs/architecture.md` and fails on an upward import or a cycle.
 //!
-//! - [`units`]: the unit system (mm, N, MPa = N/mm², N·mm) in one place.
-//! - [`contact`]: the contact laws (Hertz, Antonyuk elastic–plastic, Ahmat cylinder), Table 1
-//!   presets, validity warnings and sampled force–displacement series.
-//! - [`pde`]: the Bloor–Wilson biharmonic solver (Eqs. 7–15), boundary curves, OBJ polylines, the solid.
-//! - [`shape`]: contact state → boundary curves → PDE solution (sphere, cylinder; science.md §6).
-//! - [`mesh`]: a render-agnostic triangle mesh of the solid, with closedness and volume checks.
-//! - [`params`]: the one parameter table, validation with notices, and the URL query codec.
-//! - [`model`]: `compute(&Params) -> Output`, the one pure function the page calls.
-//! - [`i18n`]: the English catalogue of the tables' strings by id; notice templates and arguments.
-//! - [`outputs`]: the one output table (labels, units, formats, places) and the chart table.
-//! - [`session`]: the page's state machine (current params, caches, notices), natively tested.
-//! - `web` (wasm32 only): the wasm handle and the three-d renderer; the only module that names
-//!   web crates.
+//! 1. [`units`], [`text`]: the unit system; message arguments, templates, the notices' number
+//!    format and the notice codes (the leaf: it imports nothing of the crate).
+//! 2. [`contact`], [`pde`]: the contact laws (Hertz, Antonyuk, Thornton–Ning, Ahmat, the diametral
+//!    test, unloading), Table 1 presets, validity warnings (their data); the Bloor–Wilson solver.
+//! 3. [`shape`], [`mesh`]: contact state → boundary curves → PDE solution → a closed mesh.
+//! 4. [`params`]: the one parameter table, presets, the force-range policy, cross-field rules,
+//!    parsing with notices, the update merge and the URL query codec.
+//! 5. [`model`]: `compute(&Params) -> Output`, the one pure function the page calls.
+//! 6. [`report`]: the output table, the chart table and each validity warning's texts, in English.
+//! 7. [`i18n`]: the id of every text of the tables, and a language's `Catalogue`.
+//! 8. [`views`]: the schema, state, readouts, warnings, spoken sentence, charts and curves as the
+//!    page reads them, built natively with the catalogue passed in.
+//! 9. [`session`], [`export`]: the page's state machine (params, caches, notices); CSV, OBJ, STL.
+//! 10. `web` (wasm32 only): the wasm handle and the three-d renderer; it converts the views to JS
+//!     values and is the only module that names web crates.
 
 pub mod contact;
 pub mod export;

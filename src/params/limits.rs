@@ -58,12 +58,12 @@ fn force_bounds_n(params: &Params) -> (f64, f64) {
 }
 
 /// The largest force a typed, linked or scripted value may have for this material, in N
-/// ([`force_bounds_n`]).
+/// (`force_bounds_n`).
 pub fn force_limit_n(params: &Params) -> f64 {
     force_bounds_n(params).1
 }
 
-/// The slider's range of a material, whatever its forces ([`force_bounds_n`]).
+/// The slider's range of a material, whatever its forces (`force_bounds_n`).
 pub fn force_range_n(params: &Params) -> f64 {
     force_bounds_n(params).0
 }

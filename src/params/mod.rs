@@ -11,10 +11,10 @@
 //! replaced (clamped, or the default) and reported as a [`Notice`] the page shows. Nothing here
 //! fails: the worst input yields the default state and a list of notices.
 //!
-//! The folder, bottom up: [`table`] (the rows and their types), [`presets`] (Table 1's materials
-//! and the defaults), [`limits`] (the force-range policy), [`constraints`] (cross-field rules),
-//! [`parse`] (text → values with notices), [`update`] (a partial change merged over the current
-//! state) and [`query`] (the URL codec and the shell's own link keys).
+//! The folder, bottom up: `table.rs` (the rows and their types), `presets.rs` (Table 1's materials
+//! and the defaults), `limits.rs` (the force-range policy), `constraints.rs` (cross-field rules),
+//! `parse.rs` (text → values with notices), `update.rs` (a partial change merged over the current
+//! state) and `query.rs` (the URL codec and the shell's own link keys).
 
 mod constraints;
 mod limits;

@@ -128,7 +128,7 @@ pub struct Spec {
     /// Its value in a Table 1 preset: set for the material rows, which a newly chosen preset or
     /// shape replaces.
     pub preset: Option<fn(&Preset) -> Value>,
-    /// A force whose upper limit depends on the material ([`force_limit_n`]): parsed after the
+    /// A force whose upper limit depends on the material ([`super::force_limit_n`]): parsed after the
     /// material and the model, within `0 ..= force_limit_n`.
     pub force: bool,
     /// Left out of the share link while at this value: the value a link without the key
@@ -277,7 +277,7 @@ macro_rules! field {
     };
 }
 
-/// The parameter table. The force rows' upper limit is per material ([`force_limit_n`]); their
+/// The parameter table. The force rows' upper limit is per material ([`super::force_limit_n`]); their
 /// row's range is the widest allowed.
 pub const PARAMS: &[Spec] = &[
     Spec {

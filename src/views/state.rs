@@ -112,7 +112,7 @@ impl Serialize for OutputsView<'_> {
 }
 
 /// A readout as the page lists it: the row's label for this shape and the value (its unit,
-/// digits, section and embed flag are the row's, in [`schema`]).
+/// digits, section and embed flag are the row's, in [`super::schema::schema`]).
 #[derive(Serialize)]
 pub struct ReadoutView<'a> {
     pub key: String,
