@@ -11,229 +11,14 @@
 //! the page renders them in its language with numbers in its format ([`Arg`]). The URL, the
 //! scripting API and exports keep the canonical English text.
 
-use serde::Serialize;
-
 use crate::contact::{LoadTest, Regime, Shape, SphereModel, ValidityWarning, YieldConvention};
-use crate::outputs::{
+use crate::params::{Group, Kind, PARAMS};
+use crate::report::{
     ChartSpec, OutputSpec, Section, SeriesSpec, Spoken, CHARTS, FORCE_AXIS_LABEL, OUTPUTS,
 };
-use crate::params::{Group, Kind, PARAMS};
-
-/// An argument of a template: the page formats numbers in its language.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(untagged)]
-pub enum Arg {
-    /// Said as it is (an id, a key, echoed input, an error of a law).
-    Text(String),
-    /// A number, written shortest (`0.05806`, `1e-7`).
-    Number(f64),
-    /// A number with a fixed count of decimals (`20.2` %).
-    Fixed { number: f64, decimals: u8 },
-    /// A number with its unit (`1.5 MPa`).
-    Quantity { number: f64, unit: &'static str },
-}
-
-impl Arg {
-    pub fn text(s: impl Into<String>) -> Arg {
-        Arg::Text(s.into())
-    }
-
-    /// The argument in English (the canonical text of notices and exports).
-    pub fn english(&self) -> String {
-        match self {
-            Arg::Text(s) => s.clone(),
-            Arg::Number(v) => crate::params::notice_number(*v),
-            Arg::Fixed { number, decimals } => format!("{number:.*}", *decimals as usize),
-            Arg::Quantity { number, unit: "" } => crate::params::notice_number(*number),
-            Arg::Quantity { number, unit } => {
-                format!("{} {unit}", crate::params::notice_number(*number))
-            }
-        }
-    }
-}
-
-/// Named arguments of a template, in order; they cross to the page as `{ name: value }`.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Args(pub Vec<(&'static str, Arg)>);
-
-impl Args {
-    pub fn iter(&self) -> std::slice::Iter<'_, (&'static str, Arg)> {
-        self.0.iter()
-    }
-}
-
-impl From<Vec<(&'static str, Arg)>> for Args {
-    fn from(v: Vec<(&'static str, Arg)>) -> Args {
-        Args(v)
-    }
-}
-
-impl Serialize for Args {
-    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        use serde::ser::SerializeMap;
-        let mut map = serializer.serialize_map(Some(self.0.len()))?;
-        for (k, v) in &self.0 {
-            map.serialize_entry(k, v)?;
-        }
-        map.end()
-    }
-}
-
-/// Fills `{name}` placeholders of `template` with the arguments in English; an unknown
-/// placeholder stays as written. One pass, as the page's `fill`: an argument that echoes input
-/// such as `{used}` is not filled in again.
-pub fn render(template: &str, args: &Args) -> String {
-    let mut out = String::with_capacity(template.len());
-    let mut rest = template;
-    while let Some(open) = rest.find('{') {
-        out.push_str(&rest[..open]);
-        let after = &rest[open + 1..];
-        let arg = after.find('}').and_then(|close| {
-            let name = &after[..close];
-            let (_, arg) = args.iter().find(|(n, _)| *n == name)?;
-            Some((arg.english(), close))
-        });
-        match arg {
-            Some((text, close)) => {
-                out.push_str(&text);
-                rest = &after[close + 1..];
-            }
-            None => {
-                out.push('{');
-                rest = after;
-            }
-        }
-    }
-    out.push_str(rest);
-    out
-}
-
-/// The notice templates: a code (the catalogue id is `notice.<code>`) and its English text.
-pub const NOTICES: &[(&str, &str)] = &[
-    (
-        "malformed_kept",
-        "{key} = \"{given}\" is not a valid value; kept {kept}",
-    ),
-    (
-        "malformed_replaced",
-        "{key} = \"{given}\" is not a valid value; used the later {key} = {used}",
-    ),
-    ("unknown_keys", "ignored unknown parameter(s): {keys}"),
-    (
-        "preset_shape",
-        "preset {preset} is a {preset_shape}; shape={shape} was asked for, so its material is used for a {shape}",
-    ),
-    (
-        "whole_number",
-        "{key} = {given} must be a whole number; used {used}",
-    ),
-    (
-        "not_choice",
-        "{key} = \"{given}\" is not one of {allowed}; used {used}",
-    ),
-    ("not_toggle", "{key} = \"{given}\" is not 0 or 1; used {used}"),
-    (
-        "out_of_range",
-        "{key} = {given} is outside {min} … {max}; used {used}",
-    ),
-    (
-        "not_number",
-        "{key} = \"{given}\" is not a finite number; used {used}",
-    ),
-    (
-        "open_failed",
-        "{error}; opened with the default tablet instead",
-    ),
-    ("curves_failed", "{error}; the charts are empty"),
-    ("update_failed", "{error}; kept the previous state"),
-    (
-        "update_not_object",
-        "setParams expects an object such as { F: 2.5 }; nothing changed",
-    ),
-    ("value_type", "{key} must be a number or a string; ignored"),
-    (
-        "band_too_thick",
-        "band = {given} must be thinner than the tablet (h = {height}); used {used}",
-    ),
-    (
-        "band_too_thin",
-        "band = {given} is too thin for Pitt's fit in the diametral test; used {used}",
-    ),
-];
-
-/// The page's texts that the state chooses between ([`crate::views::applies`]): Play's sentences,
-/// the line under the readouts, the pinned curve's law, the energy line. Their one English home
-/// (the page receives them in its language from the state).
-pub const UI_TEXTS: &[(&str, &str)] = &[
-    (
-        "ui.play_ready",
-        "Ready: loads from 0 to the maximum force, then unloads.",
-    ),
-    (
-        "ui.play_ready_diametral",
-        "Ready: loads across the diameter from 0 to the maximum force.",
-    ),
-    (
-        "ui.play_unloaded_sphere",
-        "Unloaded: a residual displacement of {displacement} stays; the loop's area, {energy}, \
-         was absorbed.",
-    ),
-    (
-        "ui.play_unloaded_cylinder",
-        "Unloaded: the cylinder law is linear, so the tablet returned to its initial height.",
-    ),
-    (
-        "ui.play_unloaded_biconvex",
-        "Unloaded: the lab has no unloading law for a biconvex crown; it retraced its loading \
-         curve to the initial height.",
-    ),
-    (
-        "ui.play_broken",
-        "Broken at {force}: the tablet split along the loaded diameter.",
-    ),
-    (
-        "ui.play_holds",
-        "At the maximum force {force}, below the breaking force {breaking}: the tablet holds.",
-    ),
-    ("ui.pin_law_sphere", "{convention}"),
-    ("ui.pin_law_crown", "crown as a sphere, {convention}"),
-    ("ui.pin_law_cylinder", "Eq. 1"),
-    ("ui.pin_law_diametral", "diametral, Fell & Newton"),
-    ("ui.pin_law_diametral_biconvex", "diametral, Pitt et al."),
-    (
-        "ui.model_diametral_cylinder",
-        "Diametral test: Hertz line contact (approach after Johnson §5.6), tensile stress by \
-         Fell & Newton.",
-    ),
-    (
-        "ui.model_diametral_biconvex",
-        "Diametral test of a biconvex tablet: Hertz line contact on the band, tensile stress by \
-         the empirical fit of Pitt et al. (1988).",
-    ),
-    (
-        "ui.cylinder_law",
-        "Cylinder: Ahmat law, Eq. 1 (linear, no yield).",
-    ),
-    ("ui.yield_point", "Yield point: {description}"),
-    (
-        "ui.energy_loop",
-        "Hysteresis loop (shaded on the first chart): energy absorbed {energy}, residual \
-         displacement {residual}.",
-    ),
-    (
-        "ui.energy_would",
-        "Unloading from here would leave {residual} and absorb {energy} (Play a crush draws the \
-         loop).",
-    ),
-];
-
-/// The English template of a notice code ("" for an unknown code).
-pub fn notice_template(code: &str) -> &'static str {
-    NOTICES
-        .iter()
-        .find(|(c, _)| *c == code)
-        .map_or("", |(_, t)| t)
-}
+use crate::text::NoticeCode;
+// The message leaf's items, where the catalogue's users have always found them.
+pub use crate::text::{notice_template, render, Arg, Args};
 
 /// A unit that is a word ("cells") is translated; symbols (mm, MPa, °) are not.
 fn is_word(unit: &str) -> bool {
@@ -377,6 +162,72 @@ fn regimes() -> [Regime; 3] {
     all
 }
 
+/// The page's texts that the state chooses between ([`crate::views::applies`]): Play's sentences,
+/// the line under the readouts, the pinned curve's law, the energy line. Their one English home
+/// (the page receives them in its language from the state).
+pub const UI_TEXTS: &[(&str, &str)] = &[
+    (
+        "ui.play_ready",
+        "Ready: loads from 0 to the maximum force, then unloads.",
+    ),
+    (
+        "ui.play_ready_diametral",
+        "Ready: loads across the diameter from 0 to the maximum force.",
+    ),
+    (
+        "ui.play_unloaded_sphere",
+        "Unloaded: a residual displacement of {displacement} stays; the loop's area, {energy}, \
+         was absorbed.",
+    ),
+    (
+        "ui.play_unloaded_cylinder",
+        "Unloaded: the cylinder law is linear, so the tablet returned to its initial height.",
+    ),
+    (
+        "ui.play_unloaded_biconvex",
+        "Unloaded: the lab has no unloading law for a biconvex crown; it retraced its loading \
+         curve to the initial height.",
+    ),
+    (
+        "ui.play_broken",
+        "Broken at {force}: the tablet split along the loaded diameter.",
+    ),
+    (
+        "ui.play_holds",
+        "At the maximum force {force}, below the breaking force {breaking}: the tablet holds.",
+    ),
+    ("ui.pin_law_sphere", "{convention}"),
+    ("ui.pin_law_crown", "crown as a sphere, {convention}"),
+    ("ui.pin_law_cylinder", "Eq. 1"),
+    ("ui.pin_law_diametral", "diametral, Fell & Newton"),
+    ("ui.pin_law_diametral_biconvex", "diametral, Pitt et al."),
+    (
+        "ui.model_diametral_cylinder",
+        "Diametral test: Hertz line contact (approach after Johnson §5.6), tensile stress by \
+         Fell & Newton.",
+    ),
+    (
+        "ui.model_diametral_biconvex",
+        "Diametral test of a biconvex tablet: Hertz line contact on the band, tensile stress by \
+         the empirical fit of Pitt et al. (1988).",
+    ),
+    (
+        "ui.cylinder_law",
+        "Cylinder: Ahmat law, Eq. 1 (linear, no yield).",
+    ),
+    ("ui.yield_point", "Yield point: {description}"),
+    (
+        "ui.energy_loop",
+        "Hysteresis loop (shaded on the first chart): energy absorbed {energy}, residual \
+         displacement {residual}.",
+    ),
+    (
+        "ui.energy_would",
+        "Unloading from here would leave {residual} and absorb {energy} (Play a crush draws the \
+         loop).",
+    ),
+];
+
 /// Every translatable string of the Rust tables: (id, English), ids unique, in table order.
 pub fn english() -> Vec<(String, &'static str)> {
     let shapes = [Shape::Sphere, Shape::Cylinder];
@@ -425,17 +276,17 @@ pub fn english() -> Vec<(String, &'static str)> {
     for r in regimes() {
         add(
             output_text("regime", r.id()),
-            crate::outputs::regime_label(r),
+            crate::report::regime_label(r),
         );
     }
-    for b in crate::outputs::BRANCHES {
+    for b in crate::report::BRANCHES {
         add(output_text("branch", b), b);
     }
-    for b in crate::outputs::BROKEN_LABELS {
+    for b in crate::report::BROKEN_LABELS {
         add(output_text("broken", b), b);
     }
     for m in SphereModel::ALL {
-        add(output_text("law", m.id()), crate::outputs::law_label(m));
+        add(output_text("law", m.id()), crate::report::law_label(m));
     }
     for c in YieldConvention::ALL {
         add(
@@ -463,8 +314,8 @@ pub fn english() -> Vec<(String, &'static str)> {
             }
         }
     }
-    for (code, template) in NOTICES {
-        add(format!("notice.{code}"), template);
+    for code in NoticeCode::ALL {
+        add(format!("notice.{}", code.id()), code.template());
     }
     for (id, text) in UI_TEXTS {
         add(id.to_string(), text);
@@ -474,30 +325,34 @@ pub fn english() -> Vec<(String, &'static str)> {
 
 /// A language's translations of the ids of [`english`]: a missing id reads in English.
 /// A few hundred texts, looked up a few dozen times per state: a list (no hashing code in the
-/// page's wasm).
+/// page's wasm). The views borrow their texts from it, so it owns them once (nothing leaks).
 #[derive(Clone, Debug, Default)]
 pub struct Catalogue {
-    texts: Vec<(String, &'static str)>,
+    texts: Vec<(String, String)>,
 }
+
+/// The catalogue of no translations: every text in English.
+pub static ENGLISH: Catalogue = Catalogue::empty();
 
 impl Catalogue {
     /// The catalogue of `pairs` (id, text); ids that are no table's are kept, never looked up.
-    /// The texts live as long as the page (a page loads one language once), so the views keep
-    /// their `&'static str` fields.
     pub fn new(pairs: impl IntoIterator<Item = (String, String)>) -> Catalogue {
-        let texts = pairs
-            .into_iter()
-            .map(|(k, v)| (k, &*Box::leak(v.into_boxed_str())))
-            .collect();
-        Catalogue { texts }
+        Catalogue {
+            texts: pairs.into_iter().collect(),
+        }
+    }
+
+    /// No translations (see [`ENGLISH`]).
+    pub const fn empty() -> Catalogue {
+        Catalogue { texts: Vec::new() }
     }
 
     /// The text of `id`, or `english` when the catalogue has none.
-    pub fn get(&self, id: &str, english: &'static str) -> &'static str {
+    pub fn get<'a>(&'a self, id: &str, english: &'a str) -> &'a str {
         self.texts
             .iter()
             .find(|(k, _)| k == id)
-            .map_or(english, |(_, t)| t)
+            .map_or(english, |(_, t)| t.as_str())
     }
 
     pub fn len(&self) -> usize {

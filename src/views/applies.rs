@@ -12,9 +12,10 @@ use std::collections::BTreeMap;
 use serde::Serialize;
 
 use crate::contact::{LoadTest, Shape};
-use crate::i18n::{Arg, Args, Catalogue, UI_TEXTS};
+use crate::i18n::{Catalogue, UI_TEXTS};
 use crate::model::State;
 use crate::params::{spec, Params, Spec, PARAMS};
+use crate::text::{Arg, Args};
 use crate::units::Unit;
 
 /// A text of [`UI_TEXTS`] in the catalogue's language, `{name}`s still to fill from `args`.
@@ -40,7 +41,7 @@ impl Text {
 
     /// The text with its arguments in English number format (tests, the scripting API).
     pub fn render(&self) -> String {
-        crate::i18n::render(&self.template, &self.args)
+        crate::text::render(&self.template, &self.args)
     }
 }
 
