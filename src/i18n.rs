@@ -25,12 +25,15 @@ use crate::params::{Group, Kind, PARAMS};
 pub enum Arg {
     /// Said as it is (an id, a key, echoed input, an error of a law).
     Text(String),
-    /// A number, written shortest (`0.05806`, `1e-7`).
+    /// A number, to 4 significant digits (`0.05806`, `1e-7`).
     Number(f64),
     /// A number with a fixed count of decimals (`20.2` %).
     Fixed { number: f64, decimals: u8 },
     /// A number with its unit (`1.5 MPa`).
     Quantity { number: f64, unit: &'static str },
+    /// A number the user typed, echoed as typed (not rounded as the other numbers), with its
+    /// unit (`""` for none).
+    Typed { typed: f64, unit: &'static str },
 }
 
 impl Arg {
@@ -47,6 +50,10 @@ impl Arg {
             Arg::Quantity { number, unit: "" } => crate::params::notice_number(*number),
             Arg::Quantity { number, unit } => {
                 format!("{} {unit}", crate::params::notice_number(*number))
+            }
+            Arg::Typed { typed, unit: "" } => crate::params::typed_number(*typed),
+            Arg::Typed { typed, unit } => {
+                format!("{} {unit}", crate::params::typed_number(*typed))
             }
         }
     }

@@ -1117,8 +1117,22 @@ fn round_sig(x: f64, digits: i32) -> f64 {
     (x * p).round() / p
 }
 
-/// A number as a notice shows it: as the user would write it, never 300 digits long.
+/// A number as a notice shows it: 4 significant digits (`113.1`, `4.295e9`), so that no
+/// sentence carries a limit's 17 digits; the params keep the exact value.
 pub fn notice_number(v: f64) -> String {
+    // `{:.3e}` rounds to 4 significant digits in decimal; parsing back gives the shortest text.
+    let rounded = format!("{v:.3e}").parse::<f64>().unwrap_or(v);
+    // Exponent form from 1e6 on: written out, 4295000000 would read as 10 digits.
+    if rounded.abs() >= 1e6 {
+        format!("{rounded:e}")
+    } else {
+        typed_number(rounded)
+    }
+}
+
+/// A number the user typed, echoed as typed (the shortest text that reads back the same), never
+/// 300 digits long.
+pub fn typed_number(v: f64) -> String {
     let a = v.abs();
     if a != 0.0 && !(1e-6..1e15).contains(&a) {
         format!("{v:e}")
@@ -1274,7 +1288,13 @@ fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
             "band",
             "band_too_thick",
             vec![
-                ("given", mm(params.band_mm)),
+                (
+                    "given",
+                    Arg::Typed {
+                        typed: params.band_mm,
+                        unit: "mm",
+                    },
+                ),
                 ("height", mm(params.height_mm)),
                 ("used", mm(used)),
             ],
@@ -1295,7 +1315,16 @@ fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
         notices.push(Notice::new(
             "band",
             "band_too_thin",
-            vec![("given", mm(params.band_mm)), ("used", mm(used))],
+            vec![
+                (
+                    "given",
+                    Arg::Typed {
+                        typed: params.band_mm,
+                        unit: "mm",
+                    },
+                ),
+                ("used", mm(used)),
+            ],
         ));
         params.band_mm = used;
     }
@@ -1329,7 +1358,7 @@ fn parse_value(
                     "whole_number",
                     vec![
                         ("key", Arg::text(s.key)),
-                        ("given", Arg::Number(v)),
+                        ("given", Arg::Typed { typed: v, unit: "" }),
                         ("used", Arg::Number(r)),
                     ],
                 ));
@@ -1425,7 +1454,13 @@ fn parse_number_in(
                     "out_of_range",
                     vec![
                         ("key", Arg::text(key)),
-                        ("given", with_unit(v)),
+                        (
+                            "given",
+                            Arg::Typed {
+                                typed: v,
+                                unit: s.unit,
+                            },
+                        ),
                         ("min", with_unit(min)),
                         ("max", with_unit(max)),
                         ("used", with_unit(c)),

@@ -120,8 +120,8 @@ fn notices_carry_their_code_and_canonical_arguments() {
     let given = n[0].args.iter().find(|(k, _)| *k == "given").unwrap();
     assert_eq!(
         given.1,
-        Arg::Quantity {
-            number: 1e9,
+        Arg::Typed {
+            typed: 1e9,
             unit: "N"
         }
     );
@@ -390,4 +390,88 @@ fn an_echoed_placeholder_in_an_argument_is_not_filled_again() {
     );
     assert_eq!(render("{", &args), "{");
     assert_eq!(render("a {used", &args), "a {used");
+}
+
+/// Significant digits of each number in `text` (`113.1` → 4, `4295000000` → 10, `1.5e-7` → 2):
+/// leading zeros do not count, trailing zeros of a whole number written out do.
+fn significant_digit_counts(text: &str) -> Vec<usize> {
+    let mut counts = Vec::new();
+    let bytes: Vec<char> = text.chars().collect();
+    let mut i = 0;
+    while i < bytes.len() {
+        if !bytes[i].is_ascii_digit() {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == '.') {
+            i += 1;
+        }
+        let mantissa: String = bytes[start..i].iter().collect();
+        // Skip an exponent: it is not a significant digit.
+        if i < bytes.len() && bytes[i] == 'e' {
+            i += 1;
+            while i < bytes.len()
+                && (bytes[i] == '-' || bytes[i] == '+' || bytes[i].is_ascii_digit())
+            {
+                i += 1;
+            }
+        }
+        let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+        let mut significant = digits.trim_start_matches('0');
+        if mantissa.contains('.') {
+            significant = significant.trim_end_matches('0');
+        }
+        counts.push(significant.len());
+    }
+    counts
+}
+
+#[test]
+fn notice_numbers_show_four_significant_digits_and_the_params_keep_the_exact_value() {
+    // Diametral cylinder of the default 10 mm × 3 mm lactose tablet: F ≤ 113.097… N.
+    let (p, n) = parse_query("shape=cylinder&test=diametral&F=150");
+    assert_eq!(n.len(), 1, "{n:?}");
+    assert_eq!(
+        n[0].message, "F = 150 N is outside 0 N … 113.1 N; used 113.1 N",
+        "the sentence rounds"
+    );
+    assert!(
+        (p.force_n - 113.097_335_529_232_55).abs() < 1e-9,
+        "the params keep the exact limit: {}",
+        p.force_n
+    );
+    // What the user typed is echoed as typed, however long.
+    let (_, n) = parse_query("shape=cylinder&test=diametral&F=150.123456789");
+    assert!(
+        n[0].message.starts_with("F = 150.123456789 N is outside"),
+        "{}",
+        n[0].message
+    );
+    // Every other number of a notice has at most 6 significant digits (4 as written).
+    let links = [
+        "shape=cylinder&test=diametral&F=150",
+        "seed=99999999999",
+        "seed=12.5",
+        "E=1e9",
+        "E=0.000000123456789",
+        "nu=0.987654321",
+        "shape=biconvex&r=5&h=0.333333333&band=0.5",
+        "shape=biconvex&r=4.7777777&h=3.33333333&band=7",
+        "shape=biconvex&test=diametral&r=5&h=0.3&band=0.1",
+        "F=123456.789&shape=sphere",
+        "F=-0.33333333333",
+    ];
+    for q in links {
+        let (_, notices) = parse_query(q);
+        assert!(!notices.is_empty(), "{q}");
+        for notice in &notices {
+            for (name, arg) in notice.args.iter().filter(|(name, _)| *name != "given") {
+                let text = arg.english();
+                for digits in significant_digit_counts(&text) {
+                    assert!(digits <= 6, "{q}: {name} = {text} in {}", notice.message);
+                }
+            }
+        }
+    }
 }

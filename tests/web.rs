@@ -276,7 +276,7 @@ fn a_catalogue_puts_the_labels_into_the_language_and_leaves_the_api_canonical() 
         "modes = 2.5 must be a whole number; used 3"
     );
     assert_eq!(get(&notice, &["code"]).as_string().unwrap(), "whole_number");
-    assert_eq!(num(&notice, &["args", "given"]), 2.5);
+    assert_eq!(num(&notice, &["args", "given", "typed"]), 2.5);
     let curves = lab.curves().ok().unwrap();
     let charts = js_sys::Array::from(&get(&curves, &["charts"]));
     assert_eq!(

@@ -8,7 +8,7 @@
 // three (tests/e2e/i18n.test.mjs and tests/i18n.rs fail on a missing one). The URL, the scripting
 // API and the message API stay canonical: English ids, dot decimals.
 import { EN } from './i18n/en.js';
-import { setDecimalMark, formatNumber, formatFixed } from './format.js';
+import { setDecimalMark, formatNumber, formatFixed, localize } from './format.js';
 
 /** The languages offered, by their own names. */
 export const LANGUAGES = { en: 'English', de: 'Deutsch', es: 'Español', fr: 'Français' };
@@ -88,13 +88,16 @@ export const language = () => current.lang;
 /** The loaded catalogue (the core gets it too: Lab.setCatalogue). */
 export const catalogue = () => current.texts;
 
-/** An argument as the sentence shows it: numbers in the page's format. Pure but for the mark. */
+/** An argument as the sentence shows it: numbers in the page's format, to 4 significant digits
+ * as the core's English (src/params.rs notice_number); a number the user typed ({ typed, unit })
+ * as typed. Pure but for the mark. */
 export function formatArg(a) {
-  if (typeof a === 'number') return formatNumber(a, 6);
+  if (typeof a === 'number') return formatNumber(a, 4);
+  const withUnit = (n, unit) => (unit ? `${n} ${unit}` : n);
+  if (a && typeof a === 'object' && Number.isFinite(a.typed)) return withUnit(localize(String(a.typed)), a.unit);
   if (a && typeof a === 'object' && Number.isFinite(a.number)) {
     if (Number.isInteger(a.decimals)) return formatFixed(a.number, a.decimals);
-    const n = formatNumber(a.number, 6);
-    return a.unit ? `${n} ${a.unit}` : n;
+    return withUnit(formatNumber(a.number, 4), a.unit);
   }
   return a === null || a === undefined ? '' : String(a);
 }
