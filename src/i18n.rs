@@ -166,6 +166,10 @@ pub const NOTICES: &[(&str, &str)] = &[
         "band_too_thin",
         "band = {given} is too thin for Pitt's fit in the diametral test; used {used}",
     ),
+    (
+        "height_too_thin",
+        "h = {given} is too thin for Pitt's fit across D = {diameter} in the diametral test; used {used}",
+    ),
 ];
 
 /// The English template of a notice code ("" for an unknown code).

@@ -1278,55 +1278,100 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
     (params, notices)
 }
 
-/// A biconvex tablet's band must be thinner than the tablet: a band as thick as h or thicker is
-/// set to 2/3 of h (domes of h/6), with a notice.
+/// A biconvex tablet's band must be thinner than the tablet, and in the diametral test thick
+/// enough for Pitt's fit to give a stress. Each rule moves only the key that breaks it, with a
+/// notice: the band, or the height where no band thinner than the tablet would do.
 fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
-    if params.shape == Shape::Biconvex && params.band_mm >= params.height_mm {
-        let used = round_sig(params.height_mm * 2.0 / 3.0, 3);
-        let mm = |number: f64| Arg::Quantity { number, unit: "mm" };
+    if params.shape != Shape::Biconvex {
+        return;
+    }
+    let mm = |number: f64| Arg::Quantity { number, unit: "mm" };
+    // A band too thick is set to 2/3 of h (domes of h/6).
+    const BAND_FRACTION: f64 = 2.0 / 3.0;
+    let diameter_mm = 2.0 * params.radius_mm;
+    // Pitt's bracket (2.84 t/D − 0.126 t/W + 3.15 W/D + 0.01) needs W above its root W₀(D, t).
+    // Where even W = 0.9 h is not enough, the tablet is too thin for the fit whatever its band:
+    // h rises to where W = 2/3 h is enough, with 5 % to spare (3 digits round by ≤ 0.5 %).
+    if params.is_diametral() && params.height_mm <= Tablet::pitt_min_thickness_mm(diameter_mm, 0.9)
+    {
+        let target = Tablet::pitt_min_thickness_mm(diameter_mm, BAND_FRACTION) * 1.05;
+        let used = round_sig(target, 3);
         notices.push(Notice::new(
+            "h",
+            "height_too_thin",
+            vec![
+                (
+                    "given",
+                    Arg::Typed {
+                        typed: params.height_mm,
+                        unit: "mm",
+                    },
+                ),
+                ("diameter", mm(diameter_mm)),
+                ("used", mm(used)),
+            ],
+        ));
+        params.height_mm = used;
+    }
+    let (given, h) = (params.band_mm, params.height_mm);
+    let mut code = None;
+    if params.band_mm >= h {
+        params.band_mm = round_sig(h * BAND_FRACTION, 3);
+        code = Some("band_too_thick");
+    }
+    // A band too thin for the fit goes to the thin edge of the fitted range (W/D = 0.06), or past
+    // the bracket's root, below 2/3 h; or, where the root is above 2/3 h, halfway from it to h.
+    let geometry = params.tablet_geometry();
+    if params.is_diametral() && geometry.pitt_bracket().is_some_and(|k| k <= 0.0) {
+        let root = geometry.pitt_band_root_mm();
+        let cap = if root < 0.95 * BAND_FRACTION * h {
+            BAND_FRACTION * h
+        } else {
+            0.5 * (root + h)
+        };
+        let wanted = round_sig((0.06 * diameter_mm).max(1.5 * root), 3);
+        let rounded_cap = round_sig(cap, 3);
+        params.band_mm = if wanted < cap {
+            wanted
+        } else if rounded_cap > root && rounded_cap < h {
+            rounded_cap
+        } else {
+            cap
+        };
+        code = code.or(Some("band_too_thin"));
+    }
+    let used = params.band_mm;
+    match code {
+        Some("band_too_thick") => notices.push(Notice::new(
             "band",
             "band_too_thick",
             vec![
                 (
                     "given",
                     Arg::Typed {
-                        typed: params.band_mm,
+                        typed: given,
                         unit: "mm",
                     },
                 ),
-                ("height", mm(params.height_mm)),
+                ("height", mm(h)),
                 ("used", mm(used)),
             ],
-        ));
-        params.band_mm = used;
-    }
-    // Pitt's bracket (2.84 t/D − 0.126 t/W + 3.15 W/D + 0.01) turns ≤ 0 for a band this thin: the
-    // fit gives no stress, and the state could not be computed. The band goes to the thin edge
-    // of the fitted range (W/D = 0.06), or past the bracket's root, so the rest of the link holds.
-    let geometry = params.tablet_geometry();
-    if params.is_diametral() && geometry.pitt_bracket().is_some_and(|k| k <= 0.0) {
-        let (d, t) = (geometry.diameter_mm, geometry.thickness_mm);
-        // The bracket's root in W: (3.15/D) W² + (2.84 t/D + 0.01) W − 0.126 t = 0.
-        let (a, b, c) = (3.15 / d, 2.84 * t / d + 0.01, -0.126 * t);
-        let root = (-b + (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
-        let used = round_sig((0.06 * d).max(1.5 * root), 3).min(params.height_mm * 2.0 / 3.0);
-        let mm = |number: f64| Arg::Quantity { number, unit: "mm" };
-        notices.push(Notice::new(
+        )),
+        Some(code) => notices.push(Notice::new(
             "band",
-            "band_too_thin",
+            code,
             vec![
                 (
                     "given",
                     Arg::Typed {
-                        typed: params.band_mm,
+                        typed: given,
                         unit: "mm",
                     },
                 ),
                 ("used", mm(used)),
             ],
-        ));
-        params.band_mm = used;
+        )),
+        None => {}
     }
 }
 

@@ -98,6 +98,22 @@ impl Tablet {
             .map(|w| 2.84 * t / d - 0.126 * t / w + 3.15 * w / d + 0.01)
     }
 
+    /// The band W₀ (mm) at which Pitt's bracket is 0 for this D and t: the fit gives a stress
+    /// for W > W₀ only (the bracket grows with W). Bracket·W = (3.15/D) W² + (2.84 t/D + 0.01) W
+    /// − 0.126 t, a quadratic with one positive root.
+    pub fn pitt_band_root_mm(&self) -> f64 {
+        let (d, t) = (self.diameter_mm, self.thickness_mm);
+        let (a, b, c) = (3.15 / d, 2.84 * t / d + 0.01, -0.126 * t);
+        (-b + (b * b - 4.0 * a * c).sqrt()) / (2.0 * a)
+    }
+
+    /// The thickness t (mm) above which a band W = f·t has a positive Pitt bracket on a tablet
+    /// of diameter D: the bracket at W = f·t is (2.84 + 3.15 f) t/D − 0.126/f + 0.01.
+    pub fn pitt_min_thickness_mm(diameter_mm: f64, band_fraction: f64) -> f64 {
+        let f = band_fraction;
+        diameter_mm * (0.126 / f - 0.01) / (2.84 + 3.15 * f)
+    }
+
     /// σ_t per newton of force (1/mm²): Fell–Newton 2/(πDt), or Pitt 10/(πD² k). `None` when
     /// Pitt's bracket is ≤ 0 (a band so thin the fit has no meaning).
     pub fn tensile_stress_per_n(&self) -> Option<f64> {
