@@ -1257,6 +1257,7 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
         }
     }
     keep_band_inside(&mut params, &mut notices);
+    keep_tablet_in_batch(&mut params, &mut notices);
     let limit = force_limit_n(&params);
     params.force_n = default_force_n(&params);
     for s in PARAMS.iter().filter(later).filter(|s| s.force) {
@@ -1373,6 +1374,36 @@ fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
         )),
         None => {}
     }
+}
+
+/// The tablet under the platens is the nominal one (0) or one of the batch: `tablet ≤ batch`,
+/// else it is set to the batch's last, with a notice (the batch's range, not the row's).
+fn keep_tablet_in_batch(params: &mut Params, notices: &mut Vec<Notice>) {
+    if params.tablet <= params.batch {
+        return;
+    }
+    let number = |v: usize| Arg::Quantity {
+        number: v as f64,
+        unit: "",
+    };
+    notices.push(Notice::new(
+        "tablet",
+        "out_of_range",
+        vec![
+            ("key", Arg::text("tablet")),
+            (
+                "given",
+                Arg::Typed {
+                    typed: params.tablet as f64,
+                    unit: "",
+                },
+            ),
+            ("min", number(0)),
+            ("max", number(params.batch)),
+            ("used", number(params.batch)),
+        ],
+    ));
+    params.tablet = params.batch;
 }
 
 /// Parses one row's text into `params`, or keeps its value with a notice. `max`: the upper

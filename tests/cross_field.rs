@@ -3,7 +3,7 @@
 
 use proptest::prelude::*;
 use tablet_crushing_lab::model::compute;
-use tablet_crushing_lab::params::{parse_query, spec, Notice, Params};
+use tablet_crushing_lab::params::{parse_query, spec, update, Notice, Params};
 
 /// The link's keys that have no notice keep the value given, and the state computes.
 fn check_link(q: &str) -> Result<(Params, Vec<Notice>), String> {
@@ -49,7 +49,32 @@ fn a_tablet_too_thin_for_pitts_fit_with_any_band_moves_its_height() {
     assert_eq!(p.radius_mm, 50.0);
     // Raised to where W = 2/3 h is enough: t/D > 0.179/4.94 = 0.03623, so h > 3.623 mm, +5 %.
     assert_eq!(p.height_mm, 3.8);
-    assert!(notices.iter().any(|n| n.key == "h" && n.code == "height_too_thin"), "{notices:?}");
+    assert!(
+        notices
+            .iter()
+            .any(|n| n.key == "h" && n.code == "height_too_thin"),
+        "{notices:?}"
+    );
+}
+
+#[test]
+fn the_tablet_under_the_platens_is_one_of_the_batch() {
+    let (p, notices) = check_link("shape=cylinder&test=diametral&batch=3&tablet=5").unwrap();
+    assert_eq!((p.batch, p.tablet), (3, 3));
+    assert_eq!(notices.len(), 1, "{notices:?}");
+    assert_eq!(notices[0].key, "tablet");
+    assert_eq!(notices[0].message, "tablet = 5 is outside 0 … 3; used 3");
+    // Without a batch there is only the nominal tablet, 0.
+    let (p, notices) = check_link("shape=cylinder&test=diametral&batch=0&tablet=2").unwrap();
+    assert_eq!((p.batch, p.tablet), (0, 0));
+    assert_eq!(notices.len(), 1, "{notices:?}");
+    assert_eq!(notices[0].message, "tablet = 2 is outside 0 … 0; used 0");
+    // A smaller batch set from a control takes the tablet with it, and says so.
+    let (current, _) = parse_query("shape=cylinder&test=diametral&batch=10&tablet=7");
+    assert_eq!(current.tablet, 7);
+    let (p, notices) = update(&current, &[("batch".into(), "3".into())]);
+    assert_eq!((p.batch, p.tablet), (3, 3));
+    assert!(notices.iter().any(|n| n.key == "tablet"), "{notices:?}");
 }
 
 /// A value from 10^lo to 10^hi, written to 3 significant digits as a user would.
@@ -67,10 +92,15 @@ proptest! {
         r in typed(-2.0, 1.7),
         h in typed(-1.0, 1.7),
         band in typed(-2.0, 1.7),
+        batch in 0usize..=60,
+        tablet in 0usize..=60,
     ) {
-        let q = format!("shape={shape}&test={test}&r={r}&h={h}&band={band}");
-        if let Err(e) = check_link(&q) {
-            prop_assert!(false, "{}", e);
+        let q = format!(
+            "shape={shape}&test={test}&r={r}&h={h}&band={band}&batch={batch}&tablet={tablet}"
+        );
+        match check_link(&q) {
+            Ok((p, _)) => prop_assert!(p.tablet <= p.batch, "{}: {:?}", q, p),
+            Err(e) => prop_assert!(false, "{}", e),
         }
     }
 }
