@@ -198,7 +198,9 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
             Shape::Cylinder => cylinder_state(params)?,
         }
     };
-    state.batch = if params.shape.is_round_tablet() {
+    // The batch is the breaking-force test's (a sphere is always loaded axially): an axial
+    // state has none, so it offers no batch CSV either.
+    state.batch = if params.is_diametral() {
         Batch::test(
             &params.tablet_geometry(),
             params.tensile_strength_mpa,

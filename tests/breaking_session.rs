@@ -116,3 +116,22 @@ fn a_broken_tablet_is_shown_whole_even_with_the_cut_away() {
     let rel = s.mesh().enclosed_volume_mm3() / whole - 1.0;
     assert!(rel.abs() < 1e-3, "{rel}");
 }
+
+#[test]
+fn the_batch_is_computed_only_in_the_diametral_test_of_a_round_tablet() {
+    // The batch is the breaking-force test's: crushed across the diameter, in turn.
+    let diametral = Session::open("shape=cylinder&test=diametral&batch=3");
+    assert_eq!(diametral.state().batch.as_ref().map(|b| b.forces_n.len()), Some(3));
+    assert!(diametral.export_batch_csv().is_some());
+    // Loaded along the axis, a cylinder has no breaking force, so no batch and no batch CSV.
+    for q in [
+        "shape=cylinder&test=axial&batch=3",
+        "shape=biconvex&batch=3",
+        // The sphere is always loaded axially, whatever the link says.
+        "shape=sphere&test=diametral&batch=10",
+    ] {
+        let s = Session::open(q);
+        assert!(s.state().batch.is_none(), "{q}: {:?}", s.state().batch);
+        assert!(s.export_batch_csv().is_none(), "{q}");
+    }
+}
