@@ -380,7 +380,8 @@ pub struct DiametralPoint {
 /// The diametral test's numbers at force F (mm, MPa), for a tablet of `params`' geometry.
 pub fn diametral_point(params: &Params, force_n: f64) -> Option<DiametralPoint> {
     let tablet = params.tablet_geometry();
-    let e_star = params.youngs_modulus_mpa / (1.0 - params.poisson_ratio.powi(2));
+    let e_star =
+        crate::contact::effective_modulus_mpa(params.youngs_modulus_mpa, params.poisson_ratio);
     Some(DiametralPoint {
         approach_mm: tablet.approach_mm(params.youngs_modulus_mpa, params.poisson_ratio, force_n),
         half_width_mm: tablet.contact_half_width_mm(e_star, force_n),

@@ -121,7 +121,10 @@ fn a_broken_tablet_is_shown_whole_even_with_the_cut_away() {
 fn the_batch_is_computed_only_in_the_diametral_test_of_a_round_tablet() {
     // The batch is the breaking-force test's: crushed across the diameter, in turn.
     let diametral = Session::open("shape=cylinder&test=diametral&batch=3");
-    assert_eq!(diametral.state().batch.as_ref().map(|b| b.forces_n.len()), Some(3));
+    assert_eq!(
+        diametral.state().batch.as_ref().map(|b| b.forces_n.len()),
+        Some(3)
+    );
     assert!(diametral.export_batch_csv().is_some());
     // Loaded along the axis, a cylinder has no breaking force, so no batch and no batch CSV.
     for q in [

@@ -148,7 +148,7 @@ impl Tablet {
         if force_n <= 0.0 {
             return 0.0;
         }
-        let e_star = youngs_modulus_mpa / (1.0 - poisson_ratio * poisson_ratio);
+        let e_star = super::hertz::effective_modulus_mpa(youngs_modulus_mpa, poisson_ratio);
         let b = self.contact_half_width_mm(e_star, force_n);
         let r = 0.5 * self.diameter_mm;
         2.0 * force_n / (PI * self.contact_length_mm() * e_star) * (2.0 * (4.0 * r / b).ln() - 1.0)

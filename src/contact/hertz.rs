@@ -18,11 +18,13 @@
 //! References: Hertz (1882); Johnson, *Contact Mechanics*, CUP 1985, ch. 4; Ahmat et al. (≈2011)
 //! Eq. (2); reference/science.md §3.1.
 //!
-//! These helpers are crate-private and unvalidated: [`crate::contact::SphereLaw`] validates its
+//! `effective_modulus_mpa` is public (the diametral test's line contact needs E* too); the other
+//! helpers are crate-private and unvalidated: [`crate::contact::SphereLaw`] validates its
 //! inputs and calls them only with finite, non-negative arguments.
 
-/// E* = E/(1−γ²), science.md §1 (rigid platen).
-pub(crate) fn effective_modulus_mpa(youngs_modulus_mpa: f64, poisson_ratio: f64) -> f64 {
+/// E* = E/(1−γ²), science.md §1 (rigid platen): the one home of E*, for the sphere laws and
+/// the diametral test's line contact alike.
+pub fn effective_modulus_mpa(youngs_modulus_mpa: f64, poisson_ratio: f64) -> f64 {
     youngs_modulus_mpa / (1.0 - poisson_ratio * poisson_ratio)
 }
 

@@ -40,6 +40,7 @@ pub use ahmat::{CylinderLaw, CylinderMaterial, CylinderState, AHMAT_FIT_FACTOR};
 pub use antonyuk::YieldConvention;
 pub use diametral::{LoadTest, Tablet, PITT_BAND_RANGE, PITT_THICKNESS_RANGE, WIDE_CONTACT_LIMIT};
 pub use error::ContactError;
+pub use hertz::effective_modulus_mpa;
 pub use materials::{
     preset, Preset, Shape, DEFAULT_CYLINDER_HEIGHT_MM, PRESETS, TABLE1_TENSILE_STRENGTH_MPA,
     TYPICAL_TABLET_HEIGHT_MM,
