@@ -30,6 +30,7 @@ pub struct State {
     /// Sphere: total approach ω of the platens. Cylinder: platen stroke (positive = shortening).
     pub displacement_mm: f64,
     /// Sphere: Eq. 6, r_c = √(r_s ω). Cylinder: the radius of the top face from the PDE (Eq. 26).
+    /// Diametral: the Hertz line-contact half-width b at min(F, F_b) (its one output).
     pub contact_radius_mm: f64,
     /// Sphere: the contact radius implied by the force law, √(r_s ω / 2) (science.md §3.4).
     pub mechanical_contact_radius_mm: Option<f64>,
@@ -76,8 +77,6 @@ pub struct State {
     pub tablet_strength_mpa: Option<f64>,
     /// Diametral and F ≥ F_b.
     pub broken: bool,
-    /// Diametral: Hertz line-contact half-width b at min(F, F_b) (mm).
-    pub contact_half_width_mm: Option<f64>,
     /// The batch's breaking forces and summary, when `batch` > 0 (round tablets).
     pub batch: Option<Batch>,
 }
@@ -247,7 +246,6 @@ fn base_state(params: &Params, shape: &TabletShape) -> State {
         breaking_force_n: None,
         tablet_strength_mpa: None,
         broken: false,
-        contact_half_width_mm: None,
         batch: None,
     }
 }
@@ -421,7 +419,6 @@ fn diametral_state(params: &Params) -> Result<(State, TabletShape), ModelError> 
     state.breaking_force_n = Some(f_b);
     state.tablet_strength_mpa = Some(params.tablet_strength_mpa());
     state.broken = params.force_n >= f_b;
-    state.contact_half_width_mm = Some(point.half_width_mm);
     state.warnings = tablet.warnings(f, point.half_width_mm, params.micro_yield_strength_mpa);
     Ok((state, shape))
 }

@@ -397,12 +397,6 @@ pub const OUTPUTS: &[OutputSpec] = &[
             Out::maybe(s.breaking_force_n.filter(|_| s.broken))
         })
     }),
-    diametral(data(
-        "contact_half_width",
-        Unit::Mm,
-        "Contact half-width b",
-        |s| Out::maybe(s.contact_half_width_mm),
-    )),
     row("volume", Unit::Mm3, "Volume (PDE solid)", |s| {
         Out::Number(s.volume_mm3)
     }),

@@ -382,9 +382,26 @@ fn the_session_exports_the_batch_and_the_new_outputs() {
         "tensile_stress",
         "breaking_force",
         "broken",
-        "contact_half_width",
+        "contact_radius",
     ] {
         assert!(main.contains(&format!("# output,{key},")), "{key}");
     }
     assert!(Session::open("").export_batch_csv().is_none());
+}
+
+#[test]
+fn the_contact_half_width_is_one_output() {
+    // E = 3000 MPa, γ = 0.25: E* = 3000/(1 − 0.0625) = 3200 MPa; D = 10 mm (R = 5), t = 3 mm,
+    // F = 50 N < F_b = π·10·3·1.5/2 = 70.7 N. Hertz line contact (Johnson 1985, eq. 4.43):
+    // b = √(4FR/(πtE*)) = √(1000/(π·9600)) = 0.182091… mm.
+    let (p, notices) = parse_query("shape=cylinder&test=diametral&E=3000&nu=0.25&r=5&h=3&F=50");
+    assert!(notices.is_empty(), "{notices:?}");
+    let (s, _) = compute_state(&p).unwrap();
+    let b = (1000.0 / (PI * 9600.0)).sqrt();
+    let same: Vec<String> = OUTPUTS
+        .iter()
+        .filter(|o| matches!((o.value)(&s), Out::Number(v) if (v / b - 1.0).abs() < 1e-12))
+        .map(|o| o.key())
+        .collect();
+    assert_eq!(same, ["contact_radius_mm"], "b is one fact, one output");
 }

@@ -271,7 +271,7 @@ test('the exports carry the new columns: state CSV and the batch CSV', async () 
   s = await setParams(page, { F: s.outputs.breaking_force_n });
   const csv = parseCsv((await downloadOf(page, '[data-export="csv"]')).text);
   const all = [...csv.comments, csv.header.join(',')].join('\n');
-  for (const name of ['tensile_stress', 'breaking_force', 'broken', 'contact_half_width', 'law']) {
+  for (const name of ['tensile_stress', 'breaking_force', 'broken', 'contact_radius', 'law']) {
     assert.match(all, new RegExp(name), `${name} in the CSV`);
   }
   assert.ok(all.includes(String(s.outputs.breaking_force_n)) || all.includes(s.outputs.breaking_force_n.toPrecision(6)), 'F_b in the CSV');

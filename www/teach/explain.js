@@ -54,7 +54,7 @@ export function explainValues(o, p, lawLabel = id => id) {
     broken: o.broken ? WORDS.broken(fmt(o.broken_at_n ?? o.breaking_force_n, 'N')) : WORDS.intact,
     sigma: fmt(o.tensile_stress_mpa, 'MPa'),
     ts: fmt(o.tablet_strength_mpa, 'MPa'),
-    b: fmt(o.contact_half_width_mm, 'mm'),
+    b: fmt(o.contact_radius_mm, 'mm'),
     law: o.law ? lawLabel(o.law) : '–',
   };
 }
