@@ -164,15 +164,55 @@ fn rows_state_their_shapes_and_choices_consistently() {
 
 #[test]
 fn output_keys_are_unique_and_carry_their_unit_suffix() {
-    let mut keys: Vec<String> = OUTPUTS.iter().map(|o| o.key()).collect();
-    let n = keys.len();
-    keys.sort();
-    keys.dedup();
-    assert_eq!(keys.len(), n);
+    // `key()` is the name plus `unit.suffix()`, so the suffix is checked against the unit a
+    // reader sees (`symbol()`), spelled out here: a row whose unit and key disagree fails.
+    let suffix_of_symbol = |symbol: &str| match symbol {
+        "" => "",
+        "mm" => "_mm",
+        "mm³" => "_mm3",
+        "N" => "_n",
+        "N·mm" => "_nmm",
+        "MPa" => "_mpa",
+        other => panic!("a unit this test does not know: {other}"),
+    };
+    let mut seen = std::collections::BTreeSet::new();
     for o in OUTPUTS {
-        assert!(o.key().ends_with(o.unit.suffix()));
-        assert!(output(&o.key()).is_some());
+        let key = o.key();
+        assert!(seen.insert(key.clone()), "{key} twice");
+        assert_eq!(
+            key,
+            format!("{}{}", o.name, suffix_of_symbol(o.unit.symbol())),
+            "{key} in {}",
+            o.unit.symbol()
+        );
+        // A name carries no unit of its own (no `height_mm_mm`, no unitless `force_n`).
+        for suffix in ["_mm", "_mm3", "_n", "_nmm", "_mpa"] {
+            assert!(
+                !o.name.ends_with(suffix),
+                "{}: the name ends in {suffix}",
+                o.name
+            );
+        }
         assert!(!o.label.0.is_empty() && !o.label.1.is_empty(), "{}", o.name);
+    }
+    // Every key of the API is documented in the README's `outputs` paragraph (the coefficients
+    // by their family, `a_00z_mm` … `a_03z_mm`, `a_1x_at_1_mm`, …).
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let api = readme
+        .split("`outputs` holds")
+        .nth(1)
+        .and_then(|rest| rest.split("\n## ").next())
+        .expect("the README's outputs paragraph");
+    for o in OUTPUTS
+        .iter()
+        .filter(|o| o.section != Section::Coefficients)
+    {
+        assert!(
+            api.contains(&format!("`{}`", o.key())),
+            "the README's API section does not name {}",
+            o.key()
+        );
     }
 }
 
