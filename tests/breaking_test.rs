@@ -73,9 +73,19 @@ fn a_diametral_crush_breaks_at_pi_d_t_ts_over_two() {
 #[test]
 fn diametral_curves_end_at_the_breaking_force() {
     let (p, _) = parse_query("preset=mcc-typical&test=diametral");
+    // The preset's tablet: D = 10 mm, t = 3.5 mm, σ_t = 4 MPa. Fell & Newton (1970), σ_t =
+    // 2F/(πDt), so F_b = π·D·t·σ_t/2 = π·10·3.5·4/2 = 70π = 219.911… N.
+    assert_eq!(
+        (p.radius_mm, p.height_mm, p.tensile_strength_mpa),
+        (5.0, 3.5, 4.0)
+    );
+    let f_b_by_hand = 70.0 * PI;
     let c = compute_curves(&p).unwrap();
-    let f_b = p.breaking_force_n().unwrap();
-    assert_eq!(c.breaking_force_n, Some(f_b));
+    let f_b = c.breaking_force_n.unwrap();
+    assert!(
+        (f_b / f_b_by_hand - 1.0).abs() < 1e-14,
+        "{f_b} vs {f_b_by_hand}"
+    );
     assert_eq!(*c.force_n.last().unwrap(), f_b);
     assert_eq!(c.force_n[0], 0.0);
     for (name, col) in c.columns() {

@@ -322,8 +322,14 @@ fn the_batch_summary_is_that_of_its_tablets() {
     };
     let b = Batch::test(&tablet, 4.0, 10.0, 3, 10).unwrap();
     assert_eq!(b.forces_n.len(), 10);
+    // Each tablet breaks where Fell–Newton's σ_t = 2F/(πDt) reaches its strength σ:
+    // F_b = π·D·t·σ/2 = π·10·3.5·σ/2 = 17.5π·σ.
     for (f, s) in b.forces_n.iter().zip(&b.tensile_mpa) {
-        assert_eq!(Some(*f), tablet.breaking_force_n(*s));
+        let by_hand = 17.5 * PI * s;
+        assert!(
+            (f / by_hand - 1.0).abs() < 1e-14,
+            "{f} vs {by_hand} at σ = {s}"
+        );
     }
     let mean = b.forces_n.iter().sum::<f64>() / 10.0;
     assert!((b.mean_n - mean).abs() < 1e-12);
