@@ -60,6 +60,18 @@ test('bad values and unknown keys are listed in a notice and replaced by safe va
   await context.close();
 });
 
+test('a notice shows its numbers to 4 significant digits in the page\'s language; the state keeps them exact', async () => {
+  for (const [lang, limit] of [['en', '113.1'], ['de', '113,1']]) {
+    const { page, errors, context } = await open(env, `?shape=cylinder&test=diametral&F=150&lang=${lang}`);
+    const byKey = Object.fromEntries((await notices(page)).map(n => [n.key, n.text]));
+    assert.ok(byKey.F.startsWith('F = 150 N') && byKey.F.includes(`${limit} N`) && byKey.F.endsWith(`${limit} N`), `${lang}: ${byKey.F}`);
+    const { params } = await getState(page);
+    assert.ok(Math.abs(params.F - 113.09733552923255) < 1e-9, `the state keeps the exact limit: ${params.F}`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});
+
 test('markup in URL values and keys is shown as text, never inserted as HTML', async () => {
   const { page, errors, context } = await open(env);
   const dialogs = [];
