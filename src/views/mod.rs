@@ -1,0 +1,18 @@
+//! What the page shows, built natively from the state and the tables with the catalogue passed
+//! in: the schema, the state's readouts, warnings and spoken sentence, the charts' labels and
+//! the curves. Above the catalogue ([`crate::i18n`]), below the web shell, which only converts
+//! these views to JS values; `cargo test` sees all of it (`tests/views.rs`).
+
+pub mod charts;
+pub mod curves;
+pub mod schema;
+pub mod spoken;
+pub mod state;
+pub mod warnings;
+
+pub use charts::{charts, charts_in, ChartView, SeriesView};
+pub use curves::{CurvesView, UnloadingView};
+pub use schema::{schema, Schema};
+pub use spoken::{spoken, spoken_in, SpokenPart};
+pub use state::{readouts, NoticeView, ReadoutView, StateView};
+pub use warnings::{flag_in, WarningView};
