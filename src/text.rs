@@ -14,12 +14,15 @@ use serde::Serialize;
 pub enum Arg {
     /// Said as it is (an id, a key, echoed input, an error of a law).
     Text(String),
-    /// A number, written shortest (`0.05806`, `1e-7`).
+    /// A number, to 4 significant digits (`0.05806`, `1e-7`).
     Number(f64),
     /// A number with a fixed count of decimals (`20.2` %).
     Fixed { number: f64, decimals: u8 },
     /// A number with its unit (`1.5 MPa`).
     Quantity { number: f64, unit: &'static str },
+    /// A number the user typed, echoed as typed (not rounded as the other numbers), with its
+    /// unit (`""` for none).
+    Typed { typed: f64, unit: &'static str },
 }
 
 impl Arg {
@@ -35,6 +38,8 @@ impl Arg {
             Arg::Fixed { number, decimals } => format!("{number:.*}", *decimals as usize),
             Arg::Quantity { number, unit: "" } => notice_number(*number),
             Arg::Quantity { number, unit } => format!("{} {unit}", notice_number(*number)),
+            Arg::Typed { typed, unit: "" } => typed_number(*typed),
+            Arg::Typed { typed, unit } => format!("{} {unit}", typed_number(*typed)),
         }
     }
 }
@@ -104,8 +109,22 @@ pub fn round_sig(x: f64, digits: i32) -> f64 {
     (x * p).round() / p
 }
 
-/// A number as a notice shows it: as the user would write it, never 300 digits long.
+/// A number as a notice shows it: 4 significant digits (`113.1`, `4.295e9`), so that no
+/// sentence carries a limit's 17 digits; the params keep the exact value.
 pub fn notice_number(v: f64) -> String {
+    // `{:.3e}` rounds to 4 significant digits in decimal; parsing back gives the shortest text.
+    let rounded = format!("{v:.3e}").parse::<f64>().unwrap_or(v);
+    // Exponent form from 1e6 on: written out, 4295000000 would read as 10 digits.
+    if rounded.abs() >= 1e6 {
+        format!("{rounded:e}")
+    } else {
+        typed_number(rounded)
+    }
+}
+
+/// A number the user typed, echoed as typed (the shortest text that reads back the same), never
+/// 300 digits long.
+pub fn typed_number(v: f64) -> String {
     let a = v.abs();
     if a != 0.0 && !(1e-6..1e15).contains(&a) {
         format!("{v:e}")
@@ -169,6 +188,8 @@ notice_codes! {
         "band = {given} must be thinner than the tablet (h = {height}); used {used}";
     BandTooThin => "band_too_thin",
         "band = {given} is too thin for Pitt's fit in the diametral test; used {used}";
+    HeightTooThin => "height_too_thin",
+        "h = {given} is too thin for Pitt's fit across D = {diameter} in the diametral test; used {used}";
 }
 
 impl NoticeCode {

@@ -164,5 +164,8 @@ fn the_state_view_has_the_fields_the_page_reads() {
     assert_eq!(json["ui"]["batch_panel"], false);
     assert_eq!(json["ui"]["not_used"]["batch"], "shape");
     assert_eq!(json["ui"]["play"]["ready"]["id"], "ui.play_ready");
-    assert!(json["ui"]["topics"].as_array().unwrap().contains(&"yield".into()));
+    assert!(json["ui"]["topics"]
+        .as_array()
+        .unwrap()
+        .contains(&"yield".into()));
 }

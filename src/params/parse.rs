@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use crate::contact::{preset, Shape, PRESETS};
 use crate::text::{Arg, NoticeCode};
 
-use super::constraints::keep_band_inside;
+use super::constraints::{keep_band_inside, keep_tablet_in_batch};
 use super::limits::{default_force_n, force_limit_n};
 use super::presets::default_preset_for;
 use super::shell_keys::SHELL_KEYS;
@@ -120,6 +120,7 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
         }
     }
     keep_band_inside(&mut params, &mut notices);
+    keep_tablet_in_batch(&mut params, &mut notices);
     let limit = force_limit_n(&params);
     params.force_n = default_force_n(&params);
     for s in PARAMS.iter().filter(later).filter(|s| s.force) {
@@ -169,7 +170,7 @@ fn parse_value(
                     NoticeCode::WholeNumber,
                     vec![
                         ("key", Arg::text(s.key)),
-                        ("given", Arg::Number(v)),
+                        ("given", Arg::Typed { typed: v, unit: "" }),
                         ("used", Arg::Number(r)),
                     ],
                 ));
@@ -253,7 +254,13 @@ fn parse_number_in(
                     NoticeCode::OutOfRange,
                     vec![
                         ("key", Arg::text(key)),
-                        ("given", with_unit(v)),
+                        (
+                            "given",
+                            Arg::Typed {
+                                typed: v,
+                                unit: s.unit,
+                            },
+                        ),
                         ("min", with_unit(min)),
                         ("max", with_unit(max)),
                         ("used", with_unit(c)),

@@ -61,9 +61,9 @@ test('Play a crush in a diametral test: loads only, ends with the sentence the s
   const broken = { outputs: { broken: true, force_n: 50.48 }, ui: { play } };
   assert.equal(phaseText(0, intact, 50.48), 'Ready: loads across the diameter.');
   assert.match(phaseText(STEPS / 4, intact, 50.48), /^Loading: 20 N of 50\.48 N/);
-  // Broken before the maximum: the end sentence at once; its number in the page's format.
-  assert.equal(phaseText(STEPS / 4, broken, 50.48), 'Broken at 50.4721 N: split.');
-  assert.equal(phaseText(STEPS / 2, broken, 50.48), 'Broken at 50.4721 N: split.');
+  // Broken before the maximum: the end sentence at once; its number in the page's format (4 digits).
+  assert.equal(phaseText(STEPS / 4, broken, 50.48), 'Broken at 50.47 N: split.');
+  assert.equal(phaseText(STEPS / 2, broken, 50.48), 'Broken at 50.47 N: split.');
   // A crush that loads and unloads says the end sentence only at the end.
   const both = { outputs: { broken: false, force_n: 0, displacement_mm: 0.1 }, ui: { play: { ...play, loads_only: false, end: text('x', 'Unloaded.') } } };
   assert.match(phaseText(STEPS / 2, both, 10), /^At the maximum force/);
