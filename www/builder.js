@@ -5,7 +5,7 @@ import { PANELS, DEFAULT_PANELS, showList } from './panels.js';
 import { t, LANGUAGES } from './i18n.js';
 
 const PREVIEW_DELAY_MS = 400;
-export const DEFAULT_SIZE = { width: 800, height: 600 };
+const DEFAULT_SIZE = { width: 800, height: 600 };
 const SIZE_LIMITS = { width: [200, 4000], height: [150, 4000] };
 
 /** The embed link: the page at `base` with the state's `query`, embed=1, origin=, show=, lock=

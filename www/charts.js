@@ -28,7 +28,7 @@ const breakingLabel = state => state.readouts?.find(r => r.key === 'breaking_for
 
 /** A plot's height for width `w`: 0.6 × w within 140 … 220 px, or at most the container's CSS
  * `--chart-max-height` (px; the embed layout sets it so the first chart fits an 800 × 600 frame). */
-export function chartHeight(container, w) {
+function chartHeight(container, w) {
   const cap = parseFloat(getComputedStyle(container).getPropertyValue('--chart-max-height'));
   const h = Math.max(140, Math.min(220, w * 0.6));
   return Number.isFinite(cap) && cap > 0 ? Math.min(h, cap) : h;

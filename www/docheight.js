@@ -3,7 +3,7 @@
 // own height, so a frame would grow but never shrink back.
 
 /** The content's height in CSS pixels, rounded up. */
-export const documentHeight = () => Math.ceil(document.documentElement.getBoundingClientRect().height);
+const documentHeight = () => Math.ceil(document.documentElement.getBoundingClientRect().height);
 
 /** Watches the content's height: `current()`, and `on(fn)` calls `fn(height)` after each change. */
 export function watchHeight() {

@@ -121,7 +121,7 @@ export const noticeText = n => (n.code ? t(`notice.${n.code}`, n.args, n.message
 export const warningText = w => t(`warning.${w.id}.message`, w.args, w.message);
 
 /** An element's English as a template: its text, each child element a {1}, {2}, … Pure. */
-export function templateOf(element) {
+function templateOf(element) {
   let n = 0;
   return [...element.childNodes].map(c => (c.nodeType === 1 ? `{${++n}}` : c.textContent)).join('').replace(/\s+/g, ' ').trim();
 }
@@ -141,7 +141,7 @@ const ATTRS = ['title', 'aria-label'];
 let domEnglishCache = null;
 
 /** The static page's English: { id: template } of its data-i18n elements and attributes. */
-export function domEnglish(root = document) {
+function domEnglish(root = document) {
   if (domEnglishCache && root === document) return domEnglishCache;
   const out = {};
   for (const e of root.querySelectorAll('[data-i18n]')) out[e.dataset.i18n] = templateOf(e);

@@ -55,7 +55,7 @@ function showWarnings(list, warnings) {
 
 /** The line under the readouts: which law gives these numbers (a sphere law: its yield point).
  * Pure but for the page's language. */
-export function modelLine(o) {
+function modelLine(o) {
   if (o.breaking_force_n !== null && o.breaking_force_n !== undefined) {
     return t(o.shape === 'biconvex' ? 'ui.model_diametral_biconvex' : 'ui.model_diametral_cylinder');
   }

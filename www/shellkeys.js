@@ -13,14 +13,13 @@
 //   lang=de     the page's language (www/i18n.js); kept in links only when the link or the
 //               language menu chose it
 
-/** The keys this module reads: the Rust table SHELL_KEYS (src/params.rs) lists the same, so
- * that the parser passes them over; tests/e2e/onesource.test.mjs checks the two agree. */
-export const SHELL_KEY_NAMES = ['embed', 'explain', 'pin', 'contrast', 'origin', 'show', 'lock', 'lang'];
+// The Rust table SHELL_KEYS (src/params.rs) lists each key parseShellKeys reads, so that the
+// parser passes them over: tests/e2e/onesource.test.mjs records the keys it reads and checks.
 /** The keys a course author sets in the link: fixed for the page's life and kept in its links. */
 const AUTHOR_KEYS = ['origin', 'show', 'lock'];
 
 /** A comma list: its trimmed, non-empty items ([] for none). Pure. */
-export const commaList = text => (text || '').split(',').map(s => s.trim()).filter(Boolean);
+const commaList = text => (text || '').split(',').map(s => s.trim()).filter(Boolean);
 
 /** The shell keys of a link's query: `{ embed, explain, contrast, pin, origin, show, lock, lang }`;
  * `contrast` is null when the link does not say (the system preference decides); `origin`,

@@ -123,12 +123,18 @@ test('the shell reads its tables from the core', async () => {
   const { page, errors, context } = await open(env, '?preset=lactose-cylinder-4mm');
   const r = await page.evaluate(async () => {
     const { Lab } = await import('./www/pkg/tablet_crushing_lab.js');
-    const { SHELL_KEY_NAMES } = await import('./www/shellkeys.js');
+    const { parseShellKeys } = await import('./www/shellkeys.js');
+    // The keys parseShellKeys reads from a link, recorded as it reads them (not a list restated).
+    const read = new Set();
+    const { get, has } = URLSearchParams.prototype;
+    URLSearchParams.prototype.get = function (k) { read.add(k); return get.call(this, k); };
+    URLSearchParams.prototype.has = function (k) { read.add(k); return has.call(this, k); };
+    try { parseShellKeys('?embed=1&origin=a&show=b&lock=F'); } finally { Object.assign(URLSearchParams.prototype, { get, has }); }
     const schema = Lab.schema();
     const legends = [...document.querySelectorAll('#control-form legend')].map(l => l.textContent);
     const dimmed = [...document.querySelectorAll('#control-form .param.not-applicable')].map(e => e.dataset.key);
     return {
-      shell: SHELL_KEY_NAMES, rustShell: schema.shell_keys.map(k => k.key),
+      shell: [...read], rustShell: schema.shell_keys.map(k => k.key),
       legends, titles: schema.groups.filter(g => g.controls).map(g => g.title),
       // Not for a cylinder, or not for its axial test (the rows' `tests`).
       dimmed, notUsed: schema.params.filter(s => (!s.shapes.includes('cylinder') || (s.tests && !s.tests.includes('axial'))) && schema.groups.find(g => g.id === s.group).controls).map(s => s.key),
@@ -136,7 +142,9 @@ test('the shell reads its tables from the core', async () => {
       label: window.tabletSim.getState && document.querySelector('#out-regime').textContent,
     };
   });
-  assert.deepEqual([...r.shell].sort(), [...r.rustShell].sort(), 'the shell keys JS reads are the ones Rust lists');
+  // Both ways: a key only the page read would reach the parser as unknown; a key only Rust lists
+  // would be passed over and then read by nothing.
+  assert.deepEqual([...r.shell].sort(), [...r.rustShell].sort(), 'the shell keys the page reads from a link are the ones Rust passes over');
   assert.deepEqual(r.legends, r.titles);
   assert.deepEqual(r.dimmed.sort(), r.notUsed.sort(), 'the rows a cylinder in its axial test does not use are dimmed');
   assert.equal(r.dt, 'Platen stroke (shortening)');

@@ -15,7 +15,7 @@ import { tickValues } from '../charts.js';
 
 /** The panel's words, in the page's language (ids `ui.batch_*` of www/i18n/en.js). Counts and
  * the seed are passed as text: they are whole numbers, never written with a decimal mark. */
-export const TEXT = {
+const TEXT = {
   get title() { return t('ui.batch_title'); },
   get standard() { return t('ui.batch_standard'); },
   run: n => t('ui.batch_run', { n: String(n) }),

@@ -37,7 +37,7 @@ const WORDS = {
 };
 
 /** The texts of the [data-x] spans; `lawLabel` names a sphere law (the core's choice label). Pure. */
-export function explainValues(o, p, lawLabel = id => id) {
+function explainValues(o, p, lawLabel = id => id) {
   return {
     force: fmt(o.force_n, 'N'),
     omega: fmt(o.displacement_mm, 'mm'),

@@ -7,12 +7,12 @@ import { drawMarker } from '../chartmarks.js';
 import { showNotices } from '../notices.js';
 
 /** The file name stem for a state's params. Pure. */
-export function baseName(p) {
+function baseName(p) {
   return `tablet-${p.preset}-F${formatNumber(p.F).replace(/[^0-9a-z.+-]/gi, '_')}N${p.unload > 0 ? `-unloading-from-${formatNumber(p.unload)}N` : ''}`;
 }
 
 /** The batch CSV's file name stem: material, batch size and seed, which make the batch. Pure. */
-export function batchName(p) {
+function batchName(p) {
   return `tablet-${p.preset}-batch${p.batch}-seed${p.seed}`;
 }
 

@@ -2,7 +2,7 @@
 import { $ } from '../dom.js';
 
 /** Whether a key event's target takes typed text (the global keys leave it alone). */
-export function isTyping(t) {
+function isTyping(t) {
   return t instanceof HTMLElement && (t.isContentEditable || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT'
     || (t.tagName === 'INPUT' && !['range', 'checkbox', 'button'].includes(t.type)));
 }
