@@ -113,8 +113,13 @@ test('a failed export says so and downloads nothing', async () => {
   await page.waitForFunction(() => [...document.querySelectorAll('#notices li')].some(l => l.dataset.key === 'export'));
   const n = (await notices(page)).find(x => x.key === 'export');
   assert.match(n.text, /png-view export failed.*nothing was downloaded/);
-  await page.waitForTimeout(300);
-  assert.equal(downloads, 0);
+  // A download that does happen next, after the failed one: the browser reports downloads in
+  // order, so once it is here, one from the failed export would have been counted before it.
+  await page.evaluate(() => { delete HTMLCanvasElement.prototype.toBlob; });
+  const next = page.waitForEvent('download');
+  await page.click('[data-export="csv"]');
+  assert.match((await next).suggestedFilename(), /\.csv$/);
+  assert.equal(downloads, 1, 'only the export that worked downloaded');
   assert.deepEqual(errors, []);
   await context.close();
 });
