@@ -153,7 +153,9 @@ test('reduced motion: Play steps instead of animating', async () => {
   await page.fill('#play-max', '4');
   await page.dispatchEvent('#play-max', 'change');
   await page.click('#play-toggle');
-  await page.waitForTimeout(400);
+  // An animation would move the crush on each frame: three frames later it is still one step in.
+  await page.evaluate(() => new Promise(res => { let n = 0; const f = () => (++n < 3 ? requestAnimationFrame(f) : res()); requestAnimationFrame(f); }));
+  assert.notEqual(await page.$eval('#play-toggle', e => e.getAttribute('aria-pressed')), 'true', 'Play did not start an animation');
   const s = await getState(page);
   assert.ok(Math.abs(s.outputs.force_n - 4 * 10 / 40) < 1e-9, `one step of 1/8 cycle: ${s.outputs.force_n}`);
   assert.equal(await page.evaluate(() => window.tabletSim.crush.position), 10);
