@@ -147,11 +147,18 @@ test('messages from a window that is not the parent are ignored; malformed ones 
   const before = await lab.evaluate(() => window.tabletSim.getState());
   // The sibling frame (same origin as the host, but not the lab's parent) asks and is not answered.
   const other = await (await page.$('#other')).contentFrame();
+  // The lab's own listener runs before this one (added later), so once this one has seen both
+  // messages the lab has handled them (its handler is synchronous).
+  await lab.evaluate(() => { window.seen = []; addEventListener('message', e => window.seen.push(e.data?.id)); });
   await other.evaluate(() => {
     window.send({ type: 'tablet-sim', v: 1, id: 99, method: 'setParams', params: { F: 1 } });
     window.send({ type: 'tablet-sim', v: 1, id: 98, method: 'hello' });
   });
-  await sleep(1500);
+  await lab.waitForFunction(() => window.seen.includes(99) && window.seen.includes(98));
+  // A reply the lab posted to the sibling would come before this later reply to the host (the
+  // host and the sibling share one origin, so one event loop, and the lab posted it first).
+  const after = await postAndWait(page, { type: 'tablet-sim', v: 1, id: 100, method: 'getState' });
+  assert.ok(after?.data.result, 'the host is answered after the sibling');
   assert.deepEqual(await other.evaluate(() => window.replies), [], 'no reply to a sibling');
   assert.deepEqual(await lab.evaluate(() => window.tabletSim.getState()), before, 'state unchanged');
 
