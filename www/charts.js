@@ -34,6 +34,14 @@ function chartHeight(container, w) {
   return Number.isFinite(cap) && cap > 0 ? Math.min(h, cap) : h;
 }
 
+// Whether `v` lies on a plot scale's range (a relative 1e-9 of slack for rounding at its ends).
+const inRange = (scale, v) => {
+  const { min, max } = scale;
+  if (!Number.isFinite(min) || !Number.isFinite(max)) return true;
+  const slack = 1e-9 * Math.max(Math.abs(min), Math.abs(max), max - min);
+  return v >= min - slack && v <= max + slack;
+};
+
 export class Charts {
   constructor(containers, onForce) {
     this.onForce = onForce;
@@ -233,7 +241,10 @@ export class Charts {
           el.setAttribute('aria-hidden', 'true');
           u.over.append(el);
         }
-        const ok = Number.isFinite(p.x) && Number.isFinite(p.y);
+        // A point off the plotted range is not drawn: past a broken tablet's breaking force the
+        // curves end (the ✕ there marks where it broke), and an element placed beyond the plot
+        // would widen the page.
+        const ok = Number.isFinite(p.x) && Number.isFinite(p.y) && inRange(u.scales.x, p.x) && inRange(u.scales.y, p.y);
         el.hidden = !ok;
         if (!ok) return;
         const r = p.r || 5;

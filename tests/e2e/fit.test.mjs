@@ -1,0 +1,62 @@
+// The page fits its screen (issue 19): no state scrolls sideways at 390, 800 or 1400 px (a broken
+// tablet's current point was drawn past the chart's end; German readouts at 390 px pushed their
+// values off the page).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { start, open, getState, ARTIFACTS } from './harness.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.stop(); });
+
+const BROKEN = '?shape=cylinder&test=diametral&F=150';
+const WIDTHS = [390, 800, 1400];
+
+/** In the page: how far the document reaches past the viewport's width, and what reaches past. */
+const SIDEWAYS = () => {
+  const root = document.documentElement;
+  const past = [...document.querySelectorAll('body *')].filter(e => e.getBoundingClientRect().right > root.clientWidth + 0.5)
+    .slice(0, 5).map(e => `${e.tagName.toLowerCase()}${e.id ? '#' + e.id : ''}.${e.className}`);
+  return { scrollWidth: root.scrollWidth, clientWidth: root.clientWidth, past };
+};
+
+test('no state scrolls sideways at 390, 800 or 1400 px', async () => {
+  const states = ['', BROKEN, '?shape=biconvex&test=diametral&F=1e6', '?shape=cylinder&test=diametral&batch=10',
+    '?preset=kostrolith-sphere&F=5&unload=5', '?lang=de&shape=biconvex&test=diametral&F=500', '?lang=de&explain=1&shape=biconvex&test=diametral', '?F=1e6&E=1'];
+  for (const width of WIDTHS) {
+    const context = await env.browser.newContext({ viewport: { width, height: 844 } });
+    for (const q of states) {
+      const { page, errors } = await open(env, q, { context });
+      // After the charts' own layout: they size to their box on the frame after a resize.
+      await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const s = await page.evaluate(SIDEWAYS);
+      assert.ok(s.scrollWidth <= s.clientWidth, `${q || 'default'} at ${width} px: scrollWidth ${s.scrollWidth} > ${s.clientWidth}, past the edge: ${s.past}`);
+      assert.deepEqual(errors, []);
+      await page.close();
+    }
+    await context.close();
+  }
+});
+
+test('a broken tablet\'s current point stays in its chart: the ✕ at the breaking force marks where it broke', async () => {
+  const { page, errors, context } = await open(env, BROKEN, { viewport: { width: 1400, height: 900 } });
+  const s = await getState(page);
+  assert.equal(s.outputs.broken, true);
+  assert.ok(s.outputs.force_n > s.outputs.breaking_force_n * 1.5, 'the force is well past the breaking force');
+  const points = await page.$$eval('.chart-point', els => els.map(e => {
+    const p = e.getBoundingClientRect(), o = e.parentElement.getBoundingClientRect();
+    return { hidden: e.hidden, left: p.left, right: p.right, plotLeft: o.left, plotRight: o.right };
+  }));
+  assert.ok(points.length >= 3, 'a current point on each chart');
+  // A point drawn is in its plot (a marker's radius and rim past the edge at most).
+  for (const p of points.filter(q => !q.hidden)) assert.ok(p.right <= p.plotRight + 9 && p.left >= p.plotLeft - 9, JSON.stringify(p));
+  const sw = await page.evaluate(SIDEWAYS);
+  assert.ok(sw.scrollWidth <= sw.clientWidth, JSON.stringify(sw));
+  // Back below the breaking force, the point is drawn again, on the curve.
+  await page.evaluate(() => window.tabletSim.setParams({ F: 20 }));
+  assert.ok(await page.$$eval('.chart-point', els => els.length >= 3 && els.every(e => !e.hidden)), 'the points are back below F_b');
+  await page.screenshot({ path: join(ARTIFACTS, 'fit-broken-1400.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
