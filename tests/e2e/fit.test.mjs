@@ -1,6 +1,6 @@
 // The page fits its screen (issue 19): no state scrolls sideways at 390, 800 or 1400 px (a broken
 // tablet's current point was drawn past the chart's end; German readouts at 390 px pushed their
-// values off the page).
+// values off the page), and Play's maximum force is written and read in the page's decimal mark.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
@@ -57,6 +57,27 @@ test('a broken tablet\'s current point stays in its chart: the ✕ at the breaki
   await page.evaluate(() => window.tabletSim.setParams({ F: 20 }));
   assert.ok(await page.$$eval('.chart-point', els => els.length >= 3 && els.every(e => !e.hidden)), 'the points are back below F_b');
   await page.screenshot({ path: join(ARTIFACTS, 'fit-broken-1400.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('lang=de: Play\'s maximum force is written with a decimal comma and read in it', async () => {
+  const { page, errors, context } = await open(env, '?lang=de&shape=cylinder&test=diametral');
+  const fb = (await getState(page)).outputs.breaking_force_n;
+  const shown = await page.inputValue('#play-max');
+  assert.match(shown, /^\d+,\d+$/, `the breaking force rounded up, with a comma: ${shown}`);
+  assert.ok(Number(shown.replace(',', '.')) >= fb, `${shown} ≥ ${fb}`);
+  // A typed comma: the crush loads to 2.5 N.
+  await page.fill('#play-max', '2,5');
+  await page.dispatchEvent('#play-max', 'change');
+  await page.evaluate(() => window.tabletSim.crush.step(40));
+  assert.equal((await getState(page)).params.F, 2.5);
+  assert.equal(await page.inputValue('#play-max'), '2,5');
+  // A dot is read too, as in the other fields.
+  await page.fill('#play-max', '3.5');
+  await page.dispatchEvent('#play-max', 'change');
+  await page.evaluate(() => window.tabletSim.crush.step(40));
+  assert.equal((await getState(page)).params.F, 3.5);
   assert.deepEqual(errors, []);
   await context.close();
 });

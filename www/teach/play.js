@@ -2,8 +2,8 @@
 // only loads: it ends at F_max, broken if F_max reaches the breaking force). Each position is
 // a state reached by the shell's own path (app.apply({ F, unload })).
 import { $, setProp } from '../dom.js';
-import { formatValue as fmt } from '../format.js';
-import { t } from '../i18n.js';
+import { formatValue as fmt, localize } from '../format.js';
+import { t, canonicalNumber } from '../i18n.js';
 
 // Positions of the load–unload cycle: 0 … HALF loads to F_max, HALF … STEPS unloads to 0.
 export const STEPS = 80;
@@ -48,16 +48,20 @@ export function roundUp4(x) {
 
 const phaseOf = pos => (pos >= STEPS ? 'done' : pos === HALF ? 'max' : pos > HALF ? 'unloading' : pos > 0 ? 'loading' : 'ready');
 
+// The maximum force field is a text field in the page's decimal mark, as the parameters' typed
+// fields (www/controls.js): written with localize, read with canonicalNumber (a comma or a dot).
+const typedMax = maxInput => Number(canonicalNumber(maxInput.value));
+
 // The maximum force field accepts what the law does (up to outputs.force_limit_n, like a typed
 // force); empty or past the limit, it takes the current force (or half the slider's range).
 function syncMaxInput(maxInput, state) {
   const limit = state.outputs.force_limit_n;
-  setProp(maxInput, 'max', String(limit));
-  if (!(Number(maxInput.value) > 0) || Number(maxInput.value) > limit) {
+  const typed = typedMax(maxInput);
+  if (!(typed > 0) || typed > limit) {
     // A diametral test is crushed to its breaking force (rounded up, so it does break), unless
     // a maximum is typed.
     const f = loadsOnly(state.outputs) ? roundUp4(state.outputs.breaking_force_n) : state.params.F > 0 ? state.params.F : state.outputs.force_max_n / 2;
-    maxInput.value = String(Number(Math.min(f, limit).toPrecision(4)));
+    maxInput.value = localize(String(Number(Math.min(f, limit).toPrecision(4))));
   }
 }
 
@@ -105,7 +109,7 @@ export function createPlay(app) {
   let driving = false;
 
   function readMax() {
-    const v = Number(maxInput.value);
+    const v = typedMax(maxInput);
     const o = app.getState().outputs;
     fmax = Number.isFinite(v) && v > 0 ? Math.min(v, o.force_limit_n) : o.force_max_n / 2;
   }
