@@ -54,7 +54,8 @@ export class Controls {
 
   build(spec) {
     const id = `param-${spec.key}`;
-    const row = el('div', { class: `param param-${spec.kind}${spec.essential ? ' essential' : ''}`, 'data-key': spec.key });
+    // param-force: the platen force, the lab's main control (on a phone it stays on screen).
+    const row = el('div', { class: `param param-${spec.kind}${spec.essential ? ' essential' : ''}${spec.force ? ' param-force' : ''}`, 'data-key': spec.key });
     const unit = spec.unit ? ` (${spec.unit})` : '';
     const label = el('label', { for: id }, spec.label + unit);
     const help = el('small', { id: `${id}-help`, class: 'help' }, spec.help);

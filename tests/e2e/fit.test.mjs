@@ -1,6 +1,8 @@
 // The page fits its screen (issue 19): no state scrolls sideways at 390, 800 or 1400 px (a broken
 // tablet's current point was drawn past the chart's end; German readouts at 390 px pushed their
-// values off the page), and Play's maximum force is written and read in the page's decimal mark.
+// values off the page), the force control is on a phone's first screen and stays there while the
+// student scrolls to the readouts, and Play's maximum force is written and read in the page's
+// decimal mark.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
@@ -59,6 +61,44 @@ test('a broken tablet\'s current point stays in its chart: the ✕ at the breaki
   await page.screenshot({ path: join(ARTIFACTS, 'fit-broken-1400.png') });
   assert.deepEqual(errors, []);
   await context.close();
+});
+
+/** In the page: the force slider's box and whether a press at its centre reaches it. */
+const FORCE = () => {
+  const s = document.getElementById('param-F');
+  const r = s.getBoundingClientRect();
+  const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+  return { top: r.top, bottom: r.bottom, width: r.width, reached: hit === s, innerHeight };
+};
+
+test('on a 390 × 844 phone the force slider is on the first screen and stays reachable down to the readouts', async () => {
+  for (const q of ['', BROKEN]) {
+    const { page, errors, context } = await open(env, q, { viewport: { width: 390, height: 844 }, context: await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true }) });
+    const first = await page.evaluate(FORCE);
+    assert.equal(await page.evaluate(() => scrollY), 0);
+    assert.ok(first.top >= 0 && first.bottom <= 844, `${q || 'default'}: the slider at ${first.top}…${first.bottom} px, on the first 844 px`);
+    assert.ok(first.width >= 150 && first.reached, `${q || 'default'}: a usable slider, not covered: ${JSON.stringify(first)}`);
+    if (!q) await page.screenshot({ path: join(ARTIFACTS, 'fit-phone-first-screen.png') });
+    // Down at the readouts: the slider is still on screen, and it still works.
+    await page.evaluate(() => document.querySelector('.readouts').scrollIntoView({ block: 'start' }));
+    const down = await page.evaluate(FORCE);
+    assert.ok(await page.evaluate(() => scrollY) > 844, 'scrolled past the first screen');
+    assert.ok(down.top >= 0 && down.bottom <= down.innerHeight && down.reached, `at the readouts: ${JSON.stringify(down)}`);
+    // The readouts' heading is not under it.
+    const heading = await page.$eval('.readouts h2', h => { const r = h.getBoundingClientRect(); return document.elementFromPoint(r.left + 5, r.top + r.height / 2) === h; });
+    assert.ok(heading, 'the readouts heading is visible, not covered');
+    const F0 = (await getState(page)).params.F;
+    await page.focus('#param-F');
+    await page.keyboard.press('ArrowLeft');
+    assert.ok((await getState(page)).params.F < F0, 'the force moves from there');
+    if (!q) await page.screenshot({ path: join(ARTIFACTS, 'fit-phone-readouts.png') });
+    // The end of the page can be scrolled clear of it.
+    await page.evaluate(() => scrollTo(0, document.documentElement.scrollHeight));
+    const last = await page.evaluate(() => { const f = document.querySelector('.foot'); const r = f.getBoundingClientRect(); return document.elementFromPoint(r.left + 5, r.bottom - 3)?.closest('.foot') === f; });
+    assert.ok(last, 'the footer is not hidden under the force control');
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
 });
 
 test('lang=de: Play\'s maximum force is written with a decimal comma and read in it', async () => {
