@@ -5,8 +5,13 @@
 // Firefox and WebKit). The keys, kinds, ranges and choices come from the page's own schema
 // (Lab.schema(), the Rust tables), so a key added later is fuzzed too.
 // After every step: no page or console error; every output finite or flagged by a warning; every
-// bad value named in a notice; the page answers (the time is printed, not asserted: load varies);
-// every 8th step and at the end, the link reopens with identical outputs. Memory, after the steps:
+// bad value named in a notice, and no number in a notice longer than 6 significant digits; no
+// batch control (the batch panel, its CSV, an undimmed diametral-only row) in an axial state (a
+// sphere is always loaded axially; a cylinder or biconvex tablet unless test=diametral); the page
+// answers (the time is printed, not asserted: load varies); every 8th step and at the end, the
+// link reopens with identical outputs. Each link opened (a random one, or the page's own when it
+// reopens) does not scroll sideways at 390, 800 or 1400 px (in a frame of that width, WebKitGTK's
+// window being at least 447 px wide). Memory, after the steps:
 // 300 changes on one page leave its DOM node count as it was (every engine) and the JS heap after
 // a garbage collection within 2 MB (Chromium: performance.memory; the others do not expose one).
 import { describe, test, before, after } from 'node:test';
@@ -110,19 +115,76 @@ function randomQuery(r, schema) {
 const KEYS = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '[', ']', '{', '}', '+', '-', '.', ',', 'Home', 'End', 'PageUp', 'PageDown', 'Escape', '?', 'p'];
 const FOCUS = ['#param-F', '#view', '#copy-link', '#param-E', '#param-yield', '#play-progress', 'body'];
 
-/** In the page: the invariants that do not depend on the step. */
-const CHECK = () => {
+/** In the page: the invariants that do not depend on the step. `diametralOnly`: the keys of the
+ * schema's rows for the diametral test only. */
+const CHECK = (diametralOnly = []) => {
   const s = window.tabletSim.getState();
   const flagged = new Set(s.outputs.warnings.flatMap(w => w.concerns));
   const unflagged = Object.entries(s.outputs).filter(([k, v]) => typeof v === 'number' && !Number.isFinite(v) && !flagged.has(k)).map(([k]) => k);
+  // Written out here, not read from the page: a sphere is always loaded axially.
+  const axial = s.params.shape === 'sphere' || s.params.test !== 'diametral';
+  const shown = e => Boolean(e) && !e.closest('[hidden]') && e.getClientRects().length > 0;
+  const batchShown = !axial ? [] : [
+    ...['#batch', '[data-export="batch-csv"]'].filter(sel => shown(document.querySelector(sel))),
+    ...diametralOnly.filter(k => { const row = document.querySelector(`#control-form .param[data-key="${k}"]`); return shown(row) && !row.classList.contains('not-applicable'); }).map(k => `undimmed ${k}`),
+  ];
+  // Significant digits of each number in a notice (a mantissa's digits, leading zeros and an
+  // integer's trailing zeros not counted); a decimal comma is a mark where the page writes one.
+  // Not in a quoted text: a value that is no number is echoed as it came ("…" cuts it short).
+  const unquoted = text => text.replace(/["„“«‘][^"“”»’]*["“”»’]/g, '""');
+  const longNumbers = [...document.querySelectorAll('#notices li')].flatMap(li => (unquoted(li.textContent).match(/\d+(?:[.,]\d+)*(?:e[-+]?\d+)?/gi) || [])
+    .filter(n => {
+      const mantissa = n.split(/e/i)[0];
+      const digits = /[.,]/.test(mantissa) ? mantissa.replace(/[.,]/g, '').replace(/^0+/, '') : mantissa.replace(/^0+/, '').replace(/0+$/, '');
+      return digits.length > 6;
+    }).map(n => `${n} in "${li.textContent.slice(0, 160)}"`));
   return {
     unflagged,
+    batchShown,
+    state: `shape=${s.params.shape} test=${s.params.test} batch=${s.params.batch}`,
+    longNumbers,
     // Markup from a value or key, inserted as HTML (never: it is shown as text).
     injected: document.querySelectorAll('img[src="x"], b.fuzz').length,
     nodes: document.getElementsByTagName('*').length,
     notices: [...document.querySelectorAll('#notices li[data-key]')].map(l => ({ key: l.dataset.key, text: l.textContent })),
     fatal: document.getElementById('fatal').hidden ? null : document.getElementById('fatal').textContent,
   };
+};
+
+const WIDTHS = [390, 800, 1400];
+
+/** In the page: its link (`query`) in a frame of each width of `widths` × 844 px (one load, then
+ * resized); returns, per width, how far the frame's page reaches past its width. */
+const SIDEWAYS_IN_FRAME = async ({ query, widths }) => {
+  const frame = document.createElement('iframe');
+  frame.title = 'fuzz width check';
+  frame.style.cssText = `position: absolute; left: 0; top: 0; border: 0; width: ${widths[0]}px; height: 844px;`;
+  document.body.append(frame);
+  const end = Date.now() + 25000;
+  const frames = w => new Promise(r => w.requestAnimationFrame(() => w.requestAnimationFrame(() => r())));
+  try {
+    frame.src = `${location.pathname}${query}`;
+    for (;;) {
+      const d = frame.contentDocument;
+      const view = d?.getElementById('view');
+      if (d?.body?.dataset.ready === '1' && view && (Number(view.dataset.frames || 0) > 0 || view.hidden)) break;
+      if (d?.getElementById('fatal')?.hidden === false) return { fatal: d.getElementById('fatal').textContent };
+      if (Date.now() > end) return { timeout: true };
+      await new Promise(r => setTimeout(r, 50));
+    }
+    const out = [];
+    for (const width of widths) {
+      frame.style.width = `${width}px`;
+      // After the resize: the page's ResizeObserver resizes the charts, drawn on the next frame.
+      await frames(frame.contentWindow);
+      const root = frame.contentDocument.documentElement;
+      out.push({ width, scrollWidth: Math.max(root.scrollWidth, frame.contentDocument.body.scrollWidth), clientWidth: root.clientWidth,
+        past: [...frame.contentDocument.querySelectorAll('body *')].filter(e => e.getBoundingClientRect().right > root.clientWidth + 0.5).slice(0, 3).map(e => `${e.tagName.toLowerCase()}${e.id ? '#' + e.id : ''}.${e.className}`).join(' ') });
+    }
+    return { out };
+  } finally {
+    frame.remove();
+  }
 };
 
 /** The page's outputs, and those of a fresh Lab made from its link (the codec, without a reload). */
@@ -146,9 +208,21 @@ for (const engine of engines()) {
       let step = 0, what = 'open';
       const fail = msg => assert.fail(`${engine.name} fuzz seed ${SEED}, step ${step} (${what}): ${msg}\n  replay: FUZZ_SEED=${SEED} FUZZ_STEPS=${step + 1} E2E_ENGINES=${engine.name}`);
       const heap = () => page.evaluate(() => { if (window.gc) window.gc(); return performance.memory?.usedJSHeapSize ?? null; });
+      const sideways = [];
+      // The link at each width; every overflow is noted and failed at the end (all of them listed).
+      const checkWidths = async query => {
+        const r = await page.evaluate(SIDEWAYS_IN_FRAME, { query, widths: WIDTHS });
+        if (r.fatal) fail(`fatal in a ${WIDTHS[0]} px frame: ${r.fatal}`);
+        if (r.timeout) fail('the link did not open in a frame');
+        for (const m of r.out) if (m.scrollWidth > m.clientWidth) sideways.push(`step ${step}: ${query.slice(0, 200)} at ${m.width} px: scrollWidth ${m.scrollWidth} > ${m.clientWidth} (${m.past})`);
+      };
+      const batchFailures = [];
+      const numberFailures = [];
       try {
         const schema = await page.evaluate(async () => (await import('/www/pkg/tablet_crushing_lab.js')).Lab.schema());
         assert.ok(schema.params.length > 10, 'the schema has its parameter rows');
+        const diametralOnly = schema.params.filter(p => p.tests && !p.tests.includes('axial')).map(p => p.key);
+        assert.ok(diametralOnly.length > 0, 'the schema has rows for the diametral test only');
         for (step = 0; step < STEPS; step++) {
           const kind = r.pick(['set', 'set', 'set', 'query', 'keys', 'drag', 'notobject']);
           let bad = [];
@@ -186,6 +260,7 @@ for (const engine of engines()) {
             for (const k of q.bad) {
               if (!shown.some(n => n.key === k || n.text.includes(k))) fail(`no notice names ${k}: ${JSON.stringify(shown).slice(0, 600)}`);
             }
+            await checkWidths(q.query);
           } else if (kind === 'keys') {
             const target = r.pick(FOCUS);
             const keys = Array.from({ length: 1 + r.int(5) }, () => r.pick(KEYS));
@@ -210,12 +285,18 @@ for (const engine of engines()) {
           const t0 = Date.now();
           await page.evaluate(() => new Promise(res => requestAnimationFrame(() => res())));
           times.push({ ms: Date.now() - t0, what });
-          const c = await page.evaluate(CHECK);
+          // The batch panel's module loads with the first state that shows it (www/teach.js): once
+          // it is loaded here too, the page's own import has shown its state (its reaction first).
+          await page.evaluate(() => import('/www/teach/batch.js').then(() => new Promise(res => requestAnimationFrame(() => res())), () => null));
+          const c = await page.evaluate(CHECK, diametralOnly);
           const errors = await page.errors();
           if (errors.length) fail(`errors: ${errors.join(' | ').slice(0, 1000)}`);
           if (c.fatal) fail(`fatal: ${c.fatal}`);
           if (c.unflagged.length) fail(`non-finite outputs without a warning: ${c.unflagged}`);
           if (c.injected) fail(`${c.injected} elements made from fuzzed markup`);
+          // Noted and failed at the end, so that one run lists each of them (with its step).
+          if (c.batchShown.length) batchFailures.push(`step ${step} (${what.slice(0, 160)}): ${c.state}: ${c.batchShown.join(', ')}`);
+          if (c.longNumbers.length) numberFailures.push(`step ${step} (${what.slice(0, 160)}): ${c.longNumbers.join('; ')}`);
           if (step % 8 === 7 || step === STEPS - 1) {
             await href(page);
             const inPage = await page.evaluate(REOPENED_IN_PAGE);
@@ -228,6 +309,7 @@ for (const engine of engines()) {
             try { assert.deepEqual(after.outputs, before.outputs); } catch (e) { fail(`reopened outputs differ: ${e.message.slice(0, 800)}`); }
             const errs = await page.errors();
             if (errs.length) fail(`errors on reopening: ${errs.join(' | ').slice(0, 1000)}`);
+            await checkWidths(new URL(link).search);
           }
         }
         // Flat memory: 300 changes on one page, back to where they started, leave the DOM as it was
@@ -237,7 +319,14 @@ for (const engine of engines()) {
         const loop = n => page.evaluate(k => {
           for (let i = 0; i < k; i++) window.tabletSim.setParams({ F: 1 + (i % 7), yield: i % 2 ? 'paper' : 'continuous', E: i % 3 ? 'bad' : 500 + i });
           window.tabletSim.setParams({ preset: 'lactose-sphere', F: 1 });
-          return new Promise(res => setTimeout(res, 600));
+          // What a change leaves to do later, done: the link written and the frame it asked for
+          // drawn (the DOM itself is updated within setParams).
+          const view = document.getElementById('view');
+          const drawn = Number(view.dataset.frames || 0);
+          return new Promise(res => {
+            const done = () => (!document.body.dataset.urlPending && (view.hidden || Number(view.dataset.frames || 0) > drawn) ? res() : requestAnimationFrame(done));
+            requestAnimationFrame(done);
+          });
         }, n);
         await loop(50);
         memory.push({ nodes: (await page.evaluate(CHECK)).nodes, heap: await heap() });
@@ -251,6 +340,10 @@ for (const engine of engines()) {
       }
       assert.equal(memory[1].nodes, memory[0].nodes, `DOM nodes ${memory[0].nodes} → ${memory[1].nodes} over 300 changes`);
       if (memory[0].heap) assert.ok(memory[1].heap - memory[0].heap < 2e6, `JS heap ${memory[0].heap} → ${memory[1].heap} over 300 changes`);
+      const replay = `replay: FUZZ_SEED=${SEED} FUZZ_STEPS=${STEPS} E2E_ENGINES=${engine.name}`;
+      const found = [['batch controls in an axial state', batchFailures], ['sideways scroll', sideways], ['notice numbers over 6 significant digits', numberFailures]]
+        .filter(([, list]) => list.length).map(([what, list]) => `${what} (${list.length}):\n    ${list.join('\n    ')}`);
+      assert.deepEqual(found, [], `${engine.name} fuzz seed ${SEED} (${replay}):\n  ${found.join('\n  ')}`);
     });
   });
 }
