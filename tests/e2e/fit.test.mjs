@@ -27,7 +27,9 @@ test('no state scrolls sideways at 390, 800 or 1400 px', async () => {
   const states = ['', BROKEN, '?shape=biconvex&test=diametral&F=1e6', '?shape=cylinder&test=diametral&batch=10',
     '?preset=kostrolith-sphere&F=5&unload=5', '?lang=de&shape=biconvex&test=diametral&F=500', '?lang=de&explain=1&shape=biconvex&test=diametral', '?F=1e6&E=1',
     // A readout with a flag after its value (found by the fuzzer: 449 px wide at 390 px).
-    '?shape=biconvex&r=1.7459524931413684&h=3&F=424.428'];
+    '?shape=biconvex&r=1.7459524931413684&h=3&F=424.428',
+    // A notice quoting a long run of digits (found by the fuzzer in WebKit: 479 px at 390 px).
+    `?test=axial&sy=${'9'.repeat(400)}`];
   for (const width of WIDTHS) {
     const context = await env.browser.newContext({ viewport: { width, height: 844 } });
     for (const q of states) {
