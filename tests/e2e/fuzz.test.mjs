@@ -117,7 +117,7 @@ const FOCUS = ['#param-F', '#view', '#copy-link', '#param-E', '#param-yield', '#
 
 /** In the page: the invariants that do not depend on the step. `diametralOnly`: the keys of the
  * schema's rows for the diametral test only. */
-const CHECK = (diametralOnly = []) => {
+const CHECK = diametralOnly => {
   const s = window.tabletSim.getState();
   const flagged = new Set(s.outputs.warnings.flatMap(w => w.concerns));
   const unflagged = Object.entries(s.outputs).filter(([k, v]) => typeof v === 'number' && !Number.isFinite(v) && !flagged.has(k)).map(([k]) => k);
@@ -126,7 +126,8 @@ const CHECK = (diametralOnly = []) => {
   const shown = e => Boolean(e) && !e.closest('[hidden]') && e.getClientRects().length > 0;
   const batchShown = !axial ? [] : [
     ...['#batch', '[data-export="batch-csv"]'].filter(sel => shown(document.querySelector(sel))),
-    ...diametralOnly.filter(k => { const row = document.querySelector(`#control-form .param[data-key="${k}"]`); return shown(row) && !row.classList.contains('not-applicable'); }).map(k => `undimmed ${k}`),
+    // (WebDriver passes a missing argument as null.)
+    ...(diametralOnly || []).filter(k => { const row = document.querySelector(`#control-form .param[data-key="${k}"]`); return shown(row) && !row.classList.contains('not-applicable'); }).map(k => `undimmed ${k}`),
   ];
   // Significant digits of each number in a notice (a mantissa's digits, leading zeros and an
   // integer's trailing zeros not counted); a decimal comma is a mark where the page writes one.
