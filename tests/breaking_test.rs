@@ -5,10 +5,11 @@
 use std::f64::consts::PI;
 use tablet_crushing_lab::contact::{LoadTest, Shape, SphereLaw, SphereModel, YieldConvention};
 use tablet_crushing_lab::model::{compute_curves, compute_state};
-use tablet_crushing_lab::outputs::{self, Out, SpokenPart, OUTPUTS};
 use tablet_crushing_lab::params::{parse_query, update, PARAMS};
+use tablet_crushing_lab::report::{Out, OUTPUTS};
 use tablet_crushing_lab::session::Session;
 use tablet_crushing_lab::shape::{biconvex_shape, biconvex_volume_mm3, BiconvexShapeInput};
+use tablet_crushing_lab::views::{self, SpokenPart};
 
 fn pairs(kv: &[(&str, String)]) -> Vec<(String, String)> {
     kv.iter().map(|(k, v)| (k.to_string(), v.clone())).collect()
@@ -54,13 +55,13 @@ fn a_diametral_crush_breaks_at_pi_d_t_ts_over_two() {
     assert!((past.tensile_stress_mpa.unwrap() / 1.5 - 1.0).abs() < 1e-14);
     // The sentence says "broken at … N" only once broken.
     let says_broken = |s| {
-        outputs::spoken(s).iter().any(|x| {
+        views::spoken(s).iter().any(|x| {
             matches!(x, SpokenPart::Number { phrase: "broken at", key, .. } if key == "broken_at_n")
         })
     };
     assert!(says_broken(&broken) && !says_broken(&below));
     // The contact half-width is said instead of a contact radius, the approach instead of a stroke.
-    let phrases: Vec<&str> = outputs::spoken(&below)
+    let phrases: Vec<&str> = views::spoken(&below)
         .iter()
         .filter_map(|x| match x {
             SpokenPart::Number { phrase, .. } => Some(*phrase),
@@ -73,9 +74,19 @@ fn a_diametral_crush_breaks_at_pi_d_t_ts_over_two() {
 #[test]
 fn diametral_curves_end_at_the_breaking_force() {
     let (p, _) = parse_query("preset=mcc-typical&test=diametral");
+    // The preset's tablet: D = 10 mm, t = 3.5 mm, σ_t = 4 MPa. Fell & Newton (1970), σ_t =
+    // 2F/(πDt), so F_b = π·D·t·σ_t/2 = π·10·3.5·4/2 = 70π = 219.911… N.
+    assert_eq!(
+        (p.radius_mm, p.height_mm, p.tensile_strength_mpa),
+        (5.0, 3.5, 4.0)
+    );
+    let f_b_by_hand = 70.0 * PI;
     let c = compute_curves(&p).unwrap();
-    let f_b = p.breaking_force_n().unwrap();
-    assert_eq!(c.breaking_force_n, Some(f_b));
+    let f_b = c.breaking_force_n.unwrap();
+    assert!(
+        (f_b / f_b_by_hand - 1.0).abs() < 1e-14,
+        "{f_b} vs {f_b_by_hand}"
+    );
     assert_eq!(*c.force_n.last().unwrap(), f_b);
     assert_eq!(c.force_n[0], 0.0);
     for (name, col) in c.columns() {
@@ -255,7 +266,7 @@ fn a_band_too_thin_for_pitt_keeps_the_rest_of_the_link() {
     let (p, notices) = parse_query(query);
     assert_eq!(notices.len(), 1, "{notices:?}");
     assert_eq!(
-        (notices[0].key.as_str(), notices[0].code),
+        (notices[0].key.as_str(), notices[0].code.id()),
         ("band", "band_too_thin")
     );
     assert!(p.tablet_geometry().pitt_bracket().unwrap() > 0.0);
@@ -382,9 +393,26 @@ fn the_session_exports_the_batch_and_the_new_outputs() {
         "tensile_stress",
         "breaking_force",
         "broken",
-        "contact_half_width",
+        "contact_radius",
     ] {
         assert!(main.contains(&format!("# output,{key},")), "{key}");
     }
     assert!(Session::open("").export_batch_csv().is_none());
+}
+
+#[test]
+fn the_contact_half_width_is_one_output() {
+    // E = 3000 MPa, γ = 0.25: E* = 3000/(1 − 0.0625) = 3200 MPa; D = 10 mm (R = 5), t = 3 mm,
+    // F = 50 N < F_b = π·10·3·1.5/2 = 70.7 N. Hertz line contact (Johnson 1985, eq. 4.43):
+    // b = √(4FR/(πtE*)) = √(1000/(π·9600)) = 0.182091… mm.
+    let (p, notices) = parse_query("shape=cylinder&test=diametral&E=3000&nu=0.25&r=5&h=3&F=50");
+    assert!(notices.is_empty(), "{notices:?}");
+    let (s, _) = compute_state(&p).unwrap();
+    let b = (1000.0 / (PI * 9600.0)).sqrt();
+    let same: Vec<String> = OUTPUTS
+        .iter()
+        .filter(|o| matches!((o.value)(&s), Out::Number(v) if (v / b - 1.0).abs() < 1e-12))
+        .map(|o| o.key())
+        .collect();
+    assert_eq!(same, ["contact_radius_mm"], "b is one fact, one output");
 }

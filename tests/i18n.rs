@@ -3,9 +3,10 @@
 use std::collections::{BTreeMap, BTreeSet};
 
 use tablet_crushing_lab::export::{curves_to_csv, curves_to_csv_styled, CsvStyle};
-use tablet_crushing_lab::i18n::{english, notice_template, render, Arg, Catalogue, NOTICES};
+use tablet_crushing_lab::i18n::{english, notice_template, render, Arg, Catalogue};
 use tablet_crushing_lab::model::compute;
 use tablet_crushing_lab::params::{parse_query, update, Params};
+use tablet_crushing_lab::text::NoticeCode;
 
 /// The `{name}` placeholders of a template.
 fn placeholders(t: &str) -> BTreeSet<String> {
@@ -48,8 +49,8 @@ fn ids_are_unique_and_cover_every_row() {
             s.key
         );
     }
-    for o in tablet_crushing_lab::outputs::OUTPUTS {
-        if o.section != tablet_crushing_lab::outputs::Section::Data {
+    for o in tablet_crushing_lab::report::OUTPUTS {
+        if o.section != tablet_crushing_lab::report::Section::Data {
             let id = if o.label.0 == o.label.1 {
                 format!("output.{}.label", o.name)
             } else {
@@ -58,8 +59,8 @@ fn ids_are_unique_and_cover_every_row() {
             assert!(ids.contains(id.as_str()), "{id}");
         }
     }
-    for (code, _) in NOTICES {
-        assert!(ids.contains(format!("notice.{code}").as_str()));
+    for code in NoticeCode::ALL {
+        assert!(ids.contains(format!("notice.{}", code.id()).as_str()));
     }
     assert!(ids.contains("warning.paper-yield-jump.message"));
     assert!(ids.contains("chart.height.y"));
@@ -120,8 +121,8 @@ fn notices_carry_their_code_and_canonical_arguments() {
     let given = n[0].args.iter().find(|(k, _)| *k == "given").unwrap();
     assert_eq!(
         given.1,
-        Arg::Quantity {
-            number: 1e9,
+        Arg::Typed {
+            typed: 1e9,
             unit: "N"
         }
     );
@@ -152,12 +153,12 @@ fn notices_carry_their_code_and_canonical_arguments() {
         let (_, notices) = parse_query(q);
         assert!(!notices.is_empty(), "{q}");
         for n in notices {
-            let t = notice_template(n.code);
+            let t = notice_template(n.code.id());
             assert!(!t.is_empty(), "{q}: unknown code {}", n.code);
             let names: BTreeSet<String> = n.args.iter().map(|(k, _)| k.to_string()).collect();
             assert_eq!(placeholders(t), names, "{q}: {}", n.code);
             assert!(!n.message.contains('{'), "{q}: {}", n.message);
-            codes.insert(n.code);
+            codes.insert(n.code.id());
         }
     }
     assert!(codes.len() >= 7, "{codes:?}");
@@ -295,12 +296,17 @@ fn no_language_keeps_an_id_english_no_longer_has() {
 fn every_view_asks_for_ids_the_catalogue_has_in_every_shape_and_test() {
     use tablet_crushing_lab::contact::{LoadTest, Shape};
     use tablet_crushing_lab::i18n::output_label_for;
-    use tablet_crushing_lab::outputs::{charts_in, spoken_in, OUTPUTS};
+    use tablet_crushing_lab::report::OUTPUTS;
+    use tablet_crushing_lab::views::{charts_in, readouts, spoken_in, SpokenPart};
     let ids: BTreeSet<String> = english().into_iter().map(|(k, _)| k).collect();
-    let asked = std::cell::RefCell::new(Vec::new());
-    let tr = |id: &str, en: &'static str| -> &'static str {
-        asked.borrow_mut().push(id.to_string());
-        en
+    // Every id of the catalogue reads as itself in marks: a text the views show that is not
+    // marked was asked for under an id no catalogue has (it fell back to English).
+    let marked = Catalogue::new(ids.iter().map(|id| (id.clone(), format!("⟦{id}⟧"))));
+    let mut asked: Vec<String> = Vec::new();
+    let mut unmarked: Vec<String> = Vec::new();
+    let mut see = |text: &str| match text.strip_prefix('⟦').and_then(|t| t.strip_suffix('⟧')) {
+        Some(id) => asked.push(id.to_string()),
+        None => unmarked.push(text.to_string()),
     };
     for q in [
         "",
@@ -311,17 +317,34 @@ fn every_view_asks_for_ids_the_catalogue_has_in_every_shape_and_test() {
     ] {
         let (p, _) = parse_query(q);
         let out = compute(&p).unwrap();
-        charts_in(p.shape, p.yield_convention, p.effective_test(), &tr);
-        spoken_in(&out.state, &tr);
+        for c in charts_in(p.shape, p.yield_convention, p.effective_test(), &marked) {
+            see(c.caption);
+            see(c.x_label);
+            see(c.y_label);
+            c.series.iter().for_each(|s| see(s.label));
+        }
+        for part in spoken_in(&out.state, &marked) {
+            match part {
+                SpokenPart::Number { phrase, .. } => see(phrase),
+                SpokenPart::Text { text } => see(text),
+            }
+        }
+        for r in readouts(&out.state, &marked) {
+            see(r.label);
+            r.text.into_iter().for_each(&mut see);
+        }
     }
+    assert!(
+        unmarked.is_empty(),
+        "texts the views show without an id: {unmarked:?}"
+    );
     for o in OUTPUTS {
         for shape in Shape::ALL {
             for test in LoadTest::ALL {
-                asked.borrow_mut().push(output_label_for(o, shape, test).0);
+                asked.push(output_label_for(o, shape, test).0);
             }
         }
     }
-    let asked = asked.into_inner();
     assert!(asked
         .iter()
         .any(|id| id == "chart.radius.caption.diametral"));
@@ -332,7 +355,7 @@ fn every_view_asks_for_ids_the_catalogue_has_in_every_shape_and_test() {
         // Data rows' labels are the API's and the CSV's only: they have no id.
         .filter(|id| {
             !OUTPUTS.iter().any(|o| {
-                o.section == tablet_crushing_lab::outputs::Section::Data
+                o.section == tablet_crushing_lab::report::Section::Data
                     && id.starts_with(&format!("output.{}.label", o.name))
             })
         })
@@ -390,4 +413,88 @@ fn an_echoed_placeholder_in_an_argument_is_not_filled_again() {
     );
     assert_eq!(render("{", &args), "{");
     assert_eq!(render("a {used", &args), "a {used");
+}
+
+/// Significant digits of each number in `text` (`113.1` → 4, `4295000000` → 10, `1.5e-7` → 2):
+/// leading zeros do not count, trailing zeros of a whole number written out do.
+fn significant_digit_counts(text: &str) -> Vec<usize> {
+    let mut counts = Vec::new();
+    let bytes: Vec<char> = text.chars().collect();
+    let mut i = 0;
+    while i < bytes.len() {
+        if !bytes[i].is_ascii_digit() {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == '.') {
+            i += 1;
+        }
+        let mantissa: String = bytes[start..i].iter().collect();
+        // Skip an exponent: it is not a significant digit.
+        if i < bytes.len() && bytes[i] == 'e' {
+            i += 1;
+            while i < bytes.len()
+                && (bytes[i] == '-' || bytes[i] == '+' || bytes[i].is_ascii_digit())
+            {
+                i += 1;
+            }
+        }
+        let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+        let mut significant = digits.trim_start_matches('0');
+        if mantissa.contains('.') {
+            significant = significant.trim_end_matches('0');
+        }
+        counts.push(significant.len());
+    }
+    counts
+}
+
+#[test]
+fn notice_numbers_show_four_significant_digits_and_the_params_keep_the_exact_value() {
+    // Diametral cylinder of the default 10 mm × 3 mm lactose tablet: F ≤ 113.097… N.
+    let (p, n) = parse_query("shape=cylinder&test=diametral&F=150");
+    assert_eq!(n.len(), 1, "{n:?}");
+    assert_eq!(
+        n[0].message, "F = 150 N is outside 0 N … 113.1 N; used 113.1 N",
+        "the sentence rounds"
+    );
+    assert!(
+        (p.force_n - 113.097_335_529_232_55).abs() < 1e-9,
+        "the params keep the exact limit: {}",
+        p.force_n
+    );
+    // What the user typed is echoed as typed, however long.
+    let (_, n) = parse_query("shape=cylinder&test=diametral&F=150.123456789");
+    assert!(
+        n[0].message.starts_with("F = 150.123456789 N is outside"),
+        "{}",
+        n[0].message
+    );
+    // Every other number of a notice has at most 6 significant digits (4 as written).
+    let links = [
+        "shape=cylinder&test=diametral&F=150",
+        "seed=99999999999",
+        "seed=12.5",
+        "E=1e9",
+        "E=0.000000123456789",
+        "nu=0.987654321",
+        "shape=biconvex&r=5&h=0.333333333&band=0.5",
+        "shape=biconvex&r=4.7777777&h=3.33333333&band=7",
+        "shape=biconvex&test=diametral&r=5&h=0.3&band=0.1",
+        "F=123456.789&shape=sphere",
+        "F=-0.33333333333",
+    ];
+    for q in links {
+        let (_, notices) = parse_query(q);
+        assert!(!notices.is_empty(), "{q}");
+        for notice in &notices {
+            for (name, arg) in notice.args.iter().filter(|(name, _)| *name != "given") {
+                let text = arg.english();
+                for digits in significant_digit_counts(&text) {
+                    assert!(digits <= 6, "{q}: {name} = {text} in {}", notice.message);
+                }
+            }
+        }
+    }
 }

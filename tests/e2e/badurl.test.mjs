@@ -28,7 +28,9 @@ test('bad values and unknown keys are listed in a notice and replaced by safe va
   assert.equal(params.nu, 0.28, 'nu falls back to the preset value');
   assert.match(byKey.nu, /^nu = "abc" .*used 0\.28$/);
   assert.equal(params.F, outputs.force_max_n, 'F clamped to the material maximum');
-  assert.ok(byKey.F.startsWith('F = 1000000000000 N') && byKey.F.endsWith(`used ${outputs.force_max_n} N`), byKey.F);
+  // What was typed as typed; the limit to 4 significant digits, while the params keep it exact.
+  const limit = Number(outputs.force_max_n.toPrecision(4));
+  assert.ok(byKey.F.startsWith('F = 1000000000000 N') && byKey.F.endsWith(`used ${limit} N`), byKey.F);
   assert.equal(params.shape, 'sphere');
   assert.match(byKey.shape, /^shape = "cube" .*sphere, cylinder, biconvex; used sphere$/);
   assert.match(byKey.bogus, /bogus/);
@@ -56,6 +58,18 @@ test('bad values and unknown keys are listed in a notice and replaced by safe va
   assert.equal(await readouts(page).then(r => Number(r.displacement_mm) < outputs.displacement_mm), true, 'less force, less displacement');
   assert.deepEqual(errors, []);
   await context.close();
+});
+
+test('a notice shows its numbers to 4 significant digits in the page\'s language; the state keeps them exact', async () => {
+  for (const [lang, limit] of [['en', '113.1'], ['de', '113,1']]) {
+    const { page, errors, context } = await open(env, `?shape=cylinder&test=diametral&F=150&lang=${lang}`);
+    const byKey = Object.fromEntries((await notices(page)).map(n => [n.key, n.text]));
+    assert.ok(byKey.F.startsWith('F = 150 N') && byKey.F.includes(`${limit} N`) && byKey.F.endsWith(`${limit} N`), `${lang}: ${byKey.F}`);
+    const { params } = await getState(page);
+    assert.ok(Math.abs(params.F - 113.09733552923255) < 1e-9, `the state keeps the exact limit: ${params.F}`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
 });
 
 test('markup in URL values and keys is shown as text, never inserted as HTML', async () => {

@@ -1,0 +1,133 @@
+//! Cross-field rules: values that are valid alone but not together are moved, with a notice.
+
+use crate::contact::{Shape, Tablet};
+use crate::text::{round_sig, Arg, NoticeCode};
+
+use super::{Notice, Params};
+
+/// A biconvex tablet's band must be thinner than the tablet, and in the diametral test thick
+/// enough for Pitt's fit to give a stress. Each rule moves only the key that breaks it, with a
+/// notice: the band, or the height where no band thinner than the tablet would do.
+pub(super) fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
+    if params.shape != Shape::Biconvex {
+        return;
+    }
+    let mm = |number: f64| Arg::Quantity { number, unit: "mm" };
+    // A band too thick is set to 2/3 of h (domes of h/6).
+    const BAND_FRACTION: f64 = 2.0 / 3.0;
+    let diameter_mm = 2.0 * params.radius_mm;
+    // Pitt's bracket (2.84 t/D − 0.126 t/W + 3.15 W/D + 0.01) needs W above its root W₀(D, t).
+    // Where even W = 0.9 h is not enough, the tablet is too thin for the fit whatever its band:
+    // h rises to where W = 2/3 h is enough, with 5 % to spare (3 digits round by ≤ 0.5 %).
+    if params.is_diametral() && params.height_mm <= Tablet::pitt_min_thickness_mm(diameter_mm, 0.9)
+    {
+        let target = Tablet::pitt_min_thickness_mm(diameter_mm, BAND_FRACTION) * 1.05;
+        let used = round_sig(target, 3);
+        notices.push(Notice::new(
+            "h",
+            NoticeCode::HeightTooThin,
+            vec![
+                (
+                    "given",
+                    Arg::Typed {
+                        typed: params.height_mm,
+                        unit: "mm",
+                    },
+                ),
+                ("diameter", mm(diameter_mm)),
+                ("used", mm(used)),
+            ],
+        ));
+        params.height_mm = used;
+    }
+    let (given, h) = (params.band_mm, params.height_mm);
+    let mut code = None;
+    if params.band_mm >= h {
+        params.band_mm = round_sig(h * BAND_FRACTION, 3);
+        code = Some(NoticeCode::BandTooThick);
+    }
+    // A band too thin for the fit goes to the thin edge of the fitted range (W/D = 0.06), or past
+    // the bracket's root, below 2/3 h; or, where the root is above 2/3 h, halfway from it to h.
+    let geometry = params.tablet_geometry();
+    if params.is_diametral() && geometry.pitt_bracket().is_some_and(|k| k <= 0.0) {
+        let root = geometry.pitt_band_root_mm();
+        let cap = if root < 0.95 * BAND_FRACTION * h {
+            BAND_FRACTION * h
+        } else {
+            0.5 * (root + h)
+        };
+        let wanted = round_sig((0.06 * diameter_mm).max(1.5 * root), 3);
+        let rounded_cap = round_sig(cap, 3);
+        params.band_mm = if wanted < cap {
+            wanted
+        } else if rounded_cap > root && rounded_cap < h {
+            rounded_cap
+        } else {
+            cap
+        };
+        code = code.or(Some(NoticeCode::BandTooThin));
+    }
+    let used = params.band_mm;
+    match code {
+        Some(NoticeCode::BandTooThick) => notices.push(Notice::new(
+            "band",
+            NoticeCode::BandTooThick,
+            vec![
+                (
+                    "given",
+                    Arg::Typed {
+                        typed: given,
+                        unit: "mm",
+                    },
+                ),
+                ("height", mm(h)),
+                ("used", mm(used)),
+            ],
+        )),
+        Some(code) => notices.push(Notice::new(
+            "band",
+            code,
+            vec![
+                (
+                    "given",
+                    Arg::Typed {
+                        typed: given,
+                        unit: "mm",
+                    },
+                ),
+                ("used", mm(used)),
+            ],
+        )),
+        None => {}
+    }
+}
+
+/// The tablet under the platens is the nominal one (0) or one of the batch: `tablet ≤ batch`,
+/// else it is set to the batch's last, with a notice (the batch's range, not the row's).
+pub(super) fn keep_tablet_in_batch(params: &mut Params, notices: &mut Vec<Notice>) {
+    if params.tablet <= params.batch {
+        return;
+    }
+    let number = |v: usize| Arg::Quantity {
+        number: v as f64,
+        unit: "",
+    };
+    notices.push(Notice::new(
+        "tablet",
+        NoticeCode::OutOfRange,
+        vec![
+            ("key", Arg::text("tablet")),
+            (
+                "given",
+                Arg::Typed {
+                    typed: params.tablet as f64,
+                    unit: "",
+                },
+            ),
+            ("min", number(0)),
+            ("max", number(params.batch)),
+            ("used", number(params.batch)),
+        ],
+    ));
+    params.tablet = params.batch;
+}
