@@ -28,11 +28,19 @@ const breakingLabel = state => state.readouts?.find(r => r.key === 'breaking_for
 
 /** A plot's height for width `w`: 0.6 × w within 140 … 220 px, or at most the container's CSS
  * `--chart-max-height` (px; the embed layout sets it so the first chart fits an 800 × 600 frame). */
-export function chartHeight(container, w) {
+function chartHeight(container, w) {
   const cap = parseFloat(getComputedStyle(container).getPropertyValue('--chart-max-height'));
   const h = Math.max(140, Math.min(220, w * 0.6));
   return Number.isFinite(cap) && cap > 0 ? Math.min(h, cap) : h;
 }
+
+// Whether `v` lies on a plot scale's range (a relative 1e-9 of slack for rounding at its ends).
+const inRange = (scale, v) => {
+  const { min, max } = scale;
+  if (!Number.isFinite(min) || !Number.isFinite(max)) return true;
+  const slack = 1e-9 * Math.max(Math.abs(min), Math.abs(max), max - min);
+  return v >= min - slack && v <= max + slack;
+};
 
 export class Charts {
   constructor(containers, onForce) {
@@ -233,7 +241,10 @@ export class Charts {
           el.setAttribute('aria-hidden', 'true');
           u.over.append(el);
         }
-        const ok = Number.isFinite(p.x) && Number.isFinite(p.y);
+        // A point off the plotted range is not drawn: past a broken tablet's breaking force the
+        // curves end (the ✕ there marks where it broke), and an element placed beyond the plot
+        // would widen the page.
+        const ok = Number.isFinite(p.x) && Number.isFinite(p.y) && inRange(u.scales.x, p.x) && inRange(u.scales.y, p.y);
         el.hidden = !ok;
         if (!ok) return;
         const r = p.r || 5;

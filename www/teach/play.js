@@ -1,9 +1,9 @@
 // Play a crush: load from 0 to F_max, then unload, as a sequence of positions (a diametral test
 // only loads: it ends at F_max, broken if F_max reaches the breaking force). Each position is
 // a state reached by the shell's own path (app.apply({ F, unload })).
-import { $, setProp } from '../dom.js';
-import { formatValue as fmt } from '../format.js';
-import { t, textOf } from '../i18n.js';
+import { $ } from '../dom.js';
+import { formatValue as fmt, localize } from '../format.js';
+import { t, textOf, canonicalNumber } from '../i18n.js';
 
 // Positions of the load–unload cycle: 0 … HALF loads to F_max, HALF … STEPS unloads to 0.
 export const STEPS = 80;
@@ -36,14 +36,18 @@ export function phaseText(position, state, fmax) {
 
 const phaseOf = pos => (pos >= STEPS ? 'done' : pos === HALF ? 'max' : pos > HALF ? 'unloading' : pos > 0 ? 'loading' : 'ready');
 
+// The maximum force field is a text field in the page's decimal mark, as the parameters' typed
+// fields (www/controls.js): written with localize, read with canonicalNumber (a comma or a dot).
+const typedMax = maxInput => Number(canonicalNumber(maxInput.value));
+
 // The maximum force field accepts what the law does (up to outputs.force_limit_n, like a typed
 // force); empty or past the limit, it takes the state's default (state.ui.play: a diametral
 // test's breaking force rounded up, so it does break; else the current force).
 function syncMaxInput(maxInput, state) {
   const limit = state.outputs.force_limit_n;
-  setProp(maxInput, 'max', String(limit));
-  if (!(Number(maxInput.value) > 0) || Number(maxInput.value) > limit) {
-    maxInput.value = String(state.ui.play.default_max_force_n);
+  const typed = typedMax(maxInput);
+  if (!(typed > 0) || typed > limit) {
+    maxInput.value = localize(String(state.ui.play.default_max_force_n));
   }
 }
 
@@ -91,7 +95,7 @@ export function createPlay(app) {
   let driving = false;
 
   function readMax() {
-    const v = Number(maxInput.value);
+    const v = typedMax(maxInput);
     const o = app.getState().outputs;
     fmax = Number.isFinite(v) && v > 0 ? Math.min(v, o.force_limit_n) : o.force_max_n / 2;
   }
