@@ -30,6 +30,15 @@ impl Arg {
         Arg::Text(s.into())
     }
 
+    /// A value echoed back from the input or the state (`kept`, `used`): a number as a number
+    /// given (at most 6 significant digits), anything else as text.
+    pub fn echo(s: &str) -> Arg {
+        match s.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => Arg::Typed { typed: v, unit: "" },
+            _ => Arg::Text(s.to_string()),
+        }
+    }
+
     /// The argument in English (the canonical text of notices and exports).
     pub fn english(&self) -> String {
         match self {
@@ -122,11 +131,14 @@ pub fn notice_number(v: f64) -> String {
     }
 }
 
-/// A number the user typed, echoed as typed (the shortest text that reads back the same), never
-/// 300 digits long.
+/// A number the user gave, echoed as given up to 6 significant digits (a link's 17-digit value
+/// would bury the sentence; `1.5` stays `1.5`), never 300 digits long.
 pub fn typed_number(v: f64) -> String {
+    // `{:.5e}` rounds to 6 significant digits in decimal; parsing back gives the shortest text.
+    let v = format!("{v:.5e}").parse::<f64>().unwrap_or(v);
     let a = v.abs();
-    if a != 0.0 && !(1e-6..1e15).contains(&a) {
+    // Exponent form from 1e6 on, as notice_number: written out, 1e11 would read as 12 digits.
+    if a != 0.0 && !(1e-6..1e6).contains(&a) {
         format!("{v:e}")
     } else {
         format!("{v}")

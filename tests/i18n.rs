@@ -131,8 +131,7 @@ fn notices_carry_their_code_and_canonical_arguments() {
         render(notice_template("out_of_range"), &n[0].args)
     );
     assert!(
-        n[0].message
-            .starts_with("F = 1000000000 N is outside 0 N … "),
+        n[0].message.starts_with("F = 1e9 N is outside 0 N … "),
         "{}",
         n[0].message
     );
@@ -464,14 +463,17 @@ fn notice_numbers_show_four_significant_digits_and_the_params_keep_the_exact_val
         "the params keep the exact limit: {}",
         p.force_n
     );
-    // What the user typed is echoed as typed, however long.
+    // What the user typed is echoed as typed, to 6 significant digits.
     let (_, n) = parse_query("shape=cylinder&test=diametral&F=150.123456789");
     assert!(
-        n[0].message.starts_with("F = 150.123456789 N is outside"),
+        n[0].message.starts_with("F = 150.123 N is outside"),
         "{}",
         n[0].message
     );
-    // Every other number of a notice has at most 6 significant digits (4 as written).
+    // A kept value that is a number (a link's 17 digits) reads as one.
+    let (_, n) = parse_query("r=0.048278795001384045&r=Infinity");
+    assert!(n[0].message.ends_with("kept 0.0482788"), "{}", n[0].message);
+    // Every number of a notice has at most 6 significant digits (4 as written, 6 as given).
     let links = [
         "shape=cylinder&test=diametral&F=150",
         "seed=99999999999",
@@ -484,12 +486,15 @@ fn notice_numbers_show_four_significant_digits_and_the_params_keep_the_exact_val
         "shape=biconvex&test=diametral&r=5&h=0.3&band=0.1",
         "F=123456.789&shape=sphere",
         "F=-0.33333333333",
+        "h=7.442450350952156e-115",
+        "r=0.048278795001384045&r=Infinity",
+        "h=abc&h=0.123456789012",
     ];
     for q in links {
         let (_, notices) = parse_query(q);
         assert!(!notices.is_empty(), "{q}");
         for notice in &notices {
-            for (name, arg) in notice.args.iter().filter(|(name, _)| *name != "given") {
+            for (name, arg) in notice.args.iter() {
                 let text = arg.english();
                 for digits in significant_digit_counts(&text) {
                     assert!(digits <= 6, "{q}: {name} = {text} in {}", notice.message);

@@ -89,12 +89,12 @@ export const language = () => current.lang;
 export const catalogue = () => current.texts;
 
 /** An argument as the sentence shows it: numbers in the page's format, to 4 significant digits
- * as the core's English (src/params.rs notice_number); a number the user typed ({ typed, unit })
- * as typed. Pure but for the mark. */
+ * as the core's English (src/text.rs notice_number); a number the user gave ({ typed, unit })
+ * as given, to 6 significant digits (src/text.rs typed_number). Pure but for the mark. */
 export function formatArg(a) {
   if (typeof a === 'number') return formatNumber(a, 4);
   const withUnit = (n, unit) => (unit ? `${n} ${unit}` : n);
-  if (a && typeof a === 'object' && Number.isFinite(a.typed)) return withUnit(localize(String(a.typed)), a.unit);
+  if (a && typeof a === 'object' && Number.isFinite(a.typed)) return withUnit(localize(String(Number(a.typed.toPrecision(6)))), a.unit);
   if (a && typeof a === 'object' && Number.isFinite(a.number)) {
     if (Number.isInteger(a.decimals)) return formatFixed(a.number, a.decimals);
     return withUnit(formatNumber(a.number, 4), a.unit);

@@ -32,7 +32,7 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
                         vec![
                             ("key", Arg::text(s.key)),
                             ("given", Arg::text(shorten(v))),
-                            ("kept", Arg::text(*previous)),
+                            ("kept", Arg::echo(previous)),
                         ],
                     )),
                     _ => {
@@ -47,7 +47,7 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
                                 vec![
                                     ("key", Arg::text(s.key)),
                                     ("given", Arg::text(shorten(previous))),
-                                    ("used", Arg::text(shorten(v))),
+                                    ("used", Arg::echo(&shorten(v))),
                                 ],
                             ));
                         }

@@ -41,7 +41,7 @@ test('numbers with the page\'s mark: 0,05806 mm, exponent forms too, no digit gr
   // A notice's numbers to 4 significant digits, as the core's English; what was typed as typed.
   assert.equal(formatArg({ number: 113.09733552923255, unit: 'N' }), '113,1 N');
   assert.equal(formatArg(2.5000001), '2,5');
-  assert.equal(formatArg({ typed: 150.123456789, unit: 'N' }), '150,123456789 N');
+  assert.equal(formatArg({ typed: 150.123456789, unit: 'N' }), '150,123 N');
   assert.equal(formatArg({ typed: 2.5, unit: '' }), '2,5');
   setDecimalMark('.');
   assert.equal(formatNumber(0.058061), '0.05806');
