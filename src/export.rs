@@ -10,7 +10,8 @@
 //!            the volume the readout reports (Eq. 14 solid, mirrored for the sphere); u and v get at
 //!            least 16 and 48 divisions, so the inscribed polyhedron is within ~1 % of the volume
 //! curves:    the four curves χ(u_k, v_j, 1) at u_k = 0, 1/3, 2/3, 1 the solver interpolates
-//!            (science.md §5.2 option A): the sphere's upper hemisphere, the cylinder's whole side
+//!            (science.md §5.2 option A): the sphere's upper hemisphere, the cylinder's whole side;
+//!            four per patch, bottom to top, for a tablet of several patches (biconvex: 12)
 //! batch CSV: '#' header lines (query, the summary of Ph. Eur. 2.9.8), then
 //!            `tablet,breaking_force_N,tensile_strength_MPa`, one row per tablet
 //! CSV:       '#' header lines (query, parameters with units, outputs with units), then a column
@@ -101,18 +102,24 @@ pub fn mesh_to_stl(mesh: &TriangleMesh) -> Vec<u8> {
     out
 }
 
-/// The four boundary curves the shape's PDE solution interpolates, M = `samples` each.
+/// The four boundary curves each of the shape's patches interpolates, bottom to top, M =
+/// `samples` each: 4 curves for one patch, 4 per patch for several (a join's curve appears as the
+/// last of one patch and the first of the next).
 pub fn boundary_curves(shape: &TabletShape, samples: usize) -> Vec<BoundaryCurve> {
     let m = samples.max(3);
-    (0..4)
-        .map(|k| BoundaryCurve {
-            points: (0..m)
-                .map(|j| {
-                    let v = TAU * j as f64 / m as f64;
-                    let q: DVec3 = shape.solution.point(k as f64 / 3.0, v, 1.0);
-                    q
-                })
-                .collect(),
+    shape
+        .patches
+        .iter()
+        .flat_map(|patch| {
+            (0..4).map(move |k| BoundaryCurve {
+                points: (0..m)
+                    .map(|j| {
+                        let v = TAU * j as f64 / m as f64;
+                        let q: DVec3 = patch.point(k as f64 / 3.0, v, 1.0);
+                        q
+                    })
+                    .collect(),
+            })
         })
         .collect()
 }

@@ -14,11 +14,15 @@
 //! broken (diametral test): the solid split on the plane y = 0, which holds the spine (z) and
 //!   the load axis (x, where v = 0 and v = π): the halves v ∈ [0, π] (y ≥ 0) and v ∈ [π, 2π]
 //!   (y ≤ 0), each a cut-away with its two cut faces, which together are the section
+//! several patches (crate::pde::PatchChain): their u ranges stacked, patch p's u ∈ [0, 1] at rows
+//!   p·n_u … (p + 1)·n_u; a join is one row of shared vertices; the end faces are the first
+//!   patch's u = 0 and the last's u = 1
 //! ```
 //!
 //! Triangles with two vertices closer than 1e-6 of the bounding-box diagonal (the spine at w = 0,
 //! a pole with ρ(1) = 0) are dropped, so every triangle has a proper normal. Vertices are shared
-//! within one face and not across faces, so normals stay sharp at the rims. The scalar is w.
+//! within one face (across the patches' joins too) and not across faces, so normals stay sharp at
+//! the rims. The scalar is w.
 //!
 //! References: paper.md Eq. (14), Fig. 5; science.md §5.5.
 
@@ -144,10 +148,15 @@ fn grid_patch(
     }
 }
 
-/// The faces of the solid on `grid` (sanitized first) as node grids: outer surface, end faces
-/// and, for a cut-away v range, the two cut planes; with `mirror_z` the solid reflected in
-/// z = A_0z(0) is added and the u = 0 faces are left out, so the mirrored solid is closed.
-fn patches(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> Vec<Patch> {
+/// The faces of the solid of `chain` (patches joined end to start, [`crate::pde::PatchChain`]) on
+/// `grid` (sanitized first) as node grids: outer surface, end faces and, for a cut-away v range,
+/// the two cut planes; with `mirror_z` the solid reflected in z = A_0z(0) is added and the u = 0
+/// faces are left out, so the mirrored solid is closed. Each patch gets `grid`'s u divisions; the
+/// patches' rows are stacked along u, and a join's row is the earlier patch's last row, used once
+/// (the later patch's first row is the same curve, [`crate::pde::PatchChain`] checks it), so the
+/// outer surface and the cut planes share their vertices across the joins. The joins' inner
+/// faces (u = 1 of one patch against u = 0 of the next) are inside the solid and not drawn.
+fn patches(chain: &[PdeSolution], grid: &SolidGrid, mirror_z: bool) -> Vec<Patch> {
     let g = grid.sanitized();
     let full = g.is_full_turn();
     let (nu, nw, nv) = (g.u_divisions, g.w_divisions, g.v_divisions);
@@ -156,18 +165,27 @@ fn patches(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> Vec<Patc
     // χ at the nodes from one evaluation of its u and v factors per grid line (not per node).
     let us: Vec<f64> = (0..=nu).map(|i| g.node(i, 0, 0).0).collect();
     let vs: Vec<f64> = (0..=nv).map(|k| g.node(0, 0, k).1).collect();
-    let points = solution.point_grid(&us, &vs);
-    let at = |i: usize, j: usize, k: usize| {
-        let w = g.node(i, j, k).2;
-        (points.point(i, k, w), w)
+    let points: Vec<_> = chain.iter().map(|s| s.point_grid(&us, &vs)).collect();
+    let rows = nu * chain.len().max(1);
+    // Row r of the chain: patch p's row i, r = p·nu + i; a join row (r = p·nu, 0 < p) is patch
+    // p − 1's last row.
+    let at = |r: usize, j: usize, k: usize| {
+        let p = if r == 0 { 0 } else { (r - 1) / nu };
+        let w = g.node(0, j, k).2;
+        (points[p].point(r - p * nu, k, w), w)
     };
 
     let mut patches = Vec::new();
+    if chain.is_empty() {
+        return patches;
+    }
     // w = 1, outer normal +w = ∂u × ∂v: grid (a = u, b = v), forward.
-    patches.push(grid_patch(nu + 1, v_nodes, full, true, |i, k| at(i, nw, k)));
+    patches.push(grid_patch(rows + 1, v_nodes, full, true, |r, k| {
+        at(r, nw, k)
+    }));
     // u = 1, outward +u = ∂v × ∂w: grid (a = w, b = v) wound b × a.
     patches.push(grid_patch(nw + 1, v_nodes, full, false, |j, k| {
-        at(nu, j, k)
+        at(rows, j, k)
     }));
     if !mirror_z {
         // u = 0, outward −u: the opposite winding.
@@ -175,13 +193,15 @@ fn patches(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> Vec<Patc
     }
     if !full {
         // v = v_1, outward +v = ∂w × ∂u: grid (a = u, b = w) wound b × a; v = v_0 opposite.
-        patches.push(grid_patch(nu + 1, nw + 1, false, false, |i, j| {
-            at(i, j, nv)
+        patches.push(grid_patch(rows + 1, nw + 1, false, false, |r, j| {
+            at(r, j, nv)
         }));
-        patches.push(grid_patch(nu + 1, nw + 1, false, true, |i, j| at(i, j, 0)));
+        patches.push(grid_patch(rows + 1, nw + 1, false, true, |r, j| {
+            at(r, j, 0)
+        }));
     }
     if mirror_z {
-        let z0 = solution.spine(0.0).z;
+        let z0 = chain[0].spine(0.0).z;
         let mirrored: Vec<Patch> = patches
             .iter()
             .map(|p| Patch {
@@ -206,7 +226,7 @@ fn patches(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> Vec<Patc
 /// with the grid's own v range (a cut-away stays cut away). Each half is closed, with the cut
 /// faces of a cut-away (Fig. 5): the two u × w faces at v = 0 and v = π make up the section. The
 /// halves keep the grid's cell size in v. A half outside the grid's v range is empty.
-pub fn split_halves(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> [TriangleMesh; 2] {
+pub fn split_halves(chain: &[PdeSolution], grid: &SolidGrid, mirror_z: bool) -> [TriangleMesh; 2] {
     let g = grid.sanitized();
     let span = g.v_end - g.v_start;
     [(0.0, PI), (PI, TAU)].map(|(a, b)| {
@@ -222,19 +242,19 @@ pub fn split_halves(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) ->
             v_divisions,
             ..g.clone()
         };
-        solid_mesh(solution, &half, mirror_z)
+        chain_mesh(chain, &half, mirror_z)
     })
 }
 
 /// The broken tablet of a diametral test: both [`split_halves`], each moved `gap_mm / 2` away
 /// from the split plane (along ±y), in one mesh (the renderer draws it as one object).
 pub fn broken_mesh(
-    solution: &PdeSolution,
+    chain: &[PdeSolution],
     grid: &SolidGrid,
     mirror_z: bool,
     gap_mm: f64,
 ) -> TriangleMesh {
-    let [upper, lower] = split_halves(solution, grid, mirror_z);
+    let [upper, lower] = split_halves(chain, grid, mirror_z);
     let shift = (0.5 * gap_mm.max(0.0)) as f32;
     let mut mesh = upper.translated([0.0, shift, 0.0]);
     mesh.append(&lower.translated([0.0, -shift, 0.0]));
@@ -245,7 +265,13 @@ pub fn broken_mesh(
 /// for a cut-away v range, the two cut planes; with `mirror_z` the solid reflected in
 /// z = A_0z(0) is added and the u = 0 faces are left out, so the mirrored solid is closed.
 pub fn solid_mesh(solution: &PdeSolution, grid: &SolidGrid, mirror_z: bool) -> TriangleMesh {
-    let patches = patches(solution, grid, mirror_z);
+    chain_mesh(std::slice::from_ref(solution), grid, mirror_z)
+}
+
+/// The mesh of the solid of several patches joined end to start ([`crate::pde::PatchChain`]), as
+/// [`solid_mesh`] for one: closed across the joins, whose curves' vertices both patches share.
+pub fn chain_mesh(chain: &[PdeSolution], grid: &SolidGrid, mirror_z: bool) -> TriangleMesh {
+    let patches = patches(chain, grid, mirror_z);
 
     // Degeneracy tolerance from the bounding box of all nodes.
     let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));

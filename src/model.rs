@@ -47,7 +47,8 @@ pub struct State {
     pub volume_mm3: f64,
     /// Volume before loading (true sphere or cylinder), for the conservation read-out.
     pub initial_volume_mm3: f64,
-    /// Cells of the PDE solid on its u × w × v grid (for the sphere: the mirrored hemisphere's).
+    /// Cells of the PDE solid on its u × w × v grid, for each patch (for the sphere: the mirrored
+    /// hemisphere's).
     pub cells: usize,
     pub coefficients: Coefficients,
     /// Unloading (spheres) from the current force, or on the unloading branch from
@@ -231,8 +232,8 @@ fn base_state(params: &Params, shape: &TabletShape) -> State {
         convention: params.yield_convention,
         volume_mm3: shape.volume_mm3(),
         initial_volume_mm3: initial_volume_mm3(params),
-        cells: grid.u_divisions * grid.w_divisions * grid.v_divisions,
-        coefficients: shape.solution.coefficients(),
+        cells: shape.patches.len() * grid.u_divisions * grid.w_divisions * grid.v_divisions,
+        coefficients: shape.solution().coefficients(),
         unloading: None,
         warnings: Vec::new(),
         force_max_n: force_max_n(params),

@@ -9,7 +9,7 @@
 use crate::contact::Shape;
 use crate::export;
 use crate::i18n::Arg;
-use crate::mesh::{self, TriangleMesh};
+use crate::mesh::TriangleMesh;
 use crate::model::{self, Curves, ModelError, State};
 use crate::params::{self, Notice, Params};
 use crate::pde::SolidGrid;
@@ -108,7 +108,7 @@ impl Session {
             // On its edge: the tablet's axis (z) lies between the platens, which load it across
             // the diameter along x; the mesh stays in the tablet's own frame (axis z, base z = 0).
             let center_z_mm = match p.shape {
-                Shape::Biconvex => 0.0, // mirrored at its mid-plane, like the sphere
+                Shape::Biconvex => 0.0, // its patches are centred on the mid-plane z = 0
                 _ => p.height_mm / 2.0,
             };
             return Scene {
@@ -305,7 +305,7 @@ impl Session {
                 v_end: std::f64::consts::TAU,
                 ..grid
             };
-            mesh::broken_mesh(&self.shape.solution, &whole, self.shape.mirrored, gap_mm)
+            self.shape.broken_mesh(&whole, gap_mm)
         } else {
             self.shape.mesh(&grid)
         };

@@ -125,9 +125,9 @@ fn boundary_curves_round_trip_and_resolve_to_the_same_tablet() {
         assert_eq!(back, curves, "{q}: exact round trip");
         let bc = four_curves_from_obj(&text).unwrap();
         let again = PdeSolution::solve(&bc, p.modes).unwrap();
-        let (h0, h1) = (shape.solution.height_mm(), again.height_mm());
+        let (h0, h1) = (shape.solution().height_mm(), again.height_mm());
         let (r0, r1) = (
-            shape.solution.contact_radius_mm(),
+            shape.solution().contact_radius_mm(),
             again.contact_radius_mm(),
         );
         assert!(

@@ -330,7 +330,7 @@ fn the_split_halves_are_closed_and_make_up_the_whole() {
     let s = cylinder();
     let g = SolidGrid::paper();
     let whole = s.mesh(&g).enclosed_volume_mm3();
-    let halves = split_halves(&s.solution, &g, false);
+    let halves = split_halves(&s.patches, &g, false);
     for (k, h) in halves.iter().enumerate() {
         assert!(h.check_finite() && is_closed(h), "half {k}");
         // 10 of the 20 v cells each: outer 2·10·10, end sectors 2·(2·10·10 − 10), cut faces 2·2·10·10.
@@ -358,7 +358,7 @@ fn the_broken_mirrored_solid_splits_into_two_closed_halves() {
     let s = sphere_shape(&input, 1, 64).unwrap();
     let g = SolidGrid::paper();
     let whole = s.mesh(&g).enclosed_volume_mm3();
-    let halves = split_halves(&s.solution, &g, true);
+    let halves = split_halves(&s.patches, &g, true);
     for h in &halves {
         assert!(is_closed(h));
         assert!((h.enclosed_volume_mm3() / whole - 0.5).abs() < 1e-3);
@@ -370,8 +370,8 @@ fn the_broken_mesh_moves_the_halves_apart_by_the_gap() {
     let s = cylinder();
     let g = SolidGrid::paper();
     let gap = 0.8_f32;
-    let m = broken_mesh(&s.solution, &g, false, gap as f64);
-    let halves = split_halves(&s.solution, &g, false);
+    let m = broken_mesh(&s.patches, &g, false, gap as f64);
+    let halves = split_halves(&s.patches, &g, false);
     assert!(m.check_finite());
     assert_eq!(
         m.triangle_count(),
@@ -405,7 +405,7 @@ fn a_cut_away_broken_tablet_keeps_its_cut_away() {
     // v ∈ [π/2, 2π]: the upper half is the quarter [π/2, π], the lower the half [π, 2π].
     let s = cylinder();
     let g = paper_cutaway();
-    let [upper, lower] = split_halves(&s.solution, &g, false);
+    let [upper, lower] = split_halves(&s.patches, &g, false);
     assert!(is_closed(&upper) && is_closed(&lower));
     let whole = s.mesh(&SolidGrid::paper()).enclosed_volume_mm3();
     assert!((upper.enclosed_volume_mm3() / whole - 0.25).abs() < 2e-3);

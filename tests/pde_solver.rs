@@ -323,7 +323,7 @@ fn eq25_general_form_for_an_unevenly_spaced_spine() {
 fn oval_tablet_from_ellipses() {
     let (a, b, h) = (6.0, 3.5, 4.0);
     let shape = oval_shape(a, b, h, 3, 64).unwrap();
-    let sol = &shape.solution;
+    let sol = shape.solution();
     let c = sol.coefficients();
     assert!(c.max_higher_mode_mm < 1e-12 && c.max_remainder_mm < 1e-12);
     assert!((c.a_1x_at_1_mm - 0.85 * a).abs() < 1e-12);
@@ -453,7 +453,7 @@ fn hexahedral_cells_tile_the_solid() {
     for i in 0..g.u_divisions {
         for j in 0..g.w_divisions {
             for k in 0..g.v_divisions {
-                let c = cell_corners(&g, &shape.solution, i, j, k).unwrap();
+                let c = cell_corners(&g, shape.solution(), i, j, k).unwrap();
                 count += 1;
                 let tet = |a: usize, b: usize, d: usize, e: usize| {
                     (c[b] - c[a]).dot((c[d] - c[a]).cross(c[e] - c[a])) / 6.0
@@ -467,7 +467,7 @@ fn hexahedral_cells_tile_the_solid() {
         }
     }
     assert_eq!(count, g.cell_count());
-    assert!(cell_corners(&g, &shape.solution, 10, 0, 0).is_none());
+    assert!(cell_corners(&g, shape.solution(), 10, 0, 0).is_none());
     let rel = vol.abs() / shape.volume_mm3() - 1.0;
     assert!(rel.abs() < 0.03, "cells vs parametric volume {rel}");
 }

@@ -19,7 +19,7 @@ fn cyl(stroke: f64, friction: f64) -> TabletShape {
 }
 
 fn radius(s: &TabletShape, u: f64) -> f64 {
-    let p = s.solution.point(u, 0.0, 1.0);
+    let p = s.solution().point(u, 0.0, 1.0);
     p.x.hypot(p.y)
 }
 
@@ -106,7 +106,7 @@ fn frictionless_is_uniform_and_full_friction_holds_the_ends() {
 #[test]
 fn circles_only_mode_one_and_mesh_measurements() {
     let s = cyl(0.8, 0.5);
-    let c = s.solution.coefficients();
+    let c = s.solution().coefficients();
     assert!(c.max_higher_mode_mm < 1e-12 && c.max_remainder_mm < 1e-11);
     assert!((c.a_1x_at_1_mm - c.b_1y_at_1_mm).abs() < 1e-12);
     assert!((c.a_1y_at_1_mm + c.b_1x_at_1_mm).abs() < 1e-12);

@@ -103,7 +103,7 @@ fn zero_force_sphere_radial_error() {
     let v_plain = 2.0 * plain.volume_mm3() / (4.0 / 3.0 * PI);
     // The volume-matched zero-force shape the app uses.
     let s = shape(rs, 0.0, 0.0);
-    let e_used = radial(&s.solution);
+    let e_used = radial(s.solution());
     let rb = bulge_radius_mm(&s);
     println!(
         "R_b = r_s: worst radial error {:.2} % of r_s, volume {:.2} % low; \
@@ -117,7 +117,7 @@ fn zero_force_sphere_radial_error() {
     assert!((e_used - 0.0468).abs() < 5e-4, "{e_used}");
     assert!((rb - 1.016).abs() < 1e-3);
     // The equator and the poles are on the sphere.
-    assert!((s.solution.point(1.0, 0.3, 1.0) - DVec3::new(0.0, 0.0, rs)).length() < 1e-12);
+    assert!((s.solution().point(1.0, 0.3, 1.0) - DVec3::new(0.0, 0.0, rs)).length() < 1e-12);
     assert!((s.full_height_mm() - 2.0 * rs).abs() < 1e-12);
 }
 

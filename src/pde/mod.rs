@@ -18,7 +18,8 @@
 //!
 //! Files: [`boundary`] (curves, conditions, Fourier decomposition, science.md §5.2),
 //! [`bloor_wilson`] (the 4×4 systems and the remainder, §5.3–5.4), [`solid`] (the w-parameter, the
-//! cell grid and the parametric volume, §5.5), [`obj`] (OBJ polylines, as the paper kept its curves).
+//! cell grid and the parametric volume, §5.5), [`obj`] (OBJ polylines, as the paper kept its curves),
+//! [`patches`] (several patches joined along shared curves: one solid of many patches).
 //!
 //! References: Bloor & Wilson (1989), Comput.-Aided Des. 21, the PDE method; Ugail (2004), spine and
 //! remainder; Ahmat, Ugail, González Castro et al. (~2011), Eqs. (7)–(26), in
@@ -27,11 +28,13 @@
 pub mod bloor_wilson;
 pub mod boundary;
 pub mod obj;
+pub mod patches;
 pub mod solid;
 
 pub use bloor_wilson::{Coefficients, ModeCoefficients, PdeSolution, MAX_MODES};
 pub use boundary::{fig3_rectangles, BoundaryConditions, BoundaryCurve, MAX_SAMPLES};
 pub use obj::{four_curves_from_obj, read_obj, write_obj, ObjError};
+pub use patches::{Join, PatchChain, JOIN_TOLERANCE};
 pub use solid::SolidGrid;
 
 use std::fmt;
@@ -61,6 +64,13 @@ pub enum PdeError {
     InvalidShapeInput { reason: String },
     /// The volume-conserving root find did not converge.
     VolumeNotConserved { reason: String },
+    /// Two patches of a chain do not meet along their join: their curves (or, for a smooth join,
+    /// their tangents ∂χ/∂u) differ by `gap_mm`.
+    JoinMismatch {
+        join: usize,
+        gap_mm: f64,
+        tangent: bool,
+    },
 }
 
 impl fmt::Display for PdeError {
@@ -92,6 +102,16 @@ impl fmt::Display for PdeError {
             PdeError::VolumeNotConserved { reason } => {
                 write!(f, "volume could not be conserved: {reason}")
             }
+            PdeError::JoinMismatch {
+                join,
+                gap_mm,
+                tangent,
+            } => write!(
+                f,
+                "patches {join} and {} do not meet: their {} differ by {gap_mm:e} mm",
+                join + 1,
+                if *tangent { "tangents" } else { "curves" }
+            ),
         }
     }
 }

@@ -100,9 +100,9 @@ pub fn biconvex_shape(
             profile_mm(c, t, w, h * k as f64 / 3.0)
         }
     });
-    Ok(TabletShape {
-        solution: coaxial_circles(h, radii, modes, samples)?,
-        mirrored: true,
-        coaxial_radii_mm: Some(radii),
-    })
+    Ok(TabletShape::single(
+        coaxial_circles(h, radii, modes, samples)?,
+        true,
+        Some(radii),
+    ))
 }

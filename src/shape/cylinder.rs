@@ -108,9 +108,9 @@ pub fn cylinder_shape(
             reason: format!("the ends at {c_end} mm hold more than the tablet's volume"),
         });
     }
-    Ok(TabletShape {
-        solution: coaxial_circles(h, radii(c_end, d), modes, samples)?,
-        mirrored: false,
-        coaxial_radii_mm: Some(radii(c_end, d)),
-    })
+    Ok(TabletShape::single(
+        coaxial_circles(h, radii(c_end, d), modes, samples)?,
+        false,
+        Some(radii(c_end, d)),
+    ))
 }

@@ -23,46 +23,76 @@ pub use biconvex::{biconvex_shape, biconvex_volume_mm3, cup_radius_mm, BiconvexS
 pub use cylinder::{cylinder_shape, CylinderShapeInput};
 pub use sphere::{sphere_shape, SphereShapeInput};
 
-use crate::mesh::{solid_mesh, TriangleMesh};
+use crate::mesh::{chain_mesh, TriangleMesh};
 use crate::pde::solid::{composite, gauss_legendre};
-use crate::pde::{BoundaryConditions, BoundaryCurve, PdeError, PdeSolution, SolidGrid};
+use crate::pde::{BoundaryConditions, BoundaryCurve, PatchChain, PdeError, PdeSolution, SolidGrid};
 use glam::DVec3;
 
-/// A tablet's PDE solid; `mirrored` when the solution is the sphere's upper hemisphere.
+/// A tablet's PDE solid: one patch (sphere, cylinder) or several joined along shared curves
+/// (the biconvex tablet's band and domes); `mirrored` when it is the sphere's upper hemisphere.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TabletShape {
-    pub solution: PdeSolution,
+    /// The patches bottom to top, each joined to the next ([`PatchChain`]).
+    pub patches: PatchChain,
     pub mirrored: bool,
-    /// The radii ρ_k of the four coaxial circles at z_k = k·H/3 the solution was solved from
-    /// (sphere, cylinder), which give its volume in closed form; `None` for other curves.
+    /// The radii ρ_k of the four coaxial circles at z_k = k·H/3 a one-patch solution was solved
+    /// from (sphere, cylinder), which give its volume in closed form; `None` for other curves.
     pub coaxial_radii_mm: Option<[f64; 4]>,
 }
 
 impl TabletShape {
-    /// Eq. (25) height of the whole tablet (× 2 when mirrored), mm.
-    pub fn full_height_mm(&self) -> f64 {
-        self.solution.height_mm() * if self.mirrored { 2.0 } else { 1.0 }
+    /// A one-patch tablet.
+    pub fn single(
+        solution: PdeSolution,
+        mirrored: bool,
+        coaxial_radii_mm: Option<[f64; 4]>,
+    ) -> Self {
+        Self {
+            patches: solution.into(),
+            mirrored,
+            coaxial_radii_mm,
+        }
     }
 
-    /// Eq. (26) contact radius (the platen flat), mm.
+    /// The patch in contact with the upper platen (the last, whose u = 1 end is the flat): the
+    /// patch of the Eq. (26) read-out and of the coefficients shown; the whole solid of a
+    /// one-patch tablet.
+    pub fn solution(&self) -> &PdeSolution {
+        self.patches.last()
+    }
+
+    /// Height of the whole tablet from the spines (× 2 when mirrored), mm: Eq. (25) for one patch,
+    /// A_0z(1) of the last patch − A_0z(0) of the first for several ([`PatchChain::height_mm`]).
+    pub fn full_height_mm(&self) -> f64 {
+        self.patches.height_mm() * if self.mirrored { 2.0 } else { 1.0 }
+    }
+
+    /// Eq. (26) contact radius (the platen flat) of the patch in contact, mm.
     pub fn contact_radius_mm(&self) -> f64 {
-        self.solution.contact_radius_mm()
+        self.solution().contact_radius_mm()
     }
 
     /// Volume of the whole tablet from the parametric solid (× 2 when mirrored), mm³: in closed
     /// form for coaxial circles ([`coaxial_volume_mm3`], the exact integral of the same solid,
-    /// ~50× cheaper), else by quadrature ([`PdeSolution::volume_mm3`]); the two agree to 1e-12.
+    /// ~50× cheaper), else by quadrature of each patch ([`PatchChain::volume_mm3`]); the two
+    /// agree to 1e-12.
     pub fn volume_mm3(&self) -> f64 {
-        let half = match self.coaxial_radii_mm {
-            Some(radii) => coaxial_volume_mm3(self.solution.height_mm(), radii),
-            None => self.solution.volume_mm3(),
+        let half = match (self.coaxial_radii_mm, &*self.patches) {
+            (Some(radii), [one]) => coaxial_volume_mm3(one.height_mm(), radii),
+            _ => self.patches.volume_mm3(),
         };
         half * if self.mirrored { 2.0 } else { 1.0 }
     }
 
-    /// Triangle mesh of the whole tablet on `grid`.
+    /// Triangle mesh of the whole tablet on `grid`, closed across the patches' joins.
     pub fn mesh(&self, grid: &SolidGrid) -> TriangleMesh {
-        solid_mesh(&self.solution, grid, self.mirrored)
+        chain_mesh(&self.patches, grid, self.mirrored)
+    }
+
+    /// The tablet broken on its loaded diametral plane, the halves `gap_mm` apart
+    /// ([`crate::mesh::broken_mesh`]).
+    pub fn broken_mesh(&self, grid: &SolidGrid, gap_mm: f64) -> TriangleMesh {
+        crate::mesh::broken_mesh(&self.patches, grid, self.mirrored, gap_mm)
     }
 }
 
@@ -207,7 +237,7 @@ mod tests {
                 contact_radius_mm: (0.7 * omega).sqrt(),
             };
             let s = sphere_shape(&input, 1, 64).unwrap();
-            let quadrature = 2.0 * s.solution.volume_mm3();
+            let quadrature = 2.0 * s.solution().volume_mm3();
             assert!(
                 (s.volume_mm3() / quadrature - 1.0).abs() < 1e-12,
                 "ω = {omega}"
@@ -221,7 +251,7 @@ mod tests {
                 friction,
             };
             let s = cylinder_shape(&input, 1, 64).unwrap();
-            let quadrature = s.solution.volume_mm3();
+            let quadrature = s.solution().volume_mm3();
             assert!(
                 (s.volume_mm3() / quadrature - 1.0).abs() < 1e-12,
                 "{stroke} {friction}"

@@ -113,9 +113,5 @@ pub fn sphere_shape(
     }
     let rb = illinois(&g, lo, hi, 1e-13 * rs)?;
     let solution: PdeSolution = solve(rb)?;
-    Ok(TabletShape {
-        solution,
-        mirrored: true,
-        coaxial_radii_mm: Some(radii(rb, rc)),
-    })
+    Ok(TabletShape::single(solution, true, Some(radii(rb, rc))))
 }

@@ -144,16 +144,16 @@ pub fn oval_shape(
             samples,
         )
     });
-    Ok(TabletShape {
-        solution: PdeSolution::solve(&BoundaryConditions::FourCurves(curves), modes)?,
-        mirrored: false,
-        coaxial_radii_mm: None,
-    })
+    Ok(TabletShape::single(
+        PdeSolution::solve(&BoundaryConditions::FourCurves(curves), modes)?,
+        false,
+        None,
+    ))
 }
 
 /// The sphere shape's bulge radius R_b, read from the solution's u = 0 circle (ρ_0 = R_b).
 pub fn bulge_radius_mm(shape: &TabletShape) -> f64 {
-    let p = shape.solution.point(0.0, 0.0, 1.0);
+    let p = shape.solution().point(0.0, 0.0, 1.0);
     p.x.hypot(p.y)
 }
 
@@ -225,7 +225,7 @@ fn series(points: impl IntoIterator<Item = (f64, f64, f64)>) -> Series {
 /// (spectrally accurate for the periodic integrand); derivatives by central differences of
 /// `point`. × 2 for the mirrored hemisphere.
 pub fn sectional_volume_mm3(shape: &TabletShape, nu: usize, nv: usize) -> f64 {
-    let sol = &shape.solution;
+    let sol = shape.solution();
     let h = 1e-6;
     let tau = std::f64::consts::TAU;
     let midpoint = |nu: usize| {
