@@ -222,7 +222,8 @@ fn the_biconvex_solid_at_rest_has_the_tablet_volume_and_its_domes() {
         shape.volume_mm3(),
         rel * 100.0
     );
-    assert!(rel.abs() < 0.08, "{rel}");
+    // Band + two domes (issue 22): within 0.5 % (one four-curve patch was −2.5 %).
+    assert!(rel.abs() < 0.005, "{rel}");
     assert!((shape.full_height_mm() - t).abs() < 1e-12);
     // Outside the band's range: a typed error, not a panic.
     let bad = BiconvexShapeInput {

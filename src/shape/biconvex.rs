@@ -1,26 +1,43 @@
 //! The biconvex tablet: a cylindrical band of thickness W between two spherical domes (issue 14),
-//! as a hemi-solid mirrored at the band's mid-plane, like the sphere (science.md §6.1).
+//! as three Bloor–Wilson patches joined along the band's edge circles (issue 22): lower dome, band,
+//! upper dome, bottom to top, centred on the mid-plane z = 0.
 //!
 //! ```text
 //! c = D/2,  d = (t − W)/2 cup depth,  R_cup = (c² + d²)/(2d)      cup radius (chord c, sagitta d)
-//! profile: ρ₀(z) = c for z ≤ W/2,  √(R_cup² − (z − z_c)²) above,  z_c = t/2 − R_cup
-//! axial load: H = t/2 − ω/2 half height;  z_k = k·H/3;  ρ_k = ρ₀(z_k) (k < 3),  ρ_3 = r_c
+//! band:  four circles of radius c at z_k = −W/2 + k·W/3 (option A): the paper's cylinder
+//! dome:  four circles (option A) at u_k = k/3 on the arc in the (ρ, z) half-plane from the
+//!        band's edge A = (c, W/2) to the flat's edge B = (r_c, H), tangent to the platen at B;
+//!        the inner two curves set the tangents at the ends:
+//!        centre (r_c, H − R'),  R' = ((c − r_c)² + (H − W/2)²) / (2(H − W/2))
+//!        φ(u) = φ_A + (π/2 − φ_A)·u,  φ_A = atan2(W/2 − H + R', c − r_c)
+//!        (ρ, z)(u) = (r_c + R' cos φ, H − R' + R' sin φ)
+//!        at rest (r_c = 0, H = t/2): R' = R_cup, the cup itself; φ_A < 0 (the side bulges past
+//!        c) only for a cup deeper than c, or a flat reaching within H − W/2 of the band's edge
+//! lower dome: the upper one reflected in z = 0, its curves in reverse order
+//! joins: edges (position continuity; band and cup meet at an angle, as the tablet's edge does)
+//! axial load: H = t/2 − ω/2 half height,  r_c from the sphere law of radius R_cup
 //! ```
 //!
-//! The crown flattens as a sphere of radius R_cup does (the sphere law's r_c and ω); the band and
-//! the dome below the flat keep their shape, so the solid's volume is not conserved (the cap cut
-//! off, ≈ π r_c⁴/(4 R_cup) per face, is small while r_c ≪ c). Four equally spaced circles
-//! interpolated by the M_1 solution round the band's edge off: what four boundary curves allow.
+//! The band is the M_1 interpolation of equal circles: its radius within 5.1e-4·c of c (a
+//! constant is not in span{e^{±u}, u e^{±u}}, see cylinder.rs). The cup's curves are equally
+//! spaced in angle, not in z (the sphere's z-spaced circles lose 4.9 % at the pole, sphere.rs):
+//! tests/shape_biconvex_patches.rs measures the exported solid within 0.06 % of c of the exact
+//! profile at rest and its volume within 0.1 %. The crown flattens as a sphere of radius R_cup does (the sphere law's r_c
+//! and ω); the solid's volume is not conserved (the cap cut off, ≈ π r_c⁴/(4 R_cup) per face, is
+//! small while r_c ≪ c). Read-outs: the height from the spines (the upper dome's A_0z(1) − the
+//! lower dome's A_0z(0)), the contact radius Eq. (26) of the upper dome, the patch in contact.
 //! The solid's exact undeformed volume is [`biconvex_volume_mm3`].
 //!
 //! Validity: 0 < W < t, ω < t − W (the flat stays on the dome), r_c ≤ c.
 //!
 //! References: the cup geometry is the intersecting-chords relation; Pitt, Newton & Becker (1988)
-//! for the tablet's parameters; science.md §6.1 for the mirrored hemi-solid.
+//! for the tablet's parameters; Bloor & Wilson (1989) for position and derivative conditions;
+//! design.md "Shapes made of patches".
 
-use super::{coaxial_circles, TabletShape};
-use crate::pde::PdeError;
-use std::f64::consts::PI;
+use super::TabletShape;
+use crate::pde::{BoundaryConditions, BoundaryCurve, Join, PatchChain, PdeError};
+use glam::DVec3;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 /// A biconvex tablet under an axial displacement.
 #[derive(Debug, Clone, PartialEq)]
@@ -49,17 +66,18 @@ pub fn biconvex_volume_mm3(radius_mm: f64, thickness_mm: f64, band_mm: f64) -> f
     PI * radius_mm * radius_mm * band_mm + 2.0 * PI * d * d * (3.0 * r - d) / 3.0
 }
 
-/// The undeformed profile ρ₀(z), z ≥ 0 from the mid-plane (mm).
-fn profile_mm(c: f64, t: f64, w: f64, z: f64) -> f64 {
-    if z <= 0.5 * w {
-        return c;
-    }
-    let r = cup_radius_mm(c, 0.5 * (t - w));
-    let zc = 0.5 * t - r;
-    (r * r - (z - zc) * (z - zc)).max(0.0).sqrt()
+/// The upper dome's profile (ρ, z) at u ∈ [0, 1], from the band's edge A (u = 0) to the flat's
+/// edge B (u = 1): the arc tangent to the platen at B (module doc).
+fn dome_profile(c: f64, half_band: f64, h: f64, rc: f64, u: f64) -> (f64, f64) {
+    let (dx, dz) = (c - rc, h - half_band);
+    let r = (dx * dx + dz * dz) / (2.0 * dz);
+    let phi_a = (half_band - h + r).atan2(dx);
+    let phi = phi_a + (FRAC_PI_2 - phi_a) * u;
+    (rc + r * phi.cos(), h - r + r * phi.sin())
 }
 
-/// The biconvex hemi-solid for an axial state, mirrored into the whole tablet.
+/// The biconvex tablet for an axial state: lower dome, band and upper dome joined at the band's
+/// edges (module doc).
 pub fn biconvex_shape(
     input: &BiconvexShapeInput,
     modes: usize,
@@ -90,19 +108,27 @@ pub fn biconvex_shape(
         ));
     }
     if !(rc.is_finite() && (0.0..=c).contains(&rc)) {
-        return bad(format!("contact radius {rc} mm must be in [0, {c}] mm"));
+        return bad(format!("contact radius {rc} mm must be in [0, {c} mm]"));
     }
-    let h = 0.5 * (t - omega);
-    let radii = [0, 1, 2, 3].map(|k| {
-        if k == 3 {
-            rc
-        } else {
-            profile_mm(c, t, w, h * k as f64 / 3.0)
-        }
+    let (half_band, h) = (0.5 * w, 0.5 * (t - omega));
+    let circle =
+        |(rho, z): (f64, f64)| BoundaryCurve::circle(DVec3::new(0.0, 0.0, z), rho, samples);
+    // Four circles at u_k = k/3 (option A); the inner two set the ends' tangents.
+    let upper = [0, 1, 2, 3].map(|k| dome_profile(c, half_band, h, rc, k as f64 / 3.0));
+    let lower = [3, 2, 1, 0].map(|k| {
+        let (rho, z) = upper[k];
+        (rho, -z)
     });
-    Ok(TabletShape::single(
-        coaxial_circles(h, radii, modes, samples)?,
-        true,
-        Some(radii),
-    ))
+    let band = [0, 1, 2, 3].map(|k| (c, -half_band + w * k as f64 / 3.0));
+    let four = |profile: [(f64, f64); 4]| BoundaryConditions::FourCurves(profile.map(circle));
+    let patches = PatchChain::solve(
+        &[four(lower), four(band), four(upper)],
+        &[Join::Edge, Join::Edge],
+        modes,
+    )?;
+    Ok(TabletShape {
+        patches,
+        mirrored: false,
+        coaxial_radii_mm: None,
+    })
 }

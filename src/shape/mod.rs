@@ -6,10 +6,12 @@
 //! the physics goes into the radii ρ_k; isochoric flow fixes one free radius parameter so that
 //!   the PDE solid's own volume (Gauss quadrature of Eq. 14, not the ideal profile) is conserved
 //! full height = Eq. (25) (× 2 for the mirrored hemisphere), contact radius = Eq. (26)
+//! several patches (biconvex): height from the spines (top A_0z(1) − bottom A_0z(0)), contact
+//!   radius Eq. (26) of the patch in contact (the last, the upper dome), volume Σ patches
 //! ```
 //!
 //! Files: [`sphere`] (§6.1, hemisphere mirrored), [`cylinder`] (§6.2, uniform or barrelled),
-//! [`biconvex`] (issue 14: band and domes, mirrored).
+//! [`biconvex`] (issue 14; band and two domes as three joined patches since issue 22).
 //! The sphere's volume root find is the Illinois variant of regula falsi on a sign-changing
 //! bracket; the cylinder's volume is quadratic in its one free parameter, solved in closed form.
 //!
