@@ -234,3 +234,25 @@ fn under_an_axial_load_each_dome_has_the_flat_of_the_sphere_law() {
         assert!(is_closed(s.mesh()), "{query}");
     }
 }
+
+#[test]
+fn the_cut_away_and_the_broken_halves_are_closed_across_the_joins() {
+    use tablet_crushing_lab::mesh::split_halves;
+    use tablet_crushing_lab::model::{compute_state, grid};
+    use tablet_crushing_lab::params::parse_query;
+    // The cut-away of the view (cut faces stacked over the three patches).
+    let s = Session::open("shape=biconvex&r=5&h=4&band=2.5&F=0&cut=1");
+    assert!(is_closed(s.mesh()));
+    // The diametral test's halves, each a closed solid across the joins.
+    let (p, notices) = parse_query("shape=biconvex&r=5&h=4&band=2.5&test=diametral&cut=0");
+    assert!(notices.is_empty(), "{notices:?}");
+    let (_, shape) = compute_state(&p).unwrap();
+    assert_eq!(shape.patches.len(), 3);
+    let halves = split_halves(&shape.patches, &grid(&p), false);
+    for half in &halves {
+        assert!(is_closed(half));
+    }
+    let whole = shape.mesh(&grid(&p)).enclosed_volume_mm3();
+    let pieces: f64 = halves.iter().map(|h| h.enclosed_volume_mm3()).sum();
+    assert!((pieces / whole - 1.0).abs() < 1e-6, "{pieces} vs {whole}");
+}
