@@ -130,5 +130,6 @@ pub fn biconvex_shape(
         patches,
         mirrored: false,
         coaxial_radii_mm: None,
+        of_revolution: true,
     })
 }

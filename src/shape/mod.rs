@@ -40,6 +40,9 @@ pub struct TabletShape {
     /// The radii ρ_k of the four coaxial circles at z_k = k·H/3 a one-patch solution was solved
     /// from (sphere, cylinder), which give its volume in closed form; `None` for other curves.
     pub coaxial_radii_mm: Option<[f64; 4]>,
+    /// Every patch's curves are circles about the z axis (at any heights): the solid is one of
+    /// revolution, its volume a 1-D integral ([`revolution_volume_mm3`]).
+    pub of_revolution: bool,
 }
 
 impl TabletShape {
@@ -53,6 +56,7 @@ impl TabletShape {
             patches: solution.into(),
             mirrored,
             coaxial_radii_mm,
+            of_revolution: coaxial_radii_mm.is_some(),
         }
     }
 
@@ -75,12 +79,14 @@ impl TabletShape {
     }
 
     /// Volume of the whole tablet from the parametric solid (× 2 when mirrored), mm³: in closed
-    /// form for coaxial circles ([`coaxial_volume_mm3`], the exact integral of the same solid,
-    /// ~50× cheaper), else by quadrature of each patch ([`PatchChain::volume_mm3`]); the two
-    /// agree to 1e-12.
+    /// form for four coaxial circles at equal spacing ([`coaxial_volume_mm3`], the exact integral
+    /// of the same solid, ~50× cheaper), as a 1-D integral for patches of revolution
+    /// ([`revolution_volume_mm3`]), else by quadrature of each patch ([`PatchChain::volume_mm3`]);
+    /// they agree to 1e-10 (tested).
     pub fn volume_mm3(&self) -> f64 {
         let half = match (self.coaxial_radii_mm, &*self.patches) {
             (Some(radii), [one]) => coaxial_volume_mm3(one.height_mm(), radii),
+            _ if self.of_revolution => self.patches.iter().map(revolution_volume_mm3).sum(),
             _ => self.patches.volume_mm3(),
         };
         half * if self.mirrored { 2.0 } else { 1.0 }
@@ -132,6 +138,27 @@ pub(crate) fn coaxial_volume_mm3(height_mm: f64, radii_mm: [f64; 4]) -> f64 {
         }
     }
     std::f64::consts::PI * height_mm * q
+}
+
+/// Volume of a patch whose curves are circles about the z axis, mm³:
+///
+/// ```text
+/// χ = (w ρ(u) cos v, w ρ(u) sin v, z(u)),  |det ∂χ/∂(u,v,w)| = w ρ² |z'|,  V = π ∫₀¹ ρ² |z'| du
+/// ρ(u) = A_1x(u) (Eq. 11, the radius of Eq. 26 at any u),  z(u) = A_0z(u) (Eq. 10)
+/// ```
+///
+/// The same integral as [`PdeSolution::volume_mm3`] with v and w done in closed form: composite
+/// 6-point Gauss–Legendre on 8 panels in u, as there.
+pub(crate) fn revolution_volume_mm3(patch: &PdeSolution) -> f64 {
+    composite(0.0, 1.0, 8, &gauss_legendre(6))
+        .into_iter()
+        .map(|(u, wu)| {
+            let rho = patch.mode_profile(1, u, 0).map_or(0.0, |(a, _)| a.x);
+            let dz = patch.derivative_u(u, 0.0, 0.0).z;
+            wu * rho * rho * dz.abs()
+        })
+        .sum::<f64>()
+        * std::f64::consts::PI
 }
 
 /// G_ij = ∫₀¹ φ_i φ_j du of the M_1 cardinal functions, from the solver itself (unit radii).
@@ -227,6 +254,27 @@ mod tests {
             let solved = coaxial_circles(h, radii, 1, 32).unwrap().volume_mm3();
             let fast = coaxial_volume_mm3(h, radii);
             assert!((fast / solved - 1.0).abs() < 1e-12, "{fast} vs {solved}");
+        }
+    }
+
+    #[test]
+    fn the_biconvex_volume_of_revolution_equals_the_quadrature_of_its_patches() {
+        for (omega, rc) in [(0.0, 0.0), (0.1, 1.2), (0.9, 3.0)] {
+            let input = BiconvexShapeInput {
+                radius_mm: 5.0,
+                thickness_mm: 4.0,
+                band_mm: 2.5,
+                displacement_mm: omega,
+                contact_radius_mm: rc,
+            };
+            let s = biconvex_shape(&input, 1, 64).unwrap();
+            assert!(s.of_revolution);
+            let quadrature = s.patches.volume_mm3();
+            assert!(
+                (s.volume_mm3() / quadrature - 1.0).abs() < 1e-10,
+                "ω = {omega}: {} vs {quadrature}",
+                s.volume_mm3()
+            );
         }
     }
 
