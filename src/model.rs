@@ -30,6 +30,7 @@ pub struct State {
     /// Sphere: total approach ω of the platens. Cylinder: platen stroke (positive = shortening).
     pub displacement_mm: f64,
     /// Sphere: Eq. 6, r_c = √(r_s ω). Cylinder: the radius of the top face from the PDE (Eq. 26).
+    /// Diametral: the Hertz line-contact half-width b at min(F, F_b) (its one output).
     pub contact_radius_mm: f64,
     /// Sphere: the contact radius implied by the force law, √(r_s ω / 2) (science.md §3.4).
     pub mechanical_contact_radius_mm: Option<f64>,
@@ -77,8 +78,6 @@ pub struct State {
     pub tablet_strength_mpa: Option<f64>,
     /// Diametral and F ≥ F_b.
     pub broken: bool,
-    /// Diametral: Hertz line-contact half-width b at min(F, F_b) (mm).
-    pub contact_half_width_mm: Option<f64>,
     /// The batch's breaking forces and summary, when `batch` > 0 (round tablets).
     pub batch: Option<Batch>,
 }
@@ -199,7 +198,9 @@ pub fn compute_state(params: &Params) -> Result<(State, TabletShape), ModelError
             Shape::Cylinder => cylinder_state(params)?,
         }
     };
-    state.batch = if params.shape.is_round_tablet() {
+    // The batch is the breaking-force test's (a sphere is always loaded axially): an axial
+    // state has none, so it offers no batch CSV either.
+    state.batch = if params.is_diametral() {
         Batch::test(
             &params.tablet_geometry(),
             params.tensile_strength_mpa,
@@ -246,7 +247,6 @@ fn base_state(params: &Params, shape: &TabletShape) -> State {
         breaking_force_n: None,
         tablet_strength_mpa: None,
         broken: false,
-        contact_half_width_mm: None,
         batch: None,
     }
 }
@@ -379,7 +379,8 @@ pub struct DiametralPoint {
 /// The diametral test's numbers at force F (mm, MPa), for a tablet of `params`' geometry.
 pub fn diametral_point(params: &Params, force_n: f64) -> Option<DiametralPoint> {
     let tablet = params.tablet_geometry();
-    let e_star = params.youngs_modulus_mpa / (1.0 - params.poisson_ratio.powi(2));
+    let e_star =
+        crate::contact::effective_modulus_mpa(params.youngs_modulus_mpa, params.poisson_ratio);
     Some(DiametralPoint {
         approach_mm: tablet.approach_mm(params.youngs_modulus_mpa, params.poisson_ratio, force_n),
         half_width_mm: tablet.contact_half_width_mm(e_star, force_n),
@@ -419,7 +420,6 @@ fn diametral_state(params: &Params) -> Result<(State, TabletShape), ModelError> 
     state.breaking_force_n = Some(f_b);
     state.tablet_strength_mpa = Some(params.tablet_strength_mpa());
     state.broken = params.force_n >= f_b;
-    state.contact_half_width_mm = Some(point.half_width_mm);
     state.warnings = tablet.warnings(f, point.half_width_mm, params.micro_yield_strength_mpa);
     Ok((state, shape))
 }

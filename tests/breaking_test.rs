@@ -74,9 +74,19 @@ fn a_diametral_crush_breaks_at_pi_d_t_ts_over_two() {
 #[test]
 fn diametral_curves_end_at_the_breaking_force() {
     let (p, _) = parse_query("preset=mcc-typical&test=diametral");
+    // The preset's tablet: D = 10 mm, t = 3.5 mm, σ_t = 4 MPa. Fell & Newton (1970), σ_t =
+    // 2F/(πDt), so F_b = π·D·t·σ_t/2 = π·10·3.5·4/2 = 70π = 219.911… N.
+    assert_eq!(
+        (p.radius_mm, p.height_mm, p.tensile_strength_mpa),
+        (5.0, 3.5, 4.0)
+    );
+    let f_b_by_hand = 70.0 * PI;
     let c = compute_curves(&p).unwrap();
-    let f_b = p.breaking_force_n().unwrap();
-    assert_eq!(c.breaking_force_n, Some(f_b));
+    let f_b = c.breaking_force_n.unwrap();
+    assert!(
+        (f_b / f_b_by_hand - 1.0).abs() < 1e-14,
+        "{f_b} vs {f_b_by_hand}"
+    );
     assert_eq!(*c.force_n.last().unwrap(), f_b);
     assert_eq!(c.force_n[0], 0.0);
     for (name, col) in c.columns() {
@@ -384,9 +394,26 @@ fn the_session_exports_the_batch_and_the_new_outputs() {
         "tensile_stress",
         "breaking_force",
         "broken",
-        "contact_half_width",
+        "contact_radius",
     ] {
         assert!(main.contains(&format!("# output,{key},")), "{key}");
     }
     assert!(Session::open("").export_batch_csv().is_none());
+}
+
+#[test]
+fn the_contact_half_width_is_one_output() {
+    // E = 3000 MPa, γ = 0.25: E* = 3000/(1 − 0.0625) = 3200 MPa; D = 10 mm (R = 5), t = 3 mm,
+    // F = 50 N < F_b = π·10·3·1.5/2 = 70.7 N. Hertz line contact (Johnson 1985, eq. 4.43):
+    // b = √(4FR/(πtE*)) = √(1000/(π·9600)) = 0.182091… mm.
+    let (p, notices) = parse_query("shape=cylinder&test=diametral&E=3000&nu=0.25&r=5&h=3&F=50");
+    assert!(notices.is_empty(), "{notices:?}");
+    let (s, _) = compute_state(&p).unwrap();
+    let b = (1000.0 / (PI * 9600.0)).sqrt();
+    let same: Vec<String> = OUTPUTS
+        .iter()
+        .filter(|o| matches!((o.value)(&s), Out::Number(v) if (v / b - 1.0).abs() < 1e-12))
+        .map(|o| o.key())
+        .collect();
+    assert_eq!(same, ["contact_radius_mm"], "b is one fact, one output");
 }
