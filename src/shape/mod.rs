@@ -6,10 +6,12 @@
 //! the physics goes into the radii ρ_k; isochoric flow fixes one free radius parameter so that
 //!   the PDE solid's own volume (Gauss quadrature of Eq. 14, not the ideal profile) is conserved
 //! full height = Eq. (25) (× 2 for the mirrored hemisphere), contact radius = Eq. (26)
+//! several patches (biconvex): height from the spines (top A_0z(1) − bottom A_0z(0)), contact
+//!   radius Eq. (26) of the patch in contact (the last, the upper dome), volume Σ patches
 //! ```
 //!
 //! Files: [`sphere`] (§6.1, hemisphere mirrored), [`cylinder`] (§6.2, uniform or barrelled),
-//! [`biconvex`] (issue 14: band and domes, mirrored).
+//! [`biconvex`] (issue 14; band and two domes as three joined patches since issue 22).
 //! The sphere's volume root find is the Illinois variant of regula falsi on a sign-changing
 //! bracket; the cylinder's volume is quadratic in its one free parameter, solved in closed form.
 //!
@@ -23,46 +25,82 @@ pub use biconvex::{biconvex_shape, biconvex_volume_mm3, cup_radius_mm, BiconvexS
 pub use cylinder::{cylinder_shape, CylinderShapeInput};
 pub use sphere::{sphere_shape, SphereShapeInput};
 
-use crate::mesh::{solid_mesh, TriangleMesh};
+use crate::mesh::{chain_mesh, TriangleMesh};
 use crate::pde::solid::{composite, gauss_legendre};
-use crate::pde::{BoundaryConditions, BoundaryCurve, PdeError, PdeSolution, SolidGrid};
+use crate::pde::{BoundaryConditions, BoundaryCurve, PatchChain, PdeError, PdeSolution, SolidGrid};
 use glam::DVec3;
 
-/// A tablet's PDE solid; `mirrored` when the solution is the sphere's upper hemisphere.
+/// A tablet's PDE solid: one patch (sphere, cylinder) or several joined along shared curves
+/// (the biconvex tablet's band and domes); `mirrored` when it is the sphere's upper hemisphere.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TabletShape {
-    pub solution: PdeSolution,
+    /// The patches bottom to top, each joined to the next ([`PatchChain`]).
+    pub patches: PatchChain,
     pub mirrored: bool,
-    /// The radii ρ_k of the four coaxial circles at z_k = k·H/3 the solution was solved from
-    /// (sphere, cylinder), which give its volume in closed form; `None` for other curves.
+    /// The radii ρ_k of the four coaxial circles at z_k = k·H/3 a one-patch solution was solved
+    /// from (sphere, cylinder), which give its volume in closed form; `None` for other curves.
     pub coaxial_radii_mm: Option<[f64; 4]>,
+    /// Every patch's curves are circles about the z axis (at any heights): the solid is one of
+    /// revolution, its volume a 1-D integral ([`revolution_volume_mm3`]).
+    pub of_revolution: bool,
 }
 
 impl TabletShape {
-    /// Eq. (25) height of the whole tablet (× 2 when mirrored), mm.
-    pub fn full_height_mm(&self) -> f64 {
-        self.solution.height_mm() * if self.mirrored { 2.0 } else { 1.0 }
+    /// A one-patch tablet.
+    pub fn single(
+        solution: PdeSolution,
+        mirrored: bool,
+        coaxial_radii_mm: Option<[f64; 4]>,
+    ) -> Self {
+        Self {
+            patches: solution.into(),
+            mirrored,
+            coaxial_radii_mm,
+            of_revolution: coaxial_radii_mm.is_some(),
+        }
     }
 
-    /// Eq. (26) contact radius (the platen flat), mm.
+    /// The patch in contact with the upper platen (the last, whose u = 1 end is the flat): the
+    /// patch of the Eq. (26) read-out and of the coefficients shown; the whole solid of a
+    /// one-patch tablet.
+    pub fn solution(&self) -> &PdeSolution {
+        self.patches.last()
+    }
+
+    /// Height of the whole tablet from the spines (× 2 when mirrored), mm: Eq. (25) for one patch,
+    /// A_0z(1) of the last patch − A_0z(0) of the first for several ([`PatchChain::height_mm`]).
+    pub fn full_height_mm(&self) -> f64 {
+        self.patches.height_mm() * if self.mirrored { 2.0 } else { 1.0 }
+    }
+
+    /// Eq. (26) contact radius (the platen flat) of the patch in contact, mm.
     pub fn contact_radius_mm(&self) -> f64 {
-        self.solution.contact_radius_mm()
+        self.solution().contact_radius_mm()
     }
 
     /// Volume of the whole tablet from the parametric solid (× 2 when mirrored), mm³: in closed
-    /// form for coaxial circles ([`coaxial_volume_mm3`], the exact integral of the same solid,
-    /// ~50× cheaper), else by quadrature ([`PdeSolution::volume_mm3`]); the two agree to 1e-12.
+    /// form for four coaxial circles at equal spacing ([`coaxial_volume_mm3`], the exact integral
+    /// of the same solid, ~50× cheaper), as a 1-D integral for patches of revolution
+    /// ([`revolution_volume_mm3`]), else by quadrature of each patch ([`PatchChain::volume_mm3`]);
+    /// they agree to 1e-10 (tested).
     pub fn volume_mm3(&self) -> f64 {
-        let half = match self.coaxial_radii_mm {
-            Some(radii) => coaxial_volume_mm3(self.solution.height_mm(), radii),
-            None => self.solution.volume_mm3(),
+        let half = match (self.coaxial_radii_mm, &*self.patches) {
+            (Some(radii), [one]) => coaxial_volume_mm3(one.height_mm(), radii),
+            _ if self.of_revolution => self.patches.iter().map(revolution_volume_mm3).sum(),
+            _ => self.patches.volume_mm3(),
         };
         half * if self.mirrored { 2.0 } else { 1.0 }
     }
 
-    /// Triangle mesh of the whole tablet on `grid`.
+    /// Triangle mesh of the whole tablet on `grid`, closed across the patches' joins.
     pub fn mesh(&self, grid: &SolidGrid) -> TriangleMesh {
-        solid_mesh(&self.solution, grid, self.mirrored)
+        chain_mesh(&self.patches, grid, self.mirrored)
+    }
+
+    /// The tablet broken on its loaded diametral plane, the halves `gap_mm` apart
+    /// ([`crate::mesh::broken_mesh`]).
+    pub fn broken_mesh(&self, grid: &SolidGrid, gap_mm: f64) -> TriangleMesh {
+        crate::mesh::broken_mesh(&self.patches, grid, self.mirrored, gap_mm)
     }
 }
 
@@ -100,6 +138,27 @@ pub(crate) fn coaxial_volume_mm3(height_mm: f64, radii_mm: [f64; 4]) -> f64 {
         }
     }
     std::f64::consts::PI * height_mm * q
+}
+
+/// Volume of a patch whose curves are circles about the z axis, mm³:
+///
+/// ```text
+/// χ = (w ρ(u) cos v, w ρ(u) sin v, z(u)),  |det ∂χ/∂(u,v,w)| = w ρ² |z'|,  V = π ∫₀¹ ρ² |z'| du
+/// ρ(u) = A_1x(u) (Eq. 11, the radius of Eq. 26 at any u),  z(u) = A_0z(u) (Eq. 10)
+/// ```
+///
+/// The same integral as [`PdeSolution::volume_mm3`] with v and w done in closed form: composite
+/// 6-point Gauss–Legendre on 8 panels in u, as there.
+pub(crate) fn revolution_volume_mm3(patch: &PdeSolution) -> f64 {
+    composite(0.0, 1.0, 8, &gauss_legendre(6))
+        .into_iter()
+        .map(|(u, wu)| {
+            let rho = patch.mode_profile(1, u, 0).map_or(0.0, |(a, _)| a.x);
+            let dz = patch.derivative_u(u, 0.0, 0.0).z;
+            wu * rho * rho * dz.abs()
+        })
+        .sum::<f64>()
+        * std::f64::consts::PI
 }
 
 /// G_ij = ∫₀¹ φ_i φ_j du of the M_1 cardinal functions, from the solver itself (unit radii).
@@ -199,6 +258,27 @@ mod tests {
     }
 
     #[test]
+    fn the_biconvex_volume_of_revolution_equals_the_quadrature_of_its_patches() {
+        for (omega, rc) in [(0.0, 0.0), (0.1, 1.2), (0.9, 3.0)] {
+            let input = BiconvexShapeInput {
+                radius_mm: 5.0,
+                thickness_mm: 4.0,
+                band_mm: 2.5,
+                displacement_mm: omega,
+                contact_radius_mm: rc,
+            };
+            let s = biconvex_shape(&input, 1, 64).unwrap();
+            assert!(s.of_revolution);
+            let quadrature = s.patches.volume_mm3();
+            assert!(
+                (s.volume_mm3() / quadrature - 1.0).abs() < 1e-10,
+                "ω = {omega}: {} vs {quadrature}",
+                s.volume_mm3()
+            );
+        }
+    }
+
+    #[test]
     fn shape_volumes_in_closed_form_equal_the_quadrature_of_the_solid() {
         for omega in [0.0, 0.02, 0.3, 0.9] {
             let input = SphereShapeInput {
@@ -207,7 +287,7 @@ mod tests {
                 contact_radius_mm: (0.7 * omega).sqrt(),
             };
             let s = sphere_shape(&input, 1, 64).unwrap();
-            let quadrature = 2.0 * s.solution.volume_mm3();
+            let quadrature = 2.0 * s.solution().volume_mm3();
             assert!(
                 (s.volume_mm3() / quadrature - 1.0).abs() < 1e-12,
                 "ω = {omega}"
@@ -221,7 +301,7 @@ mod tests {
                 friction,
             };
             let s = cylinder_shape(&input, 1, 64).unwrap();
-            let quadrature = s.solution.volume_mm3();
+            let quadrature = s.solution().volume_mm3();
             assert!(
                 (s.volume_mm3() / quadrature - 1.0).abs() < 1e-12,
                 "{stroke} {friction}"
