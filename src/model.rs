@@ -415,7 +415,8 @@ fn diametral_state(params: &Params) -> Result<(State, TabletShape), ModelError> 
     state.displacement_mm = point.approach_mm;
     state.contact_radius_mm = point.half_width_mm;
     state.height_mm = tablet.diameter_mm - point.approach_mm;
-    state.regime = Regime::Elastic;
+    // The contact's regime and its plastic-flattening warning follow one rule.
+    state.regime = tablet.contact_regime(f, point.half_width_mm, params.micro_yield_strength_mpa);
     state.tensile_stress_mpa = Some(point.tensile_stress_mpa);
     state.breaking_force_n = Some(f_b);
     state.tablet_strength_mpa = Some(params.tablet_strength_mpa());

@@ -417,3 +417,32 @@ fn the_contact_half_width_is_one_output() {
         .collect();
     assert_eq!(same, ["contact_radius_mm"], "b is one fact, one output");
 }
+
+#[test]
+fn the_diametral_regime_is_elastic_plastic_exactly_when_the_contact_flattens_plastically() {
+    use tablet_crushing_lab::contact::{Regime, ValidityWarning};
+    let mut both = [false, false];
+    for preset in ["mcc-typical", "lactose-cylinder-4mm", "dcp-typical"] {
+        for fraction in [0.0, 0.01, 0.1, 0.3, 0.6, 1.0] {
+            let (p, _) = parse_query(&format!("preset={preset}&test=diametral"));
+            let f_b = p.breaking_force_n().unwrap();
+            let (p, _) = parse_query(&format!(
+                "preset={preset}&test=diametral&F={}",
+                fraction * f_b
+            ));
+            let (s, _) = compute_state(&p).unwrap();
+            let plastic = s
+                .warnings
+                .iter()
+                .any(|w| matches!(w, ValidityWarning::DiametralPlasticContact { .. }));
+            let expected = if plastic {
+                Regime::ElasticPlastic
+            } else {
+                Regime::Elastic
+            };
+            assert_eq!(s.regime, expected, "{preset} at {fraction} F_b");
+            both[usize::from(plastic)] = true;
+        }
+    }
+    assert_eq!(both, [true, true], "both regimes are reached");
+}

@@ -40,7 +40,7 @@
 
 use std::f64::consts::PI;
 
-use super::validity::ValidityWarning;
+use super::validity::{Regime, ValidityWarning};
 
 /// b/R above which the Fell–Newton stress is flagged (module doc).
 pub const WIDE_CONTACT_LIMIT: f64 = 0.1;
@@ -163,6 +163,24 @@ impl Tablet {
         2.0 * force_n / (PI * half_width_mm * self.contact_length_mm())
     }
 
+    /// Whether the line contact flattens plastically: elastic Hertz is the contact's law only
+    /// while its peak pressure p_0 (Johnson eq. 4.44) stays below the micro-yield strength s_y;
+    /// past it the contact flows and widens (Procopio, Zavaliangos & Cunningham 2003). The one
+    /// rule of the contact's regime and of its warning.
+    pub fn flattens_plastically(&self, force_n: f64, half_width_mm: f64, yield_mpa: f64) -> bool {
+        yield_mpa > 0.0 && self.peak_pressure_mpa(force_n, half_width_mm) > yield_mpa
+    }
+
+    /// The regime of the line contact at force F with half-width b: elastic–plastic once it
+    /// [flattens plastically](Self::flattens_plastically), else elastic.
+    pub fn contact_regime(&self, force_n: f64, half_width_mm: f64, yield_mpa: f64) -> Regime {
+        if self.flattens_plastically(force_n, half_width_mm, yield_mpa) {
+            Regime::ElasticPlastic
+        } else {
+            Regime::Elastic
+        }
+    }
+
     /// The validity warnings at force F with contact half-width b; `yield_mpa`: the contact
     /// pressure at which the material flows (the micro-yield strength s_y, as for the sphere).
     pub fn warnings(
@@ -176,12 +194,9 @@ impl Tablet {
         if ratio > WIDE_CONTACT_LIMIT {
             out.push(ValidityWarning::DiametralWideContact { ratio });
         }
-        // Elastic Hertz is the contact's law only while p_0 < s_y; past it the contact flattens
-        // plastically and widens (Procopio, Zavaliangos & Cunningham 2003).
-        let p0 = self.peak_pressure_mpa(force_n, half_width_mm);
-        if yield_mpa > 0.0 && p0 > yield_mpa {
+        if self.flattens_plastically(force_n, half_width_mm, yield_mpa) {
             out.push(ValidityWarning::DiametralPlasticContact {
-                peak_pressure_mpa: p0,
+                peak_pressure_mpa: self.peak_pressure_mpa(force_n, half_width_mm),
                 yield_mpa,
             });
         }
