@@ -169,3 +169,50 @@ fn the_state_view_has_the_fields_the_page_reads() {
         .unwrap()
         .contains(&"yield".into()));
 }
+
+#[test]
+fn a_readout_that_is_zero_to_the_scale_of_its_quantity_reads_0() {
+    use tablet_crushing_lab::views::readable::ZERO_TO_SCALE;
+    // At F = 0 and after unloading, the PDE's contact radius and coefficients carry round-off
+    // (2.2e-16 mm, 9.9e-32 mm); no readout may show it, and the API's outputs keep it.
+    let mut noisy_outputs = 0;
+    for q in [
+        "F=0",
+        "F=0&unload=5",
+        "preset=kostrolith-sphere&F=0&unload=3.44",
+        "shape=cylinder&F=0",
+        "shape=biconvex&F=0",
+        "preset=mcc-typical&test=diametral&F=0",
+    ] {
+        let (p, _) = parse_query(q);
+        let out = compute(&p).unwrap();
+        let s = &out.state;
+        let size_mm = s.initial_volume_mm3.cbrt();
+        let all = readouts(s, &ENGLISH);
+        for r in &all {
+            if let Out::Number(v) = r.value {
+                let tiny = v != 0.0 && v.abs() < 1e-9 * size_mm;
+                assert!(!tiny, "{q}: {} reads {v:e}", r.key);
+            }
+        }
+        let pde = tablet_crushing_lab::report::OUTPUTS
+            .iter()
+            .find(|o| o.key() == "pde_contact_radius_mm")
+            .unwrap();
+        if let Out::Number(v) = (pde.value)(s) {
+            if v != 0.0 && v.abs() < ZERO_TO_SCALE * size_mm {
+                noisy_outputs += 1;
+            }
+        }
+    }
+    assert!(noisy_outputs > 0, "the outputs keep the exact values");
+    // A small but real reading stays: the Hertz approach at 1 µN.
+    let (p, _) = parse_query("F=0.000001");
+    let s = compute(&p).unwrap().state;
+    let all = readouts(&s, &ENGLISH);
+    assert_eq!(
+        readout(&all, "displacement_mm").value,
+        Out::Number(s.displacement_mm)
+    );
+    assert!(s.displacement_mm > 0.0);
+}

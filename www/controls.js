@@ -3,7 +3,7 @@
 // shown always come back from Rust (`show(state)`), never from the control itself.
 
 import { el, setProp, setAttr } from './dom.js';
-import { formatNumber, localize } from './format.js';
+import { formatNumber, fieldNumber } from './format.js';
 import { t, canonicalNumber } from './i18n.js';
 
 export const SLIDER_STEPS = 1000;
@@ -73,7 +73,7 @@ export class Controls {
         const [min, max] = this.range(spec);
         const v = fromSlider(spec, min, max, Number(slider.value));
         understood.textContent = '';
-        field.value = localize(String(v));
+        field.value = fieldNumber(v);
         slider.setAttribute('aria-valuetext', `${formatNumber(v)} ${spec.unit}`);
         this.onChange({ [spec.key]: v });
       });
@@ -86,7 +86,7 @@ export class Controls {
         const state = this.onChange({ [spec.key]: canonicalNumber(typed) });
         const used = state?.params?.[spec.key] ?? this.state?.params?.[spec.key];
         understood.textContent = Number.isFinite(used)
-          ? t('ui.typed_understood', { typed: typed.trim(), value: `${localize(String(used))}${spec.unit ? ' ' + spec.unit : ''}` })
+          ? t('ui.typed_understood', { typed: typed.trim(), value: `${fieldNumber(used)}${spec.unit ? ' ' + spec.unit : ''}` })
           : '';
       });
       row.append(label, el('div', { class: 'inputs' }), understood, help);
@@ -145,7 +145,7 @@ export class Controls {
       if (entry.slider) {
         const [min, max] = this.range(entry.spec);
         if (document.activeElement !== entry.slider) setProp(entry.slider, 'value', String(toSlider(entry.spec, min, max, v)));
-        if (!entry.editing) setProp(entry.field, 'value', localize(String(v)));
+        if (!entry.editing) setProp(entry.field, 'value', fieldNumber(v));
         setAttr(entry.slider, 'aria-valuetext', `${formatNumber(v)} ${entry.spec.unit}`);
       } else if (entry.select) {
         setProp(entry.select, 'value', String(v));

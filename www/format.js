@@ -25,6 +25,11 @@ export function formatNumber(v, digits = 4) {
   return localize(Number(v.toPrecision(digits)).toString());
 }
 
+/** A parameter's typed field as it shows a value: 6 significant digits (as a typed number is
+ * echoed, src/text.rs typed_number), shortest form, the page's mark; the state and the link keep
+ * the exact value (a clamp to 439.822971502571 N shows 439.823). Pure but for the mark. */
+export const fieldNumber = v => (Number.isFinite(v) ? localize(String(Number(v.toPrecision(6)))) : '');
+
 /** `decimals` digits after the mark ('20,2'). */
 export const formatFixed = (v, decimals) => (Number.isFinite(v) ? localize(v.toFixed(decimals)) : '–');
 

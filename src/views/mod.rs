@@ -6,6 +6,7 @@
 pub mod applies;
 pub mod charts;
 pub mod curves;
+pub mod readable;
 pub mod schema;
 pub mod spoken;
 pub mod state;

@@ -134,7 +134,8 @@ pub fn readouts<'a>(s: &State, catalogue: &'a Catalogue) -> Vec<ReadoutView<'a>>
         .iter()
         .filter(|o| o.section != Section::Data && o.applies(s))
         .map(|o| {
-            let value = (o.value)(s);
+            // Float noise reads 0 (the outputs keep it).
+            let value = super::readable::readable((o.value)(s), o.unit, s);
             let text = match value {
                 Out::Text { id, label } => Some(tr(&output_text(o.name, id), label)),
                 Out::Flag { label, .. } => Some(tr(&output_text(o.name, label), label)),

@@ -24,7 +24,8 @@ async function assertFollows(page, expected, tol, label) {
   const shown = await readouts(page);
   for (const k of ['displacement_mm', 'contact_radius_mm', 'height_mm', 'regime']) assert.equal(shown[k], String(s.outputs[k]), `${label}: ${k}`);
   assert.equal((await query(page)).F, String(s.params.F), `${label}: URL`);
-  assert.equal(await page.$eval('#param-F-field', e => Number(e.value)), s.params.F, `${label}: typed field`);
+  // The field shows F to 6 significant digits (www/format.js fieldNumber); the link keeps it exact.
+  assert.equal(await page.$eval('#param-F-field', e => Number(e.value)), Number(s.params.F.toPrecision(6)), `${label}: typed field`);
   return s;
 }
 

@@ -30,7 +30,7 @@ async function seen(page) {
 function assertConsistent(s, label) {
   const { params, outputs } = s.state;
   assert.equal(s.query.F, String(params.F), `${label}: URL F`);
-  assert.equal(Number(s.field), params.F, `${label}: typed field shows F`);
+  assert.equal(Number(s.field), Number(params.F.toPrecision(6)), `${label}: typed field shows F to 6 digits`);
   for (const p of s.points) assert.equal(Number(p.x), params.F, `${label}: ${p.id} data-point-x`);
   for (const k of ['displacement_mm', 'contact_radius_mm', 'height_mm', 'regime', 'volume_mm3']) {
     assert.equal(s.readouts[k], String(outputs[k]), `${label}: readout ${k}`);

@@ -1,7 +1,7 @@
 // Number formatting (www/format.js).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { formatNumber, formatValue } from '../../www/format.js';
+import { formatNumber, formatValue, fieldNumber, setDecimalMark } from '../../www/format.js';
 import { readoutText } from '../../www/readouts.js';
 
 test('four significant figures by default, trailing zeros dropped', () => {
@@ -48,4 +48,14 @@ test('formatting does not depend on the locale, even an invalid one', () => {
   } finally {
     if (desc) Object.defineProperty(globalThis, 'navigator', desc); else delete globalThis.navigator;
   }
+});
+
+test('a typed field shows 6 significant digits, in the page\'s mark', () => {
+  assert.equal(fieldNumber(439.822971502571), '439.823');
+  assert.equal(fieldNumber(0.048278795001384045), '0.0482788');
+  assert.equal(fieldNumber(3), '3');
+  assert.equal(fieldNumber(1.5e-7), '1.5e-7');
+  assert.equal(fieldNumber(NaN), '');
+  setDecimalMark(',');
+  try { assert.equal(fieldNumber(2.5), '2,5'); } finally { setDecimalMark('.'); }
 });

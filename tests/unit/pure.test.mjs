@@ -107,4 +107,7 @@ test('explanation topics, data table rows, nudges, pin labels, the spoken state'
       { phrase: 'contact radius', key: 'contact_radius_mm', unit: 'mm' }, { text: 'elastic–plastic' }, { text: 'unloading' }],
   };
   assert.equal(spokenState(state), 'Force 5 N, displacement 0.01235 mm, contact radius 0.2 mm, elastic–plastic, unloading.');
+  // A number the readouts read as 0 (float noise, src/views/readable.rs) is said as 0 too.
+  const noisy = { ...state, outputs: { ...state.outputs, contact_radius_mm: 9.861e-32 }, readouts: [{ key: 'contact_radius_mm', value: 0 }] };
+  assert.equal(spokenState(noisy), 'Force 5 N, displacement 0.01235 mm, contact radius 0 mm, elastic–plastic, unloading.');
 });

@@ -49,7 +49,9 @@ export function showEnergyLine(state) {
  * here. Pure. */
 export function spokenState(state) {
   const o = state.outputs;
-  return state.spoken.map(p => (p.text ?? `${p.phrase} ${fmt(o[p.key], p.unit)}`)).join(', ') + '.';
+  // A number as its readout reads it (float noise is 0 there, src/views/readable.rs).
+  const shown = new Map(state.readouts?.map(r => [r.key, r.value]));
+  return state.spoken.map(p => (p.text ?? `${p.phrase} ${fmt(shown.get(p.key) ?? o[p.key], p.unit)}`)).join(', ') + '.';
 }
 
 /** Returns speak(state): says the state 700 ms after the last change. */
