@@ -158,3 +158,29 @@ fn the_texts_are_in_the_catalogues_language() {
         }
     }
 }
+
+#[test]
+fn plays_default_follows_the_material_and_the_test() {
+    // The basis changes with the material or the test, not with the force (a crush moves it).
+    let sphere = english("preset=kostrolith-sphere");
+    let same = english("preset=kostrolith-sphere&F=1");
+    assert_eq!(sphere.play.basis, same.play.basis);
+    let mcc = english("preset=mcc-typical&test=diametral");
+    assert_ne!(mcc.play.basis, sphere.play.basis);
+    assert_ne!(mcc.play.basis, english("preset=mcc-typical").play.basis);
+    assert_ne!(
+        mcc.play.basis,
+        english("preset=mcc-typical&test=diametral&E=900")
+            .play
+            .basis
+    );
+    // MCC diametral: the default breaks the tablet (the sphere's 3.44 N did not).
+    let (p, _) = parse_query("preset=mcc-typical&test=diametral");
+    let fb = p.breaking_force_n().unwrap();
+    assert!(
+        mcc.play.default_max_force_n >= fb,
+        "{} < {fb}",
+        mcc.play.default_max_force_n
+    );
+    assert!(sphere.play.default_max_force_n < fb);
+}

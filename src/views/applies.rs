@@ -64,6 +64,10 @@ pub struct Play {
     /// (so it does break), else the current force, else half the slider's range; within the
     /// force limit, to 4 significant digits.
     pub default_max_force_n: f64,
+    /// What the default is derived from: the material (its values) and the test, as one key.
+    /// The shell writes the default again when it changes (a new material or test), and keeps
+    /// a typed maximum while it does not.
+    pub basis: String,
     /// What the status says before a crush.
     pub ready: Text,
     /// What it says at the end of a crush, in this (the end) state.
@@ -127,6 +131,19 @@ fn quantity(number: f64, unit: Unit) -> Arg {
     }
 }
 
+/// The material and the test of `params` as one key ([`Play::basis`]): the material rows'
+/// values and the test that applies, as the link writes them.
+fn play_basis(params: &Params) -> String {
+    let material = PARAMS
+        .iter()
+        .filter(|s| s.is_material())
+        .map(|s| s.text(params));
+    material
+        .chain(std::iter::once(params.effective_test().id().to_string()))
+        .collect::<Vec<_>>()
+        .join("|")
+}
+
 fn play(params: &Params, state: &State, c: &Catalogue) -> Play {
     let loads_only = state.test == LoadTest::Diametral;
     let fmax = match state.breaking_force_n.filter(|_| loads_only) {
@@ -174,6 +191,7 @@ fn play(params: &Params, state: &State, c: &Catalogue) -> Play {
     Play {
         loads_only,
         default_max_force_n: to_4_digits(fmax.min(state.force_limit_n)),
+        basis: play_basis(params),
         ready: Text::new(c, ready, vec![]),
         end,
     }

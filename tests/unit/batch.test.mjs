@@ -70,3 +70,15 @@ test('Play a crush in a diametral test: loads only, ends with the sentence the s
   assert.match(phaseText(STEPS * 3 / 4, both, 10), /^Unloading/);
   assert.equal(phaseText(STEPS, both, 10), 'Unloaded.');
 });
+
+test('Play\'s maximum follows the material and the test, and keeps a maximum typed for them', async () => {
+  const { takesDefault } = await import('../../www/teach/play.js');
+  const state = basis => ({ outputs: { force_limit_n: 100 }, ui: { play: { basis, default_max_force_n: 50.48 } } });
+  const mcc = state('mcc|diametral');
+  assert.equal(takesDefault(NaN, undefined, mcc), true, 'an empty field');
+  assert.equal(takesDefault(3.44, 'kostrolith|axial', mcc), true, 'written for another material: re-derived');
+  assert.equal(takesDefault(3.44, 'mcc|axial', mcc), true, 'written for another test: re-derived');
+  assert.equal(takesDefault(30, 'mcc|diametral', mcc), false, 'typed for this material and test: kept');
+  assert.equal(takesDefault(130, 'mcc|diametral', mcc), true, 'past the limit');
+  assert.equal(takesDefault(0, 'mcc|diametral', mcc), true);
+});

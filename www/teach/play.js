@@ -40,15 +40,20 @@ const phaseOf = pos => (pos >= STEPS ? 'done' : pos === HALF ? 'max' : pos > HAL
 // fields (www/controls.js): written with localize, read with canonicalNumber (a comma or a dot).
 const typedMax = maxInput => Number(canonicalNumber(maxInput.value));
 
-// The maximum force field accepts what the law does (up to outputs.force_limit_n, like a typed
-// force); empty or past the limit, it takes the state's default (state.ui.play: a diametral
-// test's breaking force rounded up, so it does break; else the current force).
+/** Whether the maximum force field takes the state's default (state.ui.play: a diametral test's
+ * breaking force rounded up, so it does break; else the current force): when it is empty, not a
+ * force the law takes (up to outputs.force_limit_n, like a typed force), or was written for
+ * another material or test (`basis`, the ui.play.basis it was last written for). A maximum typed
+ * for this material and test stays. Pure. */
+export function takesDefault(typed, basis, state) {
+  return !(typed > 0) || typed > state.outputs.force_limit_n || basis !== state.ui.play.basis;
+}
+
 function syncMaxInput(maxInput, state) {
-  const limit = state.outputs.force_limit_n;
-  const typed = typedMax(maxInput);
-  if (!(typed > 0) || typed > limit) {
+  if (takesDefault(typedMax(maxInput), maxInput.dataset.basis, state)) {
     maxInput.value = localize(String(state.ui.play.default_max_force_n));
   }
+  maxInput.dataset.basis = state.ui.play.basis;
 }
 
 // The buttons, the position slider, the maximum force and the reduced-motion note.
