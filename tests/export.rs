@@ -182,7 +182,7 @@ fn csv_header_names_every_parameter_with_its_unit_and_the_state() {
 
 #[test]
 fn csv_with_the_unloading_branch_has_its_columns() {
-    let p = params("F=0&unload=5");
+    let p = params("F=0&unload=3");
     let out = compute(&p).unwrap();
     let unl = compute_unloading_curves(&p, &out.curves).unwrap().unwrap();
     let csv = curves_to_csv(&p, &out.state, &out.curves, Some(&unl));
@@ -205,7 +205,7 @@ fn csv_with_the_unloading_branch_has_its_columns() {
         .find(|l| l.starts_with(&format!("{top},")))
         .unwrap();
     assert!(top_row.ends_with(",,,"), "{top_row}");
-    let fmax_row = csv.lines().find(|l| l.starts_with("5,")).unwrap();
+    let fmax_row = csv.lines().find(|l| l.starts_with("3,")).unwrap();
     let cols: Vec<&str> = fmax_row.split(',').collect();
     let w_max = out.state.unloading.as_ref().unwrap().max_displacement_mm;
     let w = cols[6].parse::<f64>().unwrap();

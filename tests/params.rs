@@ -260,3 +260,41 @@ fn a_stiff_strong_sphere_computes_at_the_top_of_its_force_range() {
         p.force_n
     );
 }
+
+#[test]
+fn a_spheres_force_range_is_a_few_times_its_yield_and_the_charts_span_it() {
+    use tablet_crushing_lab::model::compute;
+    // Issue 23: the Kostrolith sphere's charts spanned 0–20 N for a 1.145 N yield.
+    for q in [
+        "preset=kostrolith-sphere",
+        "preset=lactose-sphere",
+        "shape=sphere",
+        "shape=biconvex",
+    ] {
+        let (p, _) = tablet_crushing_lab::params::parse_query(q);
+        let out = compute(&p).unwrap();
+        let s = &out.state;
+        let onset = s.plastic_onset_force_n.unwrap();
+        let ratio = s.force_max_n / onset;
+        assert!(
+            (1.0..=6.0).contains(&ratio) || s.force_max_n == s.force_limit_n,
+            "{q}: range {} N is {ratio} × the onset",
+            s.force_max_n
+        );
+        assert!(
+            s.force_n <= s.force_max_n,
+            "{q}: the opening force is inside"
+        );
+        // The slider's range is the charts' x range: the curves end at it.
+        assert_eq!(out.curves.force_n.last(), Some(&s.force_max_n), "{q}");
+    }
+    // The diametral test: just past F_b.
+    let (p, _) = tablet_crushing_lab::params::parse_query("preset=mcc-typical&test=diametral");
+    let s = compute(&p).unwrap().state;
+    let f_b = s.breaking_force_n.unwrap();
+    assert!(
+        s.force_max_n > f_b && s.force_max_n <= 1.9 * f_b,
+        "{} vs {f_b}",
+        s.force_max_n
+    );
+}

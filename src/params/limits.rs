@@ -11,11 +11,17 @@ use super::Params;
 /// paper's elastic–plastic subject.
 const DEFAULT_FORCE_FACTOR: f64 = 3.0;
 
+/// A sphere's slider and chart range as a multiple of the plastic-onset force: a few times the
+/// yield, so the yield is not a few pixels of the chart (issue 23: 0–20 N for a 1.145 N yield
+/// left half of each chart beyond validity), and past the opening force.
+const RANGE_OVER_ONSET: f64 = 4.0;
+
 /// The two force bounds of a material, in N: the slider's readable range and the largest force a
 /// typed, linked or scripted value may have (where the law stops describing a tablet).
 ///
-/// Spheres: the range is ten times the plastic-onset force (the range of the paper's Fig. 7),
-/// rounded up for a readable slider; the limit is the force that flattens the sphere by its
+/// Spheres: the range is [`RANGE_OVER_ONSET`] times the plastic-onset force, rounded up for a
+/// readable slider (4 to 6 times it: the crush's task, yield and the plastic branch past it, with
+/// the opening force of 3 times it inside); the limit is the force that flattens the sphere by its
 /// radius (ω = r_s), the end of the range the law is defined on, and the range never passes it.
 /// Cylinders: the range is the force whose Eq. 1 stroke is a quarter of the height (past the
 /// 0.2·h validity limit, so the warning can be seen), rounded up; the limit is a stroke of three
@@ -32,7 +38,7 @@ fn force_bounds_n(params: &Params) -> (f64, f64) {
     match params.shape {
         Shape::Sphere | Shape::Biconvex => match params.sphere_law() {
             Ok(law) => {
-                let readable = nice_ceiling(10.0 * law.plastic_onset_force_n());
+                let readable = nice_ceiling(RANGE_OVER_ONSET * law.plastic_onset_force_n());
                 // A sphere ends at ω = r_s; a crown where the flat reaches the band, ω = h − W.
                 let end = match params.shape {
                     Shape::Biconvex => 0.99 * (params.height_mm - params.band_mm),
@@ -119,13 +125,14 @@ pub(super) fn default_force_n(params: &Params) -> f64 {
     }
 }
 
-/// Rounds up to 1, 2 or 5 times a power of ten, so slider ranges read well.
+/// Rounds up to a readable multiple of a power of ten (1, 1.5, 2, 2.5, 3, 4, 5, 6, 8), so slider
+/// ranges read well and exceed `x` by at most half of it.
 fn nice_ceiling(x: f64) -> f64 {
     if !(x.is_finite() && x > 0.0) {
         return 1.0;
     }
     let p = 10f64.powf(x.log10().floor());
-    for m in [1.0, 2.0, 5.0, 10.0] {
+    for m in [1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0] {
         if m * p >= x * (1.0 - 1e-12) {
             return m * p;
         }
