@@ -35,8 +35,29 @@ export function drawMarker(ctx, x, y, p, scale = devicePixelRatio) {
 export function drawMarkers(u, points) {
   for (const p of points) {
     if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) continue;
-    drawMarker(u.ctx, u.valToPos(p.x, 'x', true), u.valToPos(p.y, p.scale || 'y', true), p);
+    const x = u.valToPos(p.x, 'x', true);
+    const y = u.valToPos(p.y, p.scale || 'y', true);
+    drawMarker(u.ctx, x, y, p);
+    if (p.label) drawLabel(u, x, y, p);
   }
+}
+
+// A marker's label ('yield 1.145 N') beside it, on the side with room, inside the plot.
+function drawLabel(u, x, y, p) {
+  const { left, top, width } = u.bbox;
+  const ctx = u.ctx;
+  const px = devicePixelRatio;
+  ctx.save();
+  ctx.font = `${11 * px}px system-ui, sans-serif`;
+  ctx.fillStyle = p.fill;
+  const right = x < left + width / 2;
+  ctx.textAlign = right ? 'left' : 'right';
+  const ty = Math.max(top + 12 * px, y - 8 * px);
+  ctx.lineWidth = 3 * px;
+  ctx.strokeStyle = '#ffffff';
+  ctx.strokeText(p.label, x + (right ? 8 : -8) * px, ty);
+  ctx.fillText(p.label, x + (right ? 8 : -8) * px, ty);
+  ctx.restore();
 }
 
 // The breaking force (diametral test): a dashed line across the plot at F_b, labelled; the

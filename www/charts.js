@@ -23,6 +23,10 @@ export function breakingForce(curves) {
   return Number.isFinite(f) && f > 0 ? f : null;
 }
 
+/** The yield marker's label: 'yield 1.145 N', in the page's language and decimal mark. Pure but
+ * for the language. */
+export const yieldLabel = f => t('ui.chart_yield', { force: formatValue(f, 'N') });
+
 // What the line at F_b is called: the readout's label (the core's output row), else its words.
 const breakingLabel = state => state.readouts?.find(r => r.key === 'breaking_force_n')?.label || t('ui.breaking_force');
 
@@ -193,7 +197,7 @@ export class Charts {
     const F = o.force_n;
     const yieldMarkers = [];
     if (o.yield_force_n !== null) {
-      yieldMarkers.push({ x: o.yield_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond' });
+      yieldMarkers.push({ x: o.yield_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond', label: yieldLabel(o.yield_force_n) });
       if (o.plastic_onset_force_n !== null && o.plastic_onset_force_n > o.yield_force_n * (1 + 1e-9)) {
         yieldMarkers.push({ x: o.plastic_onset_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond' });
       }
@@ -209,6 +213,9 @@ export class Charts {
       const ys = curves[chart.series[0].curve];
       list.push({ x: fb, y: ys?.length ? ys[ys.length - 1] : NaN, fill: COLOR.breaking, shape: 'cross', r: 6 });
     });
+    // The marker labels, for tests and readers of the DOM: the first chart's yield label.
+    const yl = yieldMarkers[0]?.label ?? '';
+    if ((this.containers[0]?.dataset.yieldLabel ?? '') !== yl) this.containers[0].dataset.yieldLabel = yl;
     this.containers.forEach(c => { const v = fb === null ? '' : String(fb); if ((c.dataset.breakingForce ?? '') !== v) c.dataset.breakingForce = v; });
     const markersKey = JSON.stringify([this.markers, this.breaking]);
     if (rebuilt || markersKey !== this.markersKey) {

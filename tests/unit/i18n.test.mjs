@@ -71,3 +71,11 @@ test('templates: {name}s filled from objects or pairs, unknown ones kept; the ca
   assert.equal(noticeText({ key: 'nu', code: 'out_of_range', message: 'EN', args: { key: 'nu', given: { number: 0.9, unit: '' } } }), 'EN',
     'a code the catalogue lacks: the English message');
 });
+
+test('the yield marker carries its force, in the page\'s language and decimal mark', async () => {
+  const { yieldLabel } = await import('../../www/charts.js');
+  assert.equal(yieldLabel(1.14504), 'yield 1.145 N');
+  setLanguage('de', { 'ui.chart_yield': 'Fließgrenze {force}' });
+  setDecimalMark(',');
+  assert.equal(yieldLabel(1.14504), 'Fließgrenze 1,145 N');
+});

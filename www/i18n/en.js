@@ -57,6 +57,8 @@ export const EN = {
   'ui.builder_lang_page': 'the reader’s browser',
   'ui.not_applicable_test': 'not used in this test',
   'ui.breaking_force': 'breaking force',
+  // The yield marker's label on the first chart: its force in the page's format.
+  'ui.chart_yield': 'yield {force}',
   'ui.explain_broken_at': 'broken at {force}',
   'ui.batch_title': 'Breaking-force test of a batch',
   'ui.batch_standard': 'As in Ph. Eur. 2.9.8 “Resistance to crushing of tablets” and USP <1217> “Tablet breaking force”: each tablet is loaded across its diameter until it breaks.',
