@@ -28,9 +28,10 @@ test('bad values and unknown keys are listed in a notice and replaced by safe va
   assert.equal(params.nu, 0.28, 'nu falls back to the preset value');
   assert.match(byKey.nu, /^nu = "abc" .*used 0\.28$/);
   assert.equal(params.F, outputs.force_max_n, 'F clamped to the material maximum');
-  // What was typed as typed; the limit to 4 significant digits, while the params keep it exact.
+  // What was typed as typed (1e12, not 13 digits); the limit to 4 significant digits, while the
+  // params keep it exact.
   const limit = Number(outputs.force_max_n.toPrecision(4));
-  assert.ok(byKey.F.startsWith('F = 1000000000000 N') && byKey.F.endsWith(`used ${limit} N`), byKey.F);
+  assert.ok(byKey.F.startsWith('F = 1e12 N') && byKey.F.endsWith(`used ${limit} N`), byKey.F);
   assert.equal(params.shape, 'sphere');
   assert.match(byKey.shape, /^shape = "cube" .*sphere, cylinder, biconvex; used sphere$/);
   assert.match(byKey.bogus, /bogus/);
