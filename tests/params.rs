@@ -293,7 +293,7 @@ fn a_spheres_force_range_is_a_few_times_its_yield_and_the_charts_span_it() {
     let s = compute(&p).unwrap().state;
     let f_b = s.breaking_force_n.unwrap();
     assert!(
-        s.force_max_n > f_b && s.force_max_n <= 1.9 * f_b,
+        s.force_max_n > f_b && s.force_max_n <= 1.65 * f_b,
         "{} vs {f_b}",
         s.force_max_n
     );

@@ -216,3 +216,30 @@ fn a_readout_that_is_zero_to_the_scale_of_its_quantity_reads_0() {
     );
     assert!(s.displacement_mm > 0.0);
 }
+
+#[test]
+fn the_charts_force_axis_is_the_sliders_range() {
+    use tablet_crushing_lab::views::CurvesView;
+    for q in [
+        "preset=kostrolith-sphere",
+        "preset=mcc-typical&test=diametral",
+        "shape=cylinder",
+    ] {
+        let (p, _) = parse_query(q);
+        let out = compute(&p).unwrap();
+        let view = CurvesView::new(&p, &out.curves, None, &ENGLISH);
+        assert_eq!(view.force_range_n, out.state.force_max_n, "{q}");
+        let last = *out.curves.force_n.last().unwrap();
+        assert!(
+            last <= view.force_range_n,
+            "{q}: the curves are inside the axis"
+        );
+        if let Some(f_b) = out.state.breaking_force_n {
+            // Just past F_b: the breaking marker stands inside the chart.
+            assert!(
+                view.force_range_n > f_b && view.force_range_n <= 1.65 * f_b,
+                "{q}"
+            );
+        }
+    }
+}

@@ -16,6 +16,9 @@ import { localize, formatValue } from './format.js';
  * the mark. */
 export const tickValues = (u, splits) => splits.map(v => (Number.isFinite(v) ? localize(String(Number(v.toPrecision(6)))) : ''));
 
+/** The force axis: 0 to the core's range (curves.force_range_n), else the data's. Pure. */
+export const forceAxis = (range, min, max) => (Number.isFinite(range) && range > 0 ? [0, range] : [min, max]);
+
 /** The breaking force the curves end at (diametral tests), or null. Pure. */
 export function breakingForce(curves) {
   const v = curves?.breaking_force_n;
@@ -100,7 +103,8 @@ export class Charts {
       title: '',
       width: Math.max(200, c.clientWidth),
       height: chartHeight(c, Math.max(200, c.clientWidth)),
-      scales: { x: { time: false } },
+      // The force axis spans the core's range (curves.force_range_n: the slider's, scaled to the task).
+      scales: { x: { time: false, range: (u, min, max) => forceAxis(self.forceRange, min, max) } },
       legend: { show: true, live: false },
       cursor: { sync: { key: this.sync.key }, drag: { x: false, y: false }, points: { show: false } },
       axes: [
@@ -139,6 +143,7 @@ export class Charts {
     for (const p of this.plots) p.destroy();
     for (const c of this.containers) c.replaceChildren();
     const f = Array.from(curves.force_n);
+    this.forceRange = curves.force_range_n;
     // Per chart: [y label, uPlot series, data] from the core's chart table (curves.charts).
     const defs = curves.charts.map(chart => [chart.y_label,
       chart.series.map((s, k) => ({ label: s.label, ...seriesStyle(s, k) })),

@@ -11,6 +11,10 @@ use super::Params;
 /// paper's elastic–plastic subject.
 const DEFAULT_FORCE_FACTOR: f64 = 3.0;
 
+/// The breaking test's slider and chart range as a multiple of F_b before rounding: just past
+/// it (1.1 to 1.65 times it), so the tablet breaks on the slider and the curves fill the chart.
+const RANGE_OVER_BREAKING: f64 = 1.1;
+
 /// A sphere's slider and chart range as a multiple of the plastic-onset force: a few times the
 /// yield, so the yield is not a few pixels of the chart (issue 23: 0–20 N for a 1.145 N yield
 /// left half of each chart beyond validity), and past the opening force.
@@ -31,7 +35,9 @@ fn force_bounds_n(params: &Params) -> (f64, f64) {
     if params.is_diametral() {
         // Diametral: past the breaking force of the tablet under the platens, so it can break.
         return match params.breaking_force_n() {
-            Some(f_b) if f_b.is_finite() && f_b > 0.0 => (nice_ceiling(1.25 * f_b), 2.0 * f_b),
+            Some(f_b) if f_b.is_finite() && f_b > 0.0 => {
+                (nice_ceiling(RANGE_OVER_BREAKING * f_b), 2.0 * f_b)
+            }
             _ => (fallback, fallback),
         };
     }

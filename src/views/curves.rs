@@ -7,7 +7,7 @@ use serde::Serialize;
 use super::charts::{charts_in, ChartView};
 use crate::i18n::Catalogue;
 use crate::model::Curves;
-use crate::params::Params;
+use crate::params::{force_max_n, Params};
 
 /// The curves' one schema. The columns cross as typed arrays (the shell converts them, hence
 /// not serialised here); every other field as JSON, after them.
@@ -16,6 +16,9 @@ pub struct CurvesView<'a> {
     #[serde(skip)]
     pub columns: Vec<(&'static str, &'a [f64])>,
     pub key: &'a str,
+    /// The charts' force axis spans 0 to this (N): the slider's range ([`force_max_n`]), so the
+    /// charts and the slider agree; a diametral test's curves end before it, at F_b.
+    pub force_range_n: f64,
     pub validity_limit_force_n: Option<f64>,
     pub charts: Vec<ChartView<'a>>,
     /// Diametral: where the curves end, for the chart's break marker (issue 14).
@@ -34,6 +37,7 @@ impl<'a> CurvesView<'a> {
         CurvesView {
             columns: curves.columns().to_vec(),
             key: &curves.key,
+            force_range_n: force_max_n(params),
             validity_limit_force_n: crate::model::validity_limit_force_n(params, curves),
             charts: charts_in(
                 params.shape,

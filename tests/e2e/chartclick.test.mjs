@@ -33,7 +33,7 @@ test('a click on the displacement chart sets the force; everything follows', asy
   const { page, errors, context } = await open(env);
   const s0 = await getState(page);
   const c0 = await canvasStats(page);
-  const at = await forceAt(page, '#chart-displacement .u-over', 0.7);
+  const at = await forceAt(page, '#chart-displacement .u-over', 0.95);
   assert.ok(Math.abs(at.F - s0.params.F) > 20 * at.perPx, 'the click is far from the current force');
   const n = await frames(page);
   await page.mouse.click(at.x, at.y);

@@ -59,7 +59,7 @@ test('a mouse drag of the force slider moves readouts, chart point, URL and canv
   // The thumb went where the mouse went (± 2 slider steps), and F is that slider position's force.
   assert.ok(Math.abs(after.slider - 800) <= 2, `slider at ${after.slider}, expected ≈ 800`);
   assert.equal(after.state.params.F, Number((after.slider / 1000 * fmax).toPrecision(4)));
-  assert.ok(after.state.params.F > before.state.params.F * 1.5, `F ${before.state.params.F} → ${after.state.params.F} N`);
+  assert.ok(after.state.params.F > before.state.params.F * 1.1, `F ${before.state.params.F} → ${after.state.params.F} N`);
 
   // More force: more displacement, larger contact, lower tablet, all shown.
   const o0 = before.state.outputs; const o1 = after.state.outputs;

@@ -82,3 +82,10 @@ test('Play\'s maximum follows the material and the test, and keeps a maximum typ
   assert.equal(takesDefault(130, 'mcc|diametral', mcc), true, 'past the limit');
   assert.equal(takesDefault(0, 'mcc|diametral', mcc), true);
 });
+
+test('the charts\' force axis is the core\'s range (curves.force_range_n), else the data\'s', async () => {
+  const { forceAxis } = await import('../../www/charts.js');
+  assert.deepEqual(forceAxis(250, 0, 219.9), [0, 250]);
+  assert.deepEqual(forceAxis(undefined, 0, 20), [0, 20]);
+  assert.deepEqual(forceAxis(0, 0, 20), [0, 20]);
+});
