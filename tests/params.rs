@@ -298,3 +298,14 @@ fn a_spheres_force_range_is_a_few_times_its_yield_and_the_charts_span_it() {
         s.force_max_n
     );
 }
+
+#[test]
+fn a_force_typed_past_the_range_grows_it_past_the_force() {
+    // The slider's thumb stands inside its track: a round range above the force, within the limit.
+    let (p, _) = parse_query("E=500&nu=0.25&sy=30&r=0.5");
+    let range = force_max_n(&p);
+    let (p, _) = parse_query(&format!("E=500&nu=0.25&sy=30&r=0.5&F={}", 1.5 * range));
+    let grown = force_max_n(&p);
+    assert!(grown > p.force_n, "{grown} > {}", p.force_n);
+    assert!(grown <= tablet_crushing_lab::params::force_limit_n(&p));
+}

@@ -94,7 +94,8 @@ pub fn force_max_n(params: &Params) -> f64 {
         })
         .fold(0.0, f64::max);
     if reached > range {
-        nice_ceiling(reached).min(limit).max(reached)
+        // Past the force, so the slider's thumb stands inside its track (3 N: 0-4 N, not 0-3 N).
+        nice_ceiling(1.1 * reached).min(limit).max(reached)
     } else {
         range
     }
