@@ -117,6 +117,10 @@ build() {
   log "cargo build --release --target $WASM_TARGET $*"
   cargo build --lib --release --target "$WASM_TARGET" "$@"
   bindgen_opt "target/$WASM_TARGET/release/$CRATE.wasm" "$PKG_DIR" "$CRATE"
+  # wasm-bindgen's JS glue is generated, never read: minified like uPlot below (49 → 22 KB,
+  # 9.4 → 6.3 KB gzipped), it keeps the page and the German catalogue within 300 KB.
+  node_modules/.bin/esbuild "$PKG_DIR/$CRATE.js" --minify --format=esm --log-level=warning \
+    --outfile="$PKG_DIR/$CRATE.min.js" && mv "$PKG_DIR/$CRATE.min.js" "$PKG_DIR/$CRATE.js"
   # Charting library from npm, served beside the shell (no bundler). uPlot ships its ES module
   # unminified (41 KB gzipped; 23 KB minified): esbuild minifies it, its licence header kept.
   mkdir -p "$VENDOR_DIR"

@@ -279,11 +279,20 @@ pub fn applies(params: &Params, state: &State, catalogue: &Catalogue) -> Applies
         model_line: model_line(state, catalogue),
         energy_line: energy_line(params, state, catalogue),
         topics: topics(state),
-        not_used: PARAMS
-            .iter()
-            .filter_map(|s| Some((s.key, not_used(s, params)?)))
-            .collect(),
+        not_used: not_used_rows(params),
     }
+}
+
+/// The rows that do not apply, by key. Inserted one by one: `collect` into a map sorts its input
+/// first, and that stable sort alone was 9 KB of the page's wasm.
+fn not_used_rows(params: &Params) -> BTreeMap<&'static str, NotUsed> {
+    let mut rows = BTreeMap::new();
+    for s in PARAMS {
+        if let Some(why) = not_used(s, params) {
+            rows.insert(s.key, why);
+        }
+    }
+    rows
 }
 
 /// The keys whose change reloads the material (and resets the forces): see
