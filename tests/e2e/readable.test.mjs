@@ -90,6 +90,15 @@ test('the breaking test\'s charts end at F_b, its line labelled with its value',
   assert.ok(s.outputs.force_max_n > fb && s.outputs.force_max_n <= 1.9 * fb, `slider to ${s.outputs.force_max_n} N`);
   assert.equal(s.outputs.regime, s.outputs.warnings.some(w => w.id === 'diametral-plastic-contact') ? 'elastic-plastic' : 'elastic');
   await page.locator('.charts').screenshot({ path: join(ARTIFACTS, 'readable-mcc-diametral-charts.png') });
+  // A force typed past the limit: the field and the notice show rounded numbers, the link the exact one.
+  await page.fill('#param-F-field', '500');
+  await page.press('#param-F-field', 'Enter');
+  await page.waitForFunction(l => window.tabletSim.getState().params.F === l, s.outputs.force_limit_n);
+  assert.equal(await page.inputValue('#param-F-field'), String(Number(s.outputs.force_limit_n.toPrecision(6))));
+  assert.ok(String(s.outputs.force_limit_n).length > 8, 'the limit has more digits than the field shows');
+  const notice = await page.textContent('#notices');
+  assert.doesNotMatch(notice, /\d\.\d{7,}/, notice);
+  assert.match(await page.evaluate(() => location.search), new RegExp(`F=${String(s.outputs.force_limit_n).replace('.', '\\.')}`));
   assert.deepEqual(errors, []);
   await context.close();
 });
