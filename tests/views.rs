@@ -77,13 +77,35 @@ fn a_warning_has_its_flag_in_english_for_the_api_and_in_german_for_the_page() {
         .iter()
         .find(|w| matches!(w, ValidityWarning::SphereLargeStrain { .. }))
         .expect("a large-strain warning");
-    let view = WarningView::from(w);
+    let view = WarningView::new(w, &ENGLISH);
     assert_eq!(view.id, "sphere-large-strain");
     assert_eq!(view.flag, "⚠ outside validity");
+    assert_eq!(view.page_flag, "⚠ outside validity");
     assert!(view.concerns.contains(&"displacement_mm"));
     assert!(view.message.contains("50.0 %"), "{}", view.message);
+    assert!(view
+        .template
+        .starts_with("The sphere is compressed by {ratio_pct} %"));
     assert_eq!(flag_in(w, &ENGLISH), "⚠ outside validity");
-    assert_eq!(flag_in(w, &german()), "⚠ außerhalb der Gültigkeit");
+
+    // In German the page's texts are German, the API's stay English.
+    let de = german();
+    let view = WarningView::new(w, &de);
+    assert_eq!(view.flag, "⚠ outside validity");
+    assert!(
+        view.message
+            .starts_with("The sphere is compressed by 50.0 %"),
+        "{}",
+        view.message
+    );
+    assert_eq!(view.page_flag, "⚠ außerhalb der Gültigkeit");
+    assert_eq!(flag_in(w, &de), "⚠ außerhalb der Gültigkeit");
+    assert!(
+        view.template.starts_with("Die Kugel ist um {ratio_pct} %"),
+        "{}",
+        view.template
+    );
+    assert!(view.template.contains("{limit_pct}"), "{}", view.template);
 }
 
 #[test]
@@ -158,6 +180,14 @@ fn the_state_view_has_the_fields_the_page_reads() {
     assert_eq!(json["notices"][0]["code"], "out_of_range");
     assert_eq!(json["notices"][0]["key"], "F");
     assert_eq!(json["outputs"]["warnings"][0]["flag"], "⚠ outside validity");
+    assert_eq!(
+        json["outputs"]["warnings"][0]["page_flag"],
+        "⚠ outside validity"
+    );
+    assert!(json["outputs"]["warnings"][0]["template"]
+        .as_str()
+        .unwrap()
+        .contains("{ratio_pct}"));
     assert_eq!(json["params"]["shape"], "sphere");
     assert_eq!(json["query"], p.to_query());
     // What applies, as the page reads it (tests/views_applies.rs checks the choices).

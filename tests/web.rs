@@ -227,8 +227,10 @@ fn a_catalogue_puts_the_labels_into_the_language_and_leaves_the_api_canonical() 
     ] {
         js_sys::Reflect::set(&texts, &k.into(), &v.into()).unwrap();
     }
-    assert_eq!(Lab::set_catalogue(texts.into()), 8);
-    let schema = Lab::schema().ok().unwrap();
+    let texts: JsValue = texts.into();
+    let mut lab = Lab::new(None, "F=3.44&modes=2.5");
+    assert_eq!(lab.set_catalogue(texts.clone()), 8);
+    let schema = lab.schema().ok().unwrap();
     let params = js_sys::Array::from(&get(&schema, &["params"]));
     let e = params
         .iter()
@@ -244,7 +246,6 @@ fn a_catalogue_puts_the_labels_into_the_language_and_leaves_the_api_canonical() 
         .find(|r| get(r, &["key"]).as_string().as_deref() == Some("nu"))
         .unwrap();
     assert_eq!(get(&nu, &["label"]).as_string().unwrap(), "Poisson ratio γ");
-    let mut lab = Lab::new(None, "F=3.44&modes=2.5");
     let s = lab.state().ok().unwrap();
     let readouts = js_sys::Array::from(&get(&s, &["readouts"]));
     let regime = readouts
@@ -285,6 +286,7 @@ fn a_catalogue_puts_the_labels_into_the_language_and_leaves_the_api_canonical() 
     );
     // The breaking-force test's texts too; its outputs stay canonical.
     let mut diametral = Lab::new(None, "preset=lactose-cylinder-4mm&test=diametral&F=1");
+    assert_eq!(diametral.set_catalogue(texts), 8);
     let d = diametral.state().ok().unwrap();
     let broken = js_sys::Array::from(&get(&d, &["readouts"]))
         .iter()
@@ -304,14 +306,22 @@ fn a_catalogue_puts_the_labels_into_the_language_and_leaves_the_api_canonical() 
         csv.contains("\n# format;\"separator=;\";decimal=,\n"),
         "{csv:.400}"
     );
-    // Back to English for the other tests of this page.
-    assert_eq!(Lab::set_catalogue(JsValue::NULL), 0);
-    let schema = Lab::schema().ok().unwrap();
-    let e = js_sys::Array::from(&get(&schema, &["params"])).get(2);
-    assert_eq!(
-        get(&e, &["label"]).as_string().unwrap(),
-        "Young's modulus E"
-    );
+    // The language is the handle's, not the page's: another handle is English until told,
+    // and anything but an object of texts makes one English again.
+    let english = Lab::new(None, "");
+    let label_of_e = |lab: &Lab| {
+        let schema = lab.schema().ok().unwrap();
+        get(
+            &js_sys::Array::from(&get(&schema, &["params"])).get(2),
+            &["label"],
+        )
+        .as_string()
+        .unwrap()
+    };
+    assert_eq!(label_of_e(&english), "Young's modulus E");
+    assert_eq!(label_of_e(&lab), "Elastizitätsmodul E");
+    assert_eq!(lab.set_catalogue(JsValue::NULL), 0);
+    assert_eq!(label_of_e(&lab), "Young's modulus E");
 }
 
 #[wasm_bindgen_test]

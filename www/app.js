@@ -6,18 +6,18 @@
 import { fatal, showNotices } from './notices.js';
 import { resolveLock, filterLocked, unknownLockNotices } from './lock.js';
 import { embedPanels, panelNotices } from './panels.js';
-import { t } from './i18n.js';
+import { t, catalogue } from './i18n.js';
 
 /** `state` with `notices` added to its own. */
 const withNotices = (state, notices) => (notices.length ? { ...state, notices: [...notices, ...state.notices] } : state);
 
 export class App {
-  /** `lab`: the Lab; `Lab`: its class (schema, more Labs); `keys`: the ShellKeys; `state`:
+  /** `lab`: the Lab, in the page's language; `Lab`: its class (more Labs: `newLab`); `keys`: the ShellKeys; `state`:
    * lab.state() as it was first drawn; `notices`: the page's own about the link (its lang=). */
   constructor({ lab, Lab, canvas, keys, state, notices = [] }) {
     Object.assign(this, { lab, Lab, canvas, keys });
-    /** The core's tables: parameter rows, groups, shell keys, output rows (Lab.schema()). */
-    this.schema = Lab.schema();
+    /** The core's tables: parameter rows, groups, shell keys, output rows (lab.schema()). */
+    this.schema = lab.schema();
     // The keys whose change alone only turns the camera: nothing to show but a new frame.
     this.viewKeys = new Set(this.schema.params.filter(s => s.effect === 'view').map(s => s.key));
     /** The link's lock= (www/lock.js): `{ keys, why, unknown }`. */
@@ -35,6 +35,13 @@ export class App {
   attach(views) {
     this.views = views;
     this.charts = views.charts;
+  }
+
+  /** Another handle on `query`, in the page's language (a pinned curve's); free it after use. */
+  newLab(query) {
+    const lab = new this.Lab(undefined, query);
+    lab.setCatalogue(catalogue());
+    return lab;
   }
 
   getState() { return this.state; }

@@ -31,7 +31,7 @@ export function fromSlider(spec, min, max, s) {
 export const notUsedBecause = (spec, state) => state.ui.not_used[spec.key] ?? null;
 
 export class Controls {
-  /** `schema`: Lab.schema() (the parameter rows and their groups). */
+  /** `schema`: lab.schema() (the parameter rows and their groups). */
   constructor(form, schema, onChange) {
     this.form = form;
     this.onChange = onChange;

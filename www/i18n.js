@@ -85,7 +85,7 @@ export function setLanguage(lang, texts) {
 }
 
 export const language = () => current.lang;
-/** The loaded catalogue (the core gets it too: Lab.setCatalogue). */
+/** The loaded catalogue (the core's handles get it too: lab.setCatalogue). */
 export const catalogue = () => current.texts;
 
 /** An argument as the sentence shows it: numbers in the page's format, to 4 significant digits
@@ -119,11 +119,10 @@ export function t(id, args, english) {
  * English (the scripting API's) from the template `notice.<code>` of www/i18n/en.js. */
 export const shellNotice = (key, code, args) => ({ key, code, args, message: fill(EN[`notice.${code}`], args) });
 
-/** A notice or warning from the core ({ code, args, message }) in the page's language. */
+/** A notice from the core ({ code, args, message }) in the page's language. */
 export const noticeText = n => (n.code ? t(`notice.${n.code}`, n.args, n.message) : n.message);
-export const warningText = w => t(`warning.${w.id}.message`, w.args, w.message);
-/** A text the state gives ({ id, template, args }: the template already in the page's language,
- * state.ui), its numbers in the page's format. Pure but for the mark. */
+/** A text the state gives ({ template, args }: the template already in the page's language,
+ * state.ui and state.outputs.warnings), its numbers in the page's format. Pure but for the mark. */
 export const textOf = m => (m ? fill(m.template, m.args) : '');
 
 /** An element's English as a template: its text, each child element a {1}, {2}, … Pure. */

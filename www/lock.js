@@ -4,7 +4,7 @@
 // is not filtered. Pure: tests/unit/lock.test.mjs.
 //
 // Keys a change of another key would change are locked with it (README, "Prepared exercises"):
-// each parameter row says which (Lab.schema().params[].locks, from the Rust preset table: a
+// each parameter row says which (lab.schema().params[].locks, from the Rust preset table: a
 // material value locks the preset and shape, the preset locks the shape and the material values,
 // the shape the preset, F and unload each other), and whether a change of it reloads the
 // material (`reloads_material`: preset, shape). A reload that is allowed keeps every locked key
@@ -12,7 +12,7 @@
 
 import { shellNotice } from './i18n.js';
 
-/** Resolves the link's list against the parameter rows (Lab.schema().params):
+/** Resolves the link's list against the parameter rows (lab.schema().params):
  * `{ keys: Set, why: Map(key → the locked key that implies it), unknown: [names], reloads: Set }`. */
 export function resolveLock(names, rows) {
   const byKey = new Map(rows.map(r => [r.key, r]));

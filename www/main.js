@@ -73,8 +73,8 @@ async function main() {
   // Draw the tablet at once, before the state crosses to JS and controls and charts are built.
   surface.fit(lab);
   if (lab.render()) markFirstFrame();
-  // The core's labels (schema, readouts, spoken parts, charts) in the page's language.
-  Lab.setCatalogue(loaded.error ? {} : loaded.texts);
+  // The handle's labels (schema, readouts, warnings, spoken parts, charts) in the page's language.
+  lab.setCatalogue(loaded.error ? {} : loaded.texts);
   const state = lab.state();
   // The shell (controller, views, message API), uPlot and the teaching layer are imported after
   // the first 3D frame: loading them before it competed with the context creation on a two-core

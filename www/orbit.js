@@ -1,7 +1,7 @@
 // Orbit and zoom of the 3D view: pointer (mouse, pen, touch; two fingers pinch), wheel when the
 // view has focus, keyboard. The ranges are the Rust parameter table's rows az, el and zoom.
 
-/** { az, el, zoom: [min, max] } from the parameter rows (Lab.schema().params). Pure. */
+/** { az, el, zoom: [min, max] } from the parameter rows (lab.schema().params). Pure. */
 export function orbitRanges(table) {
   const range = key => {
     const row = table.find(r => r.key === key);

@@ -1,10 +1,10 @@
 // The readouts: a <dl> of outputs, one of PDE coefficients, the yield convention and the core's
-// warnings. The rows are the Rust output table's (Lab.schema().outputs, sections `readouts` and
+// warnings. The rows are the Rust output table's (lab.schema().outputs, sections `readouts` and
 // `coefficients`: unit, digits, embed flag); each state brings its readouts (state.readouts: the
 // label for its shape, the value), so nothing about an output is restated here.
 import { $, setText } from './dom.js';
 import { formatNumber } from './format.js';
-import { textOf, warningText } from './i18n.js';
+import { textOf } from './i18n.js';
 
 function buildDl(dl, rows, prefix) {
   const cells = new Map();
@@ -47,7 +47,8 @@ function showWarnings(list, warnings) {
   list.replaceChildren();
   for (const w of warnings) {
     const li = document.createElement('li');
-    li.textContent = warningText(w);
+    // The state gives the sentence in the page's language (its template and numbers).
+    li.textContent = textOf(w);
     li.dataset.id = w.id;
     list.append(li);
   }

@@ -1,5 +1,5 @@
 //! The tables the shell builds its controls, readouts and link handling from, in the language
-//! of a catalogue: parameter rows, groups, shell keys, output rows (`Lab.schema()`).
+//! of a catalogue: parameter rows, groups, shell keys, output rows (`lab.schema()`).
 
 use serde::Serialize;
 

@@ -46,7 +46,7 @@ impl<'a> StateView<'a> {
     ) -> StateView<'a> {
         StateView {
             params: ParamsView(params),
-            outputs: OutputsView(state),
+            outputs: OutputsView(state, catalogue),
             readouts: readouts(state, catalogue),
             spoken: spoken_in(state, catalogue),
             query: params.to_query(),
@@ -77,8 +77,9 @@ impl Serialize for ParamsView<'_> {
     }
 }
 
-/// Every output under its API key; the coefficients nested as `coefficients`; the warnings.
-pub struct OutputsView<'a>(pub &'a State);
+/// Every output under its API key; the coefficients nested as `coefficients`; the warnings,
+/// their page texts in the catalogue's language.
+pub struct OutputsView<'a>(pub &'a State, pub &'a Catalogue);
 
 struct Coefficients<'a>(&'a State);
 
@@ -97,7 +98,7 @@ impl Serialize for Coefficients<'_> {
 
 impl Serialize for OutputsView<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let s = self.0;
+        let (s, catalogue) = (self.0, self.1);
         let mut map = serializer.serialize_map(None)?;
         for o in OUTPUTS
             .iter()
@@ -108,7 +109,11 @@ impl Serialize for OutputsView<'_> {
         map.serialize_entry("coefficients", &Coefficients(s))?;
         // The batch's breaking forces and summary (issue 14), `null` without a batch.
         map.serialize_entry("batch", &s.batch)?;
-        let warnings: Vec<WarningView> = s.warnings.iter().map(WarningView::from).collect();
+        let warnings: Vec<WarningView> = s
+            .warnings
+            .iter()
+            .map(|w| WarningView::new(w, catalogue))
+            .collect();
         map.serialize_entry("warnings", &warnings)?;
         map.end()
     }

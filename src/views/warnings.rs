@@ -1,6 +1,7 @@
 //! A validity warning as the page and the API read it: its id, its English sentence with the
-//! template's arguments, the readouts it flags and the mark beside them; and the mark in the
-//! page's language.
+//! template's arguments, the readouts it flags and the mark beside them (for the API); and its
+//! template and mark in the page's language (for the page, which fills the template's numbers in
+//! its own format, as it does `state.ui`'s texts).
 
 use serde::Serialize;
 
@@ -9,25 +10,32 @@ use crate::i18n::{warning, Catalogue};
 use crate::text::Args;
 
 #[derive(Serialize)]
-pub struct WarningView {
+pub struct WarningView<'a> {
     pub id: &'static str,
-    /// In English; the page says `warning.<id>.message` of its catalogue with `args`.
+    /// In English (the scripting API's).
     pub message: String,
     pub args: Args,
     /// The output keys whose readouts it flags.
     pub concerns: &'static [&'static str],
-    /// The mark beside a flagged readout.
+    /// The mark beside a flagged readout, in English (the scripting API's).
     pub flag: &'static str,
+    /// The sentence in the catalogue's language, `{name}`s to fill from `args`.
+    pub template: &'a str,
+    /// The mark beside a flagged readout in the catalogue's language.
+    pub page_flag: &'a str,
 }
 
-impl From<&ValidityWarning> for WarningView {
-    fn from(w: &ValidityWarning) -> WarningView {
+impl<'a> WarningView<'a> {
+    /// The view of `w`, its page texts in `catalogue`'s language.
+    pub fn new(w: &ValidityWarning, catalogue: &'a Catalogue) -> WarningView<'a> {
         WarningView {
             id: w.id(),
             message: w.message(),
             args: w.args(),
             concerns: w.concerns(),
             flag: w.flag(),
+            template: catalogue.get(&warning(w.id(), "message"), w.template()),
+            page_flag: flag_in(w, catalogue),
         }
     }
 }

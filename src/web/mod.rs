@@ -9,8 +9,6 @@ mod bench;
 mod renderer;
 mod scene_material;
 
-use std::sync::{Mutex, MutexGuard};
-
 use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -21,16 +19,6 @@ use crate::session::Session;
 use crate::text::{Arg, NoticeCode};
 use crate::views::{CurvesView, StateView, UnloadingView};
 use renderer::Renderer;
-
-/// The page's language, set by `Lab.setCatalogue` (a static call: the page sets it once for the
-/// class, before it reads the schema, which is static too). One owned value; the views borrow
-/// from it for the length of one call.
-static LANGUAGE: Mutex<Catalogue> = Mutex::new(Catalogue::empty());
-
-fn language() -> MutexGuard<'static, Catalogue> {
-    // A poisoned lock still holds a whole catalogue: the page's wasm aborts on panic anyway.
-    LANGUAGE.lock().unwrap_or_else(|e| e.into_inner())
-}
 
 /// A value as JS sees it; a failure is an exception in JS, never a silent `null`.
 fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
@@ -77,6 +65,9 @@ pub struct Lab {
     uploaded_revision: u64,
     webgl_error: Option<String>,
     css_size: (f64, f64, f64),
+    /// The page's language (`setCatalogue`): the views borrow their texts from it for the length
+    /// of one call. English until set.
+    catalogue: Catalogue,
 }
 
 #[wasm_bindgen]
@@ -97,16 +88,17 @@ impl Lab {
             uploaded_revision: 0,
             webgl_error,
             css_size: (1.0, 1.0, 1.0),
+            catalogue: Catalogue::empty(),
         };
         lab.upload();
         lab
     }
 
-    /// Sets the page's language: `catalogue` is `{ id: text }` (www/i18n/*.json); the labels of
-    /// the schema, readouts, spoken parts and charts follow it. Anything but an object of
-    /// strings is English. Returns how many texts it holds.
+    /// Sets this handle's language: `catalogue` is `{ id: text }` (www/i18n/*.json); the labels
+    /// of the schema, readouts, warnings, spoken parts and charts it gives from now on follow it.
+    /// Anything but an object of strings is English. Returns how many texts it holds.
     #[wasm_bindgen(js_name = setCatalogue)]
-    pub fn set_catalogue(catalogue: JsValue) -> usize {
+    pub fn set_catalogue(&mut self, catalogue: JsValue) -> usize {
         let pairs: Vec<(String, String)> = match catalogue.dyn_ref::<Object>() {
             Some(obj) => Object::entries(obj)
                 .iter()
@@ -117,16 +109,14 @@ impl Lab {
                 .collect(),
             None => Vec::new(),
         };
-        let c = Catalogue::new(pairs);
-        let n = c.len();
-        *language() = c;
-        n
+        self.catalogue = Catalogue::new(pairs);
+        self.catalogue.len()
     }
 
     /// The tables the shell builds its controls and readouts from: parameter rows, groups,
-    /// shell keys, output rows.
-    pub fn schema() -> Result<JsValue, JsError> {
-        to_js(&crate::views::schema(&language()))
+    /// shell keys, output rows, in this handle's language.
+    pub fn schema(&self) -> Result<JsValue, JsError> {
+        to_js(&crate::views::schema(&self.catalogue))
     }
 
     /// Why there is no 3D view, if there is none.
@@ -157,14 +147,13 @@ impl Lab {
     /// webgl_error }`.
     pub fn state(&self) -> Result<JsValue, JsError> {
         let s = &self.session;
-        let catalogue = language();
         let mut view = StateView::new(
             s.params(),
             s.state(),
             s.notices(),
             s.curves_key(),
             s.unloading_key(),
-            &catalogue,
+            &self.catalogue,
         );
         view.webgl = self.renderer.is_some();
         view.webgl_error = self.webgl_error.clone();
@@ -184,8 +173,7 @@ impl Lab {
         self.session.curves();
         let notice = self.session.curves_notice().map(|n| n.message.clone());
         let params = self.session.params().clone();
-        let catalogue = language();
-        let view = CurvesView::new(&params, self.session.curves(), notice, &catalogue);
+        let view = CurvesView::new(&params, self.session.curves(), notice, &self.catalogue);
         // The columns first, as typed arrays, then the view's other fields.
         let out = float_arrays(&view.columns, view.key);
         Object::assign(&out, &to_js(&view)?.unchecked_into());

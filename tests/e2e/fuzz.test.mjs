@@ -3,7 +3,7 @@
 // (default 60 an engine) from FUZZ_SEED (default 13; a failure prints the seed and step to replay:
 // FUZZ_SEED=… FUZZ_STEPS=… E2E_ENGINES=… node --test tests/e2e/fuzz.test.mjs, under xvfb-run for
 // Firefox and WebKit). The keys, kinds, ranges and choices come from the page's own schema
-// (Lab.schema(), the Rust tables), so a key added later is fuzzed too.
+// (lab.schema(), the Rust tables), so a key added later is fuzzed too.
 // After every step: no page or console error; every output finite or flagged by a warning; every
 // bad value named in a notice, and no number in a notice longer than 6 significant digits; no
 // batch control (the batch panel, its CSV, an undimmed diametral-only row) in an axial state (a
@@ -220,7 +220,7 @@ for (const engine of engines()) {
       const batchFailures = [];
       const numberFailures = [];
       try {
-        const schema = await page.evaluate(async () => (await import('/www/pkg/tablet_crushing_lab.js')).Lab.schema());
+        const schema = await page.evaluate(async () => { const { Lab } = await import('/www/pkg/tablet_crushing_lab.js'); const lab = new Lab(undefined, ''); try { return lab.schema(); } finally { lab.free(); } });
         assert.ok(schema.params.length > 10, 'the schema has its parameter rows');
         const diametralOnly = schema.params.filter(p => p.tests && !p.tests.includes('axial')).map(p => p.key);
         assert.ok(diametralOnly.length > 0, 'the schema has rows for the diametral test only');

@@ -135,7 +135,9 @@ test('the shell reads its tables from the core', async () => {
     URLSearchParams.prototype.get = function (k) { read.add(k); return get.call(this, k); };
     URLSearchParams.prototype.has = function (k) { read.add(k); return has.call(this, k); };
     try { parseShellKeys('?embed=1&origin=a&show=b&lock=F'); } finally { Object.assign(URLSearchParams.prototype, { get, has }); }
-    const schema = Lab.schema();
+    const probe = new Lab(undefined, '');
+    const schema = probe.schema();
+    probe.free();
     const legends = [...document.querySelectorAll('#control-form legend')].map(l => l.textContent);
     const dimmed = [...document.querySelectorAll('#control-form .param.not-applicable')].map(e => e.dataset.key);
     return {

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { resolveLock, filterLocked, lockedNotice, unknownLockNotices } from '../../www/lock.js';
 import { embedPanels, panelNotices, showList, DEFAULT_PANELS } from '../../www/panels.js';
 
-// The parameter rows' keys and lock groups, as Lab.schema().params has them (`locks`, from the
+// The parameter rows' keys and lock groups, as lab.schema().params has them (`locks`, from the
 // Rust preset table: tests/views_applies.rs; `band` is a material row no preset sets).
 const VALUES = ['E', 'nu', 'sy', 'r', 'h'];
 const ROWS = [

@@ -13,7 +13,7 @@ import { nudgedForce } from '../../www/teach/keys.js';
 import { pinLabel } from '../../www/teach/pin.js';
 import { spokenState } from '../../www/teach/marks.js';
 
-// The parameter rows the orbit uses (Lab.schema().params, as src/params.rs gives them).
+// The parameter rows the orbit uses (lab.schema().params, as src/params.rs gives them).
 const TABLE = [
   { key: 'az', kind: 'number', min: -180, max: 180 },
   { key: 'el', kind: 'number', min: -85, max: 85 },

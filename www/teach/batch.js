@@ -4,7 +4,7 @@
 // step. A result table, the pharmacopoeia summary and a strip chart of the forces, all from the
 // core's outputs.batch (the same link, with its seed, gives the same batch). Shown for diametral
 // tests. The panel's words are in TEXT, in one place (their English in www/i18n/en.js); labels and units of the quantities are the
-// core's output rows (Lab.schema().outputs).
+// core's output rows (lab.schema().outputs).
 import '../locale.js';
 import uPlot from '../vendor/uPlot.esm.js';
 import { $, el, setText, setProp } from '../dom.js';

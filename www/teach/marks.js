@@ -2,7 +2,7 @@
 // line of the hysteresis loop, and the spoken state (an aria-live sentence, after changes settle).
 import { $, el, setText, setProp } from '../dom.js';
 import { formatValue as fmt } from '../format.js';
-import { t, warningText, textOf } from '../i18n.js';
+import { textOf } from '../i18n.js';
 
 // The readout cells the state's warnings concern, as shown (hidden readouts get no flag).
 function flaggedCells(state) {
@@ -28,7 +28,7 @@ export function flagReadouts(state) {
   }
   for (const [dd, w] of want) {
     dd.classList.add('flagged');
-    dd.append(el('span', { class: 'flag', title: warningText(w) }, t(`warning.${w.id}.flag`, null, w.flag)));
+    dd.append(el('span', { class: 'flag', title: textOf(w) }, w.page_flag));
   }
 }
 

@@ -23,7 +23,7 @@ export function createPin(app, contrast) {
     unpin(false);
     if (!query) return;
     // Only its curves are kept: the handle is freed at once.
-    const plab = new app.Lab(undefined, query);
+    const plab = app.newLab(query);
     const s = plab.state();
     const curves = plab.curves();
     plab.free();
