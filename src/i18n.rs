@@ -163,7 +163,8 @@ fn regimes() -> [Regime; 3] {
 }
 
 /// The page's texts that the state chooses between ([`crate::views::applies`]): Play's sentences,
-/// the line under the readouts, the pinned curve's law, the energy line. Their one English home
+/// the line under the readouts, the pinned curve's name and law, the explanation's convention,
+/// the energy line. Their one English home
 /// (the page receives them in its language from the state).
 pub const UI_TEXTS: &[(&str, &str)] = &[
     (
@@ -196,6 +197,8 @@ pub const UI_TEXTS: &[(&str, &str)] = &[
         "ui.play_holds",
         "At the maximum force {force}, below the breaking force {breaking}: the tablet holds.",
     ),
+    ("ui.pin_preset", "{preset}"),
+    ("ui.pin_custom", "custom {shape}, E {E} MPa"),
     ("ui.pin_law_sphere", "{convention}"),
     ("ui.pin_law_crown", "crown as a sphere, {convention}"),
     ("ui.pin_law_cylinder", "Eq. 1"),
@@ -216,6 +219,11 @@ pub const UI_TEXTS: &[(&str, &str)] = &[
         "Cylinder: Ahmat law, Eq. 1 (linear, no yield).",
     ),
     ("ui.yield_point", "Yield point: {description}"),
+    ("ui.explain_convention_paper", "paper: Eq. 5 as printed"),
+    (
+        "ui.explain_convention_continuous",
+        "continuous: corrected Eq. 5",
+    ),
     (
         "ui.energy_loop",
         "Hysteresis loop (shaded on the first chart): energy absorbed {energy}, residual \

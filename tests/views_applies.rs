@@ -56,7 +56,10 @@ fn a_biconvex_tablet_has_its_own_law_and_end_of_play() {
     assert_eq!(cylinder.play.end.id, "ui.play_unloaded_cylinder");
     let biconvex = english("shape=biconvex");
     assert_ne!(biconvex.law.render(), "Eq. 1");
-    assert_eq!(biconvex.law.render(), "crown as a sphere, continuous");
+    assert_eq!(
+        biconvex.law.render(),
+        "crown as a sphere, Corrected Eq. 5 (continuous)"
+    );
     assert_ne!(biconvex.play.end.id, cylinder.play.end.id);
     assert!(!biconvex.play.end.render().contains("cylinder law"));
     assert_eq!(biconvex.model_line.id, "ui.yield_point");
@@ -116,6 +119,34 @@ fn band_is_no_material_value_of_the_lock_groups() {
 }
 
 #[test]
+fn a_pinned_curve_is_named_by_its_preset_or_material_and_its_convention_by_its_label() {
+    // The yield convention by its choice label, not its id ("paper").
+    let paper = english("yield=paper");
+    assert_eq!(paper.law.render(), "Eq. 5 as printed (paper)");
+    assert_eq!(paper.pin.render(), "Kostrolith sphere (r 0.7 mm)");
+    assert_eq!(paper.convention.id, "ui.explain_convention_paper");
+    assert_eq!(paper.convention.render(), "paper: Eq. 5 as printed");
+    let continuous = english("");
+    assert_eq!(continuous.law.render(), "Corrected Eq. 5 (continuous)");
+    assert_eq!(continuous.convention.id, "ui.explain_convention_continuous");
+    // A material value off its preset: the custom material, by shape and E (4 digits).
+    let custom = english("shape=cylinder&E=1234.5678");
+    assert_eq!(custom.pin.id, "ui.pin_custom");
+    assert_eq!(custom.pin.render(), "custom cylinder, E 1235 MPa");
+    // In German: the German labels.
+    let de = german();
+    assert_eq!(
+        of("yield=paper", &de).law.render(),
+        "Gl. 5 wie gedruckt (Paper)"
+    );
+    assert_eq!(of("", &de).pin.render(), "Kostrolith-Kugel (r 0,7 mm)");
+    assert_eq!(
+        of("shape=cylinder&E=1234.5678", &de).pin.render(),
+        "eigene zylinder, E 1235 MPa"
+    );
+}
+
+#[test]
 fn the_texts_are_in_the_catalogues_language() {
     let de = german();
     let a = of("shape=biconvex&test=diametral", &de);
@@ -146,7 +177,14 @@ fn the_texts_are_in_the_catalogues_language() {
     ];
     for q in queries {
         let a = english(q);
-        let texts = [&a.play.ready, &a.play.end, &a.law, &a.model_line];
+        let texts = [
+            &a.play.ready,
+            &a.play.end,
+            &a.pin,
+            &a.law,
+            &a.convention,
+            &a.model_line,
+        ];
         for t in texts.into_iter().chain(a.energy_line.as_ref()) {
             assert!(
                 UI_TEXTS

@@ -11,10 +11,10 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use crate::contact::{LoadTest, Shape};
-use crate::i18n::{Catalogue, UI_TEXTS};
+use crate::contact::{LoadTest, Shape, YieldConvention};
+use crate::i18n::{param_choice, Catalogue, UI_TEXTS};
 use crate::model::State;
-use crate::params::{spec, Params, Spec, PARAMS};
+use crate::params::{spec, Kind, Params, Spec, PARAMS};
 use crate::text::{Arg, Args};
 use crate::units::Unit;
 
@@ -78,8 +78,12 @@ pub struct Applies {
     /// The batch CSV export: there is a batch.
     pub batch_csv: bool,
     pub play: Play,
+    /// What a pinned curve of this state is: its preset, or the custom material.
+    pub pin: Text,
     /// The law of a pinned curve of this state.
     pub law: Text,
+    /// The explanation's words for the yield convention in use.
+    pub convention: Text,
     /// The line under the readouts: which law gives these numbers.
     pub model_line: Text,
     /// The energy of the hysteresis loop, where the unloading law applies.
@@ -179,10 +183,42 @@ fn play(params: &Params, state: &State, c: &Catalogue) -> Play {
     }
 }
 
-/// The pinned curve's law: the sphere law's convention (a biconvex crown's too), Eq. 1, or the
-/// diametral test's stress formula.
+/// The label of choice `id` of the row `key`, in the catalogue's language (the schema's).
+fn choice_label<'c>(key: &str, id: &str, c: &'c Catalogue) -> &'c str {
+    let english = match spec(key).map(|s| &s.kind) {
+        Some(Kind::Choice(choices)) => choices.iter().find(|(k, _)| *k == id).map(|(_, l)| *l),
+        _ => None,
+    };
+    c.get(&param_choice(key, id), english.unwrap_or(""))
+}
+
+/// What a pinned curve is: its preset's label, or the custom material by shape and E.
+fn pin(params: &Params, c: &Catalogue) -> Text {
+    match params.preset {
+        Some(id) => Text::new(
+            c,
+            "ui.pin_preset",
+            vec![("preset", Arg::text(choice_label("preset", id, c)))],
+        ),
+        None => Text::new(
+            c,
+            "ui.pin_custom",
+            vec![
+                (
+                    "shape",
+                    Arg::text(choice_label("shape", params.shape.id(), c).to_lowercase()),
+                ),
+                ("E", Arg::Number(params.youngs_modulus_mpa)),
+            ],
+        ),
+    }
+}
+
+/// The pinned curve's law: the sphere law's convention (a biconvex crown's too) by its label,
+/// Eq. 1, or the diametral test's stress formula.
 fn law(params: &Params, state: &State, c: &Catalogue) -> Text {
-    let convention = || vec![("convention", Arg::text(params.yield_convention.id()))];
+    let label = choice_label("yield", params.yield_convention.id(), c);
+    let convention = || vec![("convention", Arg::text(label))];
     match (state.test, state.shape) {
         (LoadTest::Diametral, Shape::Biconvex) => {
             Text::new(c, "ui.pin_law_diametral_biconvex", vec![])
@@ -192,6 +228,15 @@ fn law(params: &Params, state: &State, c: &Catalogue) -> Text {
         (LoadTest::Axial, Shape::Biconvex) => Text::new(c, "ui.pin_law_crown", convention()),
         (LoadTest::Axial, Shape::Sphere) => Text::new(c, "ui.pin_law_sphere", convention()),
     }
+}
+
+/// The explanation's words for the convention in use.
+fn convention(state: &State, c: &Catalogue) -> Text {
+    let id = match state.convention {
+        YieldConvention::Paper => "ui.explain_convention_paper",
+        YieldConvention::Continuous => "ui.explain_convention_continuous",
+    };
+    Text::new(c, id, vec![])
 }
 
 fn model_line(state: &State, c: &Catalogue) -> Text {
@@ -275,7 +320,9 @@ pub fn applies(params: &Params, state: &State, catalogue: &Catalogue) -> Applies
         batch_panel: row_applies("batch", params),
         batch_csv: state.batch.is_some(),
         play: play(params, state, catalogue),
+        pin: pin(params, catalogue),
         law: law(params, state, catalogue),
+        convention: convention(state, catalogue),
         model_line: model_line(state, catalogue),
         energy_line: energy_line(params, state, catalogue),
         topics: topics(state),

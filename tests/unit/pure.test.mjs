@@ -95,11 +95,11 @@ test('explanation topics, data table rows, nudges, pin labels, the spoken state'
   assert.deepEqual(tableRows([...Array(25).keys()]), [0, 10, 20, 24]);
   assert.equal(nudgedForce(9.5, 10, 0.1), 10);
   assert.equal(nudgedForce(0.5, 10, -0.1), 0);
-  // The law is the state's (ui.law: the core's text, tests/views_applies.rs).
-  const law = template => ({ ui: { law: { template, args: {} } } });
-  assert.equal(pinLabel({ params: { preset: 'mcc', shape: 'sphere' }, ...law('paper') }, id => id.toUpperCase()), 'pinned: MCC, paper');
-  assert.equal(pinLabel({ params: { preset: 'custom', shape: 'cylinder', E: 1200 }, ...law('Eq. 1') }, id => id), 'pinned: custom cylinder, E 1200 MPa, Eq. 1');
-  assert.equal(pinLabel({ params: { preset: 'mcc-typical', shape: 'biconvex' }, ...law('crown as a sphere, continuous') }, id => id), 'pinned: mcc-typical, crown as a sphere, continuous');
+  // What and which law are the state's (ui.pin, ui.law: the core's texts, tests/views_applies.rs),
+  // their numbers filled here.
+  const pinned = (what, args, law) => ({ ui: { pin: { template: what, args }, law: { template: law, args: {} } } });
+  assert.equal(pinLabel(pinned('{preset}', { preset: 'MCC' }, 'Eq. 5 as printed (paper)')), 'pinned: MCC, Eq. 5 as printed (paper)');
+  assert.equal(pinLabel(pinned('custom {shape}, E {E} MPa', { shape: 'cylinder', E: 1234.5678 }, 'Eq. 1')), 'pinned: custom cylinder, E 1235 MPa, Eq. 1');
   // The parts as the core gives them (state.spoken), numbers formatted here.
   const state = {
     outputs: { force_n: 5, displacement_mm: 0.012345, contact_radius_mm: 0.2 },

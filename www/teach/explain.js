@@ -4,7 +4,7 @@
 import { $, setText, setHidden } from '../dom.js';
 import { formatNumber, formatValue as fmt } from '../format.js';
 import { embedPanels } from '../panels.js';
-import { t } from '../i18n.js';
+import { t, textOf } from '../i18n.js';
 
 /** Which sections (data-topic) a state shows: the state's ui.topics. Pure. */
 export const topicsFor = state => new Set(state.ui.topics);
@@ -16,13 +16,15 @@ const WORDS = {
   broken: force => t('ui.explain_broken_at', { force }),
 };
 
-/** The texts of the [data-x] spans; `lawLabel` names a sphere law (the core's choice label). Pure. */
-function explainValues(o, p, lawLabel = id => id) {
+/** The texts of the [data-x] spans of `state`; `lawLabel` names a sphere law (the core's choice
+ * label). Pure but for the language. */
+function explainValues(state, lawLabel = id => id) {
+  const o = state.outputs;
   return {
     force: fmt(o.force_n, 'N'),
     omega: fmt(o.displacement_mm, 'mm'),
     'yield-share': o.yield_force_n ? `${formatNumber(100 * o.force_n / o.yield_force_n, 3)} %` : '–',
-    convention: p.yield === 'paper' ? t('ui.explain_convention_paper') : t('ui.explain_convention_continuous'),
+    convention: textOf(state.ui.convention),
     fy: `F_y = ${fmt(o.yield_force_n, 'N')}`,
     wy: `ω′ = ${fmt(o.yield_displacement_mm, 'mm')}`,
     residual: `ω_p = ${fmt(o.residual_displacement_mm, 'mm')}`,
@@ -64,7 +66,7 @@ export function createExplain(app) {
     for (const sec of document.querySelectorAll('#explain-body section[data-topic]')) setHidden(sec, !shown.has(sec.dataset.topic));
     // The attribute, not a property: <math> (MathML) has no `hidden` property.
     for (const m of document.querySelectorAll('#explain-body [data-convention]')) setHidden(m, m.dataset.convention !== state.params.yield);
-    const values = explainValues(o, state.params, lawLabel);
+    const values = explainValues(state, lawLabel);
     for (const span of document.querySelectorAll('#explain-body [data-x]')) setText(span, values[span.dataset.x] ?? '–');
     const topics = state.ui.topics.join(' ');
     if (box.dataset.topics !== topics) box.dataset.topics = topics;

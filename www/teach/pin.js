@@ -1,23 +1,14 @@
 // Compare: pin the current curve (or a link's pin=<query>); it is drawn dotted on every chart.
 import { $ } from '../dom.js';
-import { formatNumber } from '../format.js';
 import { COLOR } from '../palette.js';
 import { t, noticeText, textOf } from '../i18n.js';
 
-/** What the pinned curve of `state` is called: its preset (or custom material) and its law
- * (the state's ui.law). Pure. */
-export function pinLabel(state, presetLabel, shapeLabel = id => id) {
-  const p = state.params;
-  const what = p.preset !== 'custom' ? presetLabel(p.preset) : t('ui.pin_custom', { shape: shapeLabel(p.shape), E: formatNumber(p.E) });
-  return t('ui.pin_label', { what, law: textOf(state.ui.law) });
-}
+/** What the pinned curve of `state` is called: its preset or custom material (the state's
+ * ui.pin) and its law (ui.law). Pure but for the language. */
+export const pinLabel = state => t('ui.pin_label', { what: textOf(state.ui.pin), law: textOf(state.ui.law) });
 
 /** Returns { pin(query), unpin(render = true), overlays() }; `contrast.on` picks the colour. */
 export function createPin(app, contrast) {
-  const presets = app.schema.params.find(s => s.key === 'preset')?.choices || [];
-  const presetLabel = id => presets.find(c => c.id === id)?.label || id;
-  const shapes = app.schema.params.find(s => s.key === 'shape')?.choices || [];
-  const shapeLabel = id => shapes.find(c => c.id === id)?.label.toLowerCase() || id;
   let pinned = null; // { query, curves, label }
   function pin(query) {
     unpin(false);
@@ -27,7 +18,7 @@ export function createPin(app, contrast) {
     const s = plab.state();
     const curves = plab.curves();
     plab.free();
-    const label = pinLabel(s, presetLabel, shapeLabel);
+    const label = pinLabel(s);
     pinned = { query: s.query, curves, label };
     app.keys.set('pin', s.query);
     // A pin link with bad values says what was used, like the page's own link.
