@@ -188,10 +188,13 @@ const SIDEWAYS_IN_FRAME = async ({ query, widths }) => {
   }
 };
 
-/** The page's outputs, and those of a fresh Lab made from its link (the codec, without a reload). */
+/** The page's outputs, and those of a fresh Lab made from its link (the codec, without a reload),
+ * in the page's language (the warnings carry their page texts). */
 const REOPENED_IN_PAGE = async () => {
   const { Lab } = await import('/www/pkg/tablet_crushing_lab.js');
+  const { catalogue } = await import('/www/i18n.js');
   const lab = new Lab(undefined, location.search.slice(1));
+  lab.setCatalogue(catalogue());
   try { return { page: JSON.stringify(window.tabletSim.getState().outputs), link: JSON.stringify(lab.state().outputs) }; } finally { lab.free?.(); }
 };
 

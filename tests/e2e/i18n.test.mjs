@@ -30,6 +30,19 @@ const labelOf = (page, key) => page.$eval(`label[for="param-${key}"]`, e => e.te
 const text = (page, sel) => page.$eval(sel, e => e.textContent.trim());
 const placeholders = s => [...new Set(String(s).match(/\{[A-Za-z0-9_]+\}/g) || [])].sort();
 
+test('lang=de: a warning reads in German from the state (sentence, decimal comma, flag); the API keeps its English', async () => {
+  // A force past the sphere's limit is clamped to ω = r_s: ω/d = 50.0 %, past small strains.
+  const { page, errors } = await open(env, '?lang=de&F=1e9');
+  await page.waitForFunction(() => document.querySelector('#readouts dd.flagged .flag'));
+  assert.match(await text(page, '#warnings li[data-id="sphere-large-strain"]'), /^Die Kugel ist um 50,0 % ihres Durchmessers/);
+  assert.equal(await text(page, '#out-displacement_mm .flag'), '⚠ außerhalb der Gültigkeit');
+  const w = await page.evaluate(() => window.tabletSim.getState().outputs.warnings.find(x => x.id === 'sphere-large-strain'));
+  assert.match(w.message, /^The sphere is compressed by 50\.0 %/);
+  assert.equal(w.flag, '⚠ outside validity');
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
 test('lang=de: German labels and page, 0,05806 in readouts, ticks, sentence and notices; html lang follows', async () => {
   const context = await contextWith(['en-US', 'en']);
   const { page, errors } = await open(env, `${Q}&lang=de&modes=2.5`, { context });
