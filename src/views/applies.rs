@@ -206,7 +206,7 @@ fn pin(params: &Params, c: &Catalogue) -> Text {
             vec![
                 (
                     "shape",
-                    Arg::text(choice_label("shape", params.shape.id(), c).to_lowercase()),
+                    Arg::text(choice_label("shape", params.shape.id(), c).to_ascii_lowercase()),
                 ),
                 ("E", Arg::Number(params.youngs_modulus_mpa)),
             ],
