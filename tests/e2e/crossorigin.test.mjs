@@ -258,7 +258,8 @@ test('the example course page checks both answers', async () => {
 
   // Task 2: the force of 0.1 mm (found by bisection with the lab's own API), typed in the lab.
   const F = await lab.evaluate(() => {
-    let lo = 0, hi = window.tabletSim.getState().outputs.force_max_n;
+    // Up to the law's limit: 0.1 mm lies past the slider's range (4 × the plastic onset, 5 N).
+    let lo = 0, hi = window.tabletSim.getState().outputs.force_limit_n;
     for (let i = 0; i < 40; i++) {
       const mid = (lo + hi) / 2;
       if (window.tabletSim.setParams({ F: mid }).outputs.displacement_mm < 0.1) lo = mid; else hi = mid;
