@@ -136,8 +136,9 @@ build() {
   node_modules/.bin/esbuild node_modules/uplot/dist/uPlot.esm.js --minify --format=esm --log-level=warning \
     --banner:js="$(sed -n '1,/\*\//p' node_modules/uplot/dist/uPlot.esm.js | sed '1s|^/\*\*|/*!|')" --outfile="$VENDOR_DIR/uPlot.esm.js"
   cp node_modules/uplot/dist/uPlot.min.css "$VENDOR_DIR/"
-  # The explanation's math font (www/mathfont.js loads it when the explanation opens).
-  cp node_modules/@fontsource/noto-sans-math/files/noto-sans-math-latin-400-normal.woff2 "$VENDOR_DIR/noto-sans-math.woff2"
+  # The explanation's math font (www/mathfont.js loads it when the explanation opens), cut to
+  # the characters its MathML can show, MATH table kept (tools/mathfont.mjs: 270 → 28 KB).
+  node tools/mathfont.mjs
   # The shell and the stylesheets as the page loads them: bundled and minified (tools/bundle.mjs).
   node tools/bundle.mjs
   log "built: $(du -b "$PKG_DIR/${CRATE}_bg.wasm" | cut -f1) bytes of wasm"

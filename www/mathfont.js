@@ -1,7 +1,8 @@
 // The math font of the explanation's MathML (Noto Sans Math, SIL OFL; npm @fontsource/noto-sans-math,
 // copied to www/vendor by build.sh): without a font with an OpenType MATH table, Chromium and WebKit
-// draw brackets and roots one line tall beside a two-line fraction. About 270 KB, so it is fetched
-// only when the explanation first opens, never on the first load; style.css names it first in the
+// draw brackets and roots one line tall beside a two-line fraction. Cut by tools/mathfont.mjs to the
+// characters the explanation's formulas use (28 KB of the 270), and fetched only when the
+// explanation first opens, never on the first load; style.css names it first in the
 // math font stack, and where it cannot load (the single-file copy) the system's math fonts serve.
 
 let requested = false;

@@ -582,6 +582,7 @@ function budgets(r) {
   const ratios = [...r.native.compute.map((c, i) => r.wasm.compute[i].median_ms / c.median_ms), r.wasm.update.median_ms / upd];
   const dflt = r.drag[0];
   const ff = r.first.page.median_ms / r.first.floor.median_ms;
+  const fip = r.first.floor_in_page.median_ms / r.first.floor.median_ms;
   return [
     { name: 'default-resolution update < 0.2 ms native', ok: upd < 0.2, value: ms(upd) },
     { name: 'wasm within 1.5× of native', ok: Math.max(...ratios) <= 1.5, value: `worst ×${fmt(Math.max(...ratios))}` },
@@ -589,10 +590,10 @@ function budgets(r) {
     { name: `no memory growth over ${CHANGES} changes`, ok: r.memory.after <= r.memory.warm, value: `${kb(r.memory.warm)} → ${kb(r.memory.after)}` },
     { name: 'total gzipped transfer < 300 KB', ok: r.bytes.total_gzip < 300 * 1024, value: kb(r.bytes.total_gzip) },
     { name: 'gzipped before the first frame ≤ 200 KB (English)', ok: r.bytes.first_frame_gzip <= 200 * 1024, value: kb(r.bytes.first_frame_gzip) },
-    { name: 'everything a session can load ≤ 300 KB (without the math font)', ok: r.bytes.session.total_gzip <= 300 * 1024, value: kb(r.bytes.session.total_gzip) },
-    { name: 'the same with the math font', ok: r.bytes.session.total_gzip + r.bytes.session.font.gzip <= 300 * 1024, value: kb(r.bytes.session.total_gzip + r.bytes.session.font.gzip) },
+    { name: 'everything a session can load ≤ 300 KB (the math font included)', ok: r.bytes.session.total_gzip + r.bytes.session.font.gzip <= 300 * 1024, value: kb(r.bytes.session.total_gzip + r.bytes.session.font.gzip) },
     { name: 'wasm raw ≤ 340 KB', ok: r.bytes.wasm_raw <= 340 * 1024, value: kb(r.bytes.wasm_raw) },
     { name: 'first frame within 1.3× of the floor', ok: ff <= 1.3, value: `×${fmt(ff)}` },
+    { name: 'the floor inside the page\'s HTML and CSS within 1.15× of the floor', ok: fip <= 1.15, value: `×${fmt(fip)}` },
     ...changeBudgets(r.change),
   ];
 }

@@ -1,0 +1,59 @@
+// Writes www/vendor/noto-sans-math.woff2: Noto Sans Math cut down to the characters the
+// explanation's MathML can show (issue 20: the whole font is 270 KB, more than the rest of a
+// session together). HarfBuzz's subsetter (subset-font, npm, dev only) keeps the OpenType MATH
+// table for what is kept, so brackets and roots still stretch (tests/e2e/engines.test.mjs checks
+// the ( ) of Eq. 5 grow to the fraction's height).
+//
+//   node tools/mathfont.mjs [source.woff2] [out.woff2]
+//
+// The characters: every text inside a <math> of the sources below (all languages' explanations),
+// the mathematical italic letters browsers substitute for a one-letter <mi>, and the digits,
+// signs and Greek letters a formula with numbers in it may need.
+
+import { readFileSync, writeFileSync, readdirSync, existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import subsetFont from 'subset-font';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const source = process.argv[2] ?? join(root, 'node_modules/@fontsource/noto-sans-math/files/noto-sans-math-latin-400-normal.woff2');
+const out = process.argv[3] ?? join(root, 'www/vendor/noto-sans-math.woff2');
+
+/** The files whose <math> elements the page can show. */
+function mathSources() {
+  const files = [join(root, 'www/teach/explainbody.js'), join(root, 'index.html')];
+  const i18n = join(root, 'www/i18n');
+  for (const f of readdirSync(i18n)) if (f.endsWith('.json')) files.push(join(i18n, f));
+  return files.filter(existsSync);
+}
+
+const decode = s => s
+  .replace(/&#x([0-9a-f]+);/gi, (_, h) => String.fromCodePoint(parseInt(h, 16)))
+  .replace(/&#([0-9]+);/g, (_, d) => String.fromCodePoint(Number(d)))
+  .replace(/&(amp|lt|gt|quot|apos|nbsp);/g, (_, n) => ({ amp: '&', lt: '<', gt: '>', quot: '"', apos: "'", nbsp: '\u00a0' })[n])
+  .replace(/\\u\{?([0-9a-f]{4,5})\}?/gi, (_, h) => String.fromCodePoint(parseInt(h, 16)));
+
+export function mathText(text) {
+  let chars = '';
+  for (const m of text.matchAll(/<math[\s>][\s\S]*?<\/math>/g)) {
+    chars += decode(m[0].replace(/<[^>]*>/g, '').replace(/\$\{[^}]*\}/g, ''));
+  }
+  return chars;
+}
+
+const range = (from, to) => Array.from({ length: to - from + 1 }, (_, i) => String.fromCodePoint(from + i)).join('');
+
+export function characters() {
+  let text = mathSources().map(f => mathText(readFileSync(f, 'utf8'))).join('');
+  text += range(0x20, 0x7e); // ASCII: numbers, units and signs written into formulas
+  text += range(0x391, 0x3c9); // Greek
+  text += range(0x1d434, 0x1d467) + range(0x210e, 0x210e); // math italic a–z, A–Z (ℎ for h)
+  text += range(0x1d6e2, 0x1d71b); // math italic Greek
+  text += '−×·÷±∓√∛∜∑∏∫∂∆∇∞≈≠≤≥≪≫′″‴⁄∝∼∘⋅…';
+  return [...new Set(text)].join('');
+}
+
+const font = readFileSync(source);
+const subset = await subsetFont(font, characters(), { targetFormat: 'woff2' });
+writeFileSync(out, subset);
+console.log(`math font: ${font.length} → ${subset.length} bytes (${[...characters()].length} characters)`);
