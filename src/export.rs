@@ -290,7 +290,7 @@ pub fn curves_to_csv_hiding(
         &mut s,
         &["# output", "key", "value", "unit"].map(String::from),
     );
-    for o in OUTPUTS.iter().filter(|o| o.csv && !hide.output(&o.key())) {
+    for o in OUTPUTS.iter().filter(|o| o.csv && !hide.output(o.key())) {
         let value = match (o.value)(state) {
             Out::Number(v) => st.number(v),
             Out::Text { id, .. } => text(id),

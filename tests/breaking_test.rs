@@ -56,7 +56,7 @@ fn a_diametral_crush_breaks_at_pi_d_t_ts_over_two() {
     // The sentence says "broken at … N" only once broken.
     let says_broken = |s| {
         views::spoken(s).iter().any(|x| {
-            matches!(x, SpokenPart::Number { phrase: "broken at", key, .. } if key == "broken_at_n")
+            matches!(x, SpokenPart::Number { phrase: "broken at", key, .. } if *key == "broken_at_n")
         })
     };
     assert!(says_broken(&broken) && !says_broken(&below));
@@ -410,7 +410,7 @@ fn the_contact_half_width_is_one_output() {
     assert!(notices.is_empty(), "{notices:?}");
     let (s, _) = compute_state(&p).unwrap();
     let b = (1000.0 / (PI * 9600.0)).sqrt();
-    let same: Vec<String> = OUTPUTS
+    let same: Vec<&str> = OUTPUTS
         .iter()
         .filter(|o| matches!((o.value)(&s), Out::Number(v) if (v / b - 1.0).abs() < 1e-12))
         .map(|o| o.key())

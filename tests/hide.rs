@@ -69,7 +69,7 @@ fn a_state_view_hides_readouts_and_spoken_parts_but_the_outputs_keep_them() {
     assert!(!view
         .spoken
         .iter()
-        .any(|p| matches!(p, SpokenPart::Number { key, .. } if key == "displacement_mm")));
+        .any(|p| matches!(p, SpokenPart::Number { key, .. } if *key == "displacement_mm")));
     let json = serde_json::to_value(&view).unwrap();
     assert!(json["outputs"]["yield_force_n"].as_f64().unwrap() > 0.0);
 }
@@ -215,7 +215,7 @@ fn the_sentences_of_play_and_the_energy_line_mask_a_hidden_output() {
 fn an_output_row_knows_its_key_without_formatting_it() {
     use tablet_crushing_lab::report::OUTPUTS;
     for o in OUTPUTS {
-        assert!(o.has_key(&o.key()), "{}", o.key());
+        assert!(o.has_key(o.key()), "{}", o.key());
         assert!(!o.has_key(&format!("{}x", o.key())));
         assert_eq!(o.has_key(o.name), o.key() == o.name, "{}", o.name);
     }

@@ -180,7 +180,7 @@ fn output_keys_are_unique_and_carry_their_unit_suffix() {
     let mut seen = std::collections::BTreeSet::new();
     for o in OUTPUTS {
         let key = o.key();
-        assert!(seen.insert(key.clone()), "{key} twice");
+        assert!(seen.insert(key), "{key} twice");
         assert_eq!(
             key,
             format!("{}{}", o.name, suffix_of_symbol(o.unit.symbol())),
@@ -276,7 +276,7 @@ fn the_spoken_sentence_follows_the_rows() {
     let keys: Vec<&str> = parts
         .iter()
         .filter_map(|x| match x {
-            SpokenPart::Number { key, .. } => Some(key.as_str()),
+            SpokenPart::Number { key, .. } => Some(*key),
             _ => None,
         })
         .collect();

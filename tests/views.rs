@@ -114,7 +114,7 @@ fn the_spoken_sentence_and_the_chart_captions_follow_the_catalogue() {
     let state = compute(&p).unwrap().state;
     let de = german();
     let first_phrase = |parts: &[SpokenPart]| match parts.first() {
-        Some(SpokenPart::Number { phrase, key, .. }) => (phrase.to_string(), key.clone()),
+        Some(SpokenPart::Number { phrase, key, .. }) => (phrase.to_string(), key.to_string()),
         other => panic!("{other:?}"),
     };
     assert_eq!(

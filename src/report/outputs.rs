@@ -31,7 +31,7 @@ impl Serialize for Out {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         match *self {
             Out::Number(v) => serializer.serialize_f64(v),
-            Out::Text { id, .. } => serializer.serialize_str(id),
+            Out::Text { id, .. } => super::Interned(id).serialize(serializer),
             Out::Flag { value, .. } => serializer.serialize_bool(value),
             Out::Missing => serializer.serialize_none(),
         }
@@ -114,8 +114,26 @@ pub struct OutputSpec {
 
 impl OutputSpec {
     /// The API key: the name with the unit suffix of [`crate::units`].
-    pub fn key(&self) -> String {
-        format!("{}{}", self.name, self.unit.suffix())
+    pub fn key(&self) -> &'static str {
+        // Made once per row (a state names every output), found by the row's name.
+        static KEYS: std::sync::OnceLock<Vec<(&'static str, &'static str)>> =
+            std::sync::OnceLock::new();
+        let keys = KEYS.get_or_init(|| {
+            OUTPUTS
+                .iter()
+                .map(|o| {
+                    let key = format!("{}{}", o.name, o.unit.suffix());
+                    (o.name, &*Box::leak(key.into_boxed_str()))
+                })
+                .collect()
+        });
+        keys.iter()
+            .find(|(name, key)| *name == self.name && self.has_key(key))
+            .map(|&(_, key)| key)
+            .unwrap_or_else(|| {
+                // Not a row of the table (none is made elsewhere): not kept.
+                Box::leak(format!("{}{}", self.name, self.unit.suffix()).into_boxed_str())
+            })
     }
 
     /// Whether `key` is this row's API key ([`Self::key`]), without formatting one.

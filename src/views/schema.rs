@@ -145,7 +145,7 @@ pub struct ShellKeyRow {
 
 #[derive(Serialize)]
 pub struct OutputRow<'a> {
-    pub key: String,
+    pub key: &'static str,
     pub name: &'static str,
     pub unit: &'static str,
     pub label_sphere: &'a str,

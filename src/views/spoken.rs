@@ -15,7 +15,9 @@ use crate::report::{Out, Spoken, OUTPUTS};
 pub enum SpokenPart<'a> {
     Number {
         phrase: &'a str,
-        key: String,
+        #[serde(serialize_with = "crate::report::interned")]
+        key: &'static str,
+        #[serde(serialize_with = "crate::report::interned")]
         unit: &'static str,
     },
     Text {

@@ -2,7 +2,7 @@
 //! output under its API key with the warnings, the readouts and the spoken sentence in the
 //! catalogue's language, the share-link query, the notices and the cache keys.
 
-use serde::ser::{SerializeMap, Serializer};
+use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
 
 use super::hide::{Hide, NOTHING_HIDDEN};
@@ -12,7 +12,7 @@ use super::warnings::WarningView;
 use crate::i18n::{output_text, Catalogue};
 use crate::model::State;
 use crate::params::{Notice, Params, Value, PARAMS};
-use crate::report::{Out, Section, OUTPUTS};
+use crate::report::{interned, Interned, Out, Section, OUTPUTS};
 use crate::text::Args;
 
 /// `{ params, outputs, readouts, spoken, query, notices, curves_key, unloading_key, webgl,
@@ -90,7 +90,7 @@ impl<'a> StateView<'a> {
             return self;
         }
         for r in &mut self.readouts {
-            if hide.output(&r.key) {
+            if hide.output(r.key) {
                 r.value = Out::Missing;
                 r.text = None;
                 r.hidden = true;
@@ -152,16 +152,18 @@ impl<'a> StateView<'a> {
 }
 
 /// Params under their URL keys, typed (numbers as numbers, toggles as booleans), in table order.
+/// A struct to serde, not a map: its keys are the table's own texts, which serde-wasm-bindgen
+/// makes into JS strings once (as [`Interned`]) instead of once per state.
 pub struct ParamsView<'a>(pub &'a Params);
 
 impl Serialize for ParamsView<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(PARAMS.len()))?;
+        let mut map = serializer.serialize_struct("params", PARAMS.len())?;
         for s in PARAMS {
             match s.get(self.0) {
-                Value::Number(v) => map.serialize_entry(s.key, &v)?,
-                Value::Choice(id) => map.serialize_entry(s.key, id)?,
-                Value::Toggle(b) => map.serialize_entry(s.key, &b)?,
+                Value::Number(v) => map.serialize_field(s.key, &v)?,
+                Value::Choice(id) => map.serialize_field(s.key, &Interned(id))?,
+                Value::Toggle(b) => map.serialize_field(s.key, &b)?,
             }
         }
         map.end()
@@ -177,12 +179,12 @@ struct Coefficients<'a>(&'a State);
 
 impl Serialize for Coefficients<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(None)?;
+        let mut map = serializer.serialize_struct("coefficients", OUTPUTS.len())?;
         for o in OUTPUTS
             .iter()
             .filter(|o| o.section == Section::Coefficients)
         {
-            map.serialize_entry(&o.key(), &(o.value)(self.0))?;
+            map.serialize_field(o.key(), &(o.value)(self.0))?;
         }
         map.end()
     }
@@ -191,22 +193,23 @@ impl Serialize for Coefficients<'_> {
 impl Serialize for OutputsView<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let (s, catalogue, hide) = (self.0, self.1, self.2);
-        let mut map = serializer.serialize_map(None)?;
+        // A struct, as ParamsView: the keys made into JS strings once.
+        let mut map = serializer.serialize_struct("outputs", OUTPUTS.len() + 3)?;
         for o in OUTPUTS
             .iter()
             .filter(|o| o.section != Section::Coefficients)
         {
-            map.serialize_entry(&o.key(), &(o.value)(s))?;
+            map.serialize_field(o.key(), &(o.value)(s))?;
         }
-        map.serialize_entry("coefficients", &Coefficients(s))?;
+        map.serialize_field("coefficients", &Coefficients(s))?;
         // The batch's breaking forces and summary (issue 14), `null` without a batch.
-        map.serialize_entry("batch", &s.batch)?;
+        map.serialize_field("batch", &s.batch)?;
         let warnings: Vec<WarningView> = s
             .warnings
             .iter()
             .map(|w| WarningView::new(w, catalogue, hide))
             .collect();
-        map.serialize_entry("warnings", &warnings)?;
+        map.serialize_field("warnings", &warnings)?;
         map.end()
     }
 }
@@ -215,7 +218,8 @@ impl Serialize for OutputsView<'_> {
 /// digits, section and embed flag are the row's, in [`super::schema::schema`]).
 #[derive(Serialize)]
 pub struct ReadoutView<'a> {
-    pub key: String,
+    #[serde(serialize_with = "interned")]
+    pub key: &'static str,
     pub label: &'a str,
     /// A number, a text value's id, or `null` where undefined for this state.
     pub value: Out,
