@@ -386,6 +386,46 @@ pub struct Catalogue {
 /// The catalogue of no translations: every text in English.
 pub static ENGLISH: Catalogue = Catalogue::empty();
 
+/// A text in the catalogue's language, as [`Catalogue::tr`] gives it: the table's own English
+/// (static: it crosses to JS as one shared string, made once, as [`crate::report::Interned`]) or
+/// the catalogue's translation. Reads as the `str` it holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tr<'a> {
+    English(&'static str),
+    Translated(&'a str),
+}
+
+impl std::ops::Deref for Tr<'_> {
+    type Target = str;
+    fn deref(&self) -> &str {
+        match *self {
+            Tr::English(s) => s,
+            Tr::Translated(s) => s,
+        }
+    }
+}
+
+impl PartialEq<&str> for Tr<'_> {
+    fn eq(&self, other: &&str) -> bool {
+        **self == **other
+    }
+}
+
+impl std::fmt::Display for Tr<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self)
+    }
+}
+
+impl serde::Serialize for Tr<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        match *self {
+            Tr::English(s) => crate::report::Interned(s).serialize(serializer),
+            Tr::Translated(s) => serializer.serialize_str(s),
+        }
+    }
+}
+
 impl Catalogue {
     /// The catalogue of `pairs` (id, text); ids that are no table's are kept, never looked up.
     pub fn new(pairs: impl IntoIterator<Item = (String, String)>) -> Catalogue {
@@ -397,6 +437,14 @@ impl Catalogue {
     /// No translations (see [`ENGLISH`]).
     pub const fn empty() -> Catalogue {
         Catalogue { texts: Vec::new() }
+    }
+
+    /// The text of `id`, or `english` when the catalogue has none, saying which.
+    pub fn tr<'a>(&'a self, id: &str, english: &'static str) -> Tr<'a> {
+        match self.texts.iter().find(|(k, _)| k == id) {
+            Some((_, t)) => Tr::Translated(t),
+            None => Tr::English(english),
+        }
     }
 
     /// The text of `id`, or `english` when the catalogue has none.

@@ -56,15 +56,16 @@ fn a_diametral_crush_breaks_at_pi_d_t_ts_over_two() {
     // The sentence says "broken at … N" only once broken.
     let says_broken = |s| {
         views::spoken(s).iter().any(|x| {
-            matches!(x, SpokenPart::Number { phrase: "broken at", key, .. } if *key == "broken_at_n")
+            matches!(x, SpokenPart::Number { phrase, key, .. } if *phrase == "broken at" && *key == "broken_at_n")
         })
     };
     assert!(says_broken(&broken) && !says_broken(&below));
     // The contact half-width is said instead of a contact radius, the approach instead of a stroke.
-    let phrases: Vec<&str> = views::spoken(&below)
+    let spoken = views::spoken(&below);
+    let phrases: Vec<&str> = spoken
         .iter()
         .filter_map(|x| match x {
-            SpokenPart::Number { phrase, .. } => Some(*phrase),
+            SpokenPart::Number { phrase, .. } => Some(&**phrase),
             _ => None,
         })
         .collect();

@@ -356,13 +356,13 @@ fn every_view_asks_for_ids_the_catalogue_has_in_every_shape_and_test() {
         }
         for part in spoken_in(&out.state, &marked) {
             match part {
-                SpokenPart::Number { phrase, .. } => see(phrase),
-                SpokenPart::Text { text } => see(text),
+                SpokenPart::Number { phrase, .. } => see(&phrase),
+                SpokenPart::Text { text } => see(&text),
             }
         }
         for r in readouts(&out.state, &marked) {
-            see(r.label);
-            r.text.into_iter().for_each(&mut see);
+            see(&r.label);
+            r.text.iter().for_each(|t| see(t));
         }
     }
     assert!(

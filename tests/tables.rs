@@ -2,6 +2,7 @@
 //! the rows, and every output row is where its row says.
 
 use tablet_crushing_lab::contact::{LoadTest, Shape, SphereModel, YieldConvention};
+use tablet_crushing_lab::i18n::Tr;
 use tablet_crushing_lab::model::{compute_state, Curves};
 use tablet_crushing_lab::report::{Out, OutputSpec, Section, CHARTS, OUTPUTS};
 use tablet_crushing_lab::views::{self, SpokenPart};
@@ -284,7 +285,7 @@ fn the_spoken_sentence_follows_the_rows() {
     assert_eq!(
         parts.last(),
         Some(&SpokenPart::Text {
-            text: "elastic–plastic"
+            text: Tr::English("elastic–plastic")
         })
     );
     // A cylinder's stroke; a sphere past small strain says so, once.
@@ -293,7 +294,7 @@ fn the_spoken_sentence_follows_the_rows() {
     assert!(matches!(
         views::spoken(&state)[1],
         SpokenPart::Number {
-            phrase: "stroke",
+            phrase: Tr::English("stroke"),
             ..
         }
     ));
@@ -301,13 +302,15 @@ fn the_spoken_sentence_follows_the_rows() {
     let (state, _) = compute_state(&p).unwrap();
     let parts = views::spoken(&state);
     let said = SpokenPart::Text {
-        text: "outside the small-strain range of the law",
+        text: Tr::English("outside the small-strain range of the law"),
     };
     assert_eq!(parts.iter().filter(|x| **x == said).count(), 1, "{parts:?}");
     // The unloading branch is said; loading is not.
     let (p, _) = parse_query("F=0.2&unload=0.5");
     let (state, _) = compute_state(&p).unwrap();
-    assert!(views::spoken(&state).contains(&SpokenPart::Text { text: "unloading" }));
+    assert!(views::spoken(&state).contains(&SpokenPart::Text {
+        text: Tr::English("unloading")
+    }));
 }
 
 #[test]

@@ -40,7 +40,7 @@ fn a_readout_reads_in_english_and_in_german() {
     let en = readouts(&state, &ENGLISH);
     let regime = readout(&en, "regime");
     assert_eq!(regime.label, "Regime");
-    assert_eq!(regime.text, Some("elastic–plastic"));
+    assert_eq!(regime.text.as_deref(), Some("elastic–plastic"));
     assert!(matches!(
         regime.value,
         Out::Text {
@@ -56,7 +56,7 @@ fn a_readout_reads_in_english_and_in_german() {
     let de_readouts = readouts(&state, &de);
     let regime = readout(&de_readouts, "regime");
     assert_eq!(regime.label, "Bereich");
-    assert_eq!(regime.text, Some("elastisch-plastisch"));
+    assert_eq!(regime.text.as_deref(), Some("elastisch-plastisch"));
     // The value is the state's, whatever the language.
     assert_eq!(regime.value, readout(&en, "regime").value);
     assert_eq!(

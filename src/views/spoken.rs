@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::contact::{LoadTest, Shape};
-use crate::i18n::{output_text, spoken_diametral, spoken_phrase, warning, Catalogue, ENGLISH};
+use crate::i18n::{output_text, spoken_diametral, spoken_phrase, warning, Catalogue, Tr, ENGLISH};
 use crate::model::State;
 use crate::report::{Out, Spoken, OUTPUTS};
 
@@ -14,14 +14,14 @@ use crate::report::{Out, Spoken, OUTPUTS};
 #[serde(untagged)]
 pub enum SpokenPart<'a> {
     Number {
-        phrase: &'a str,
+        phrase: Tr<'a>,
         #[serde(serialize_with = "crate::report::interned")]
         key: &'static str,
         #[serde(serialize_with = "crate::report::interned")]
         unit: &'static str,
     },
     Text {
-        text: &'a str,
+        text: Tr<'a>,
     },
 }
 
@@ -32,7 +32,7 @@ pub fn spoken(state: &State) -> Vec<SpokenPart<'static>> {
 
 /// [`spoken`] in the language of `catalogue`.
 pub fn spoken_in<'a>(state: &State, catalogue: &'a Catalogue) -> Vec<SpokenPart<'a>> {
-    let tr = |id: &str, english: &'static str| -> &'a str { catalogue.get(id, english) };
+    let tr = |id: &str, english: &'static str| catalogue.tr(id, english);
     let mut parts = Vec::new();
     let mut spoken_keys = Vec::new();
     for o in OUTPUTS {

@@ -6,17 +6,17 @@ use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
 
 use super::hide::{Hide, NOTHING_HIDDEN};
-use super::schema::output_label;
 use super::spoken::{spoken_in, SpokenPart};
 use super::warnings::WarningView;
-use crate::i18n::{output_text, Catalogue};
+use crate::i18n::{output_label_for, output_text, Catalogue, Tr};
 use crate::model::State;
 use crate::params::{Notice, Params, Value, PARAMS};
 use crate::report::{interned, Interned, Out, Section, OUTPUTS};
 use crate::text::Args;
 
 /// `{ params, outputs, readouts, spoken, query, notices, curves_key, unloading_key, webgl,
-/// webgl_error, ui }`: the one schema of the state.
+/// webgl_error, ui }`: the one schema of the state. `params` and `ui` may hold only what
+/// changed since a state the page has ([`ParamsView`], [`super::applies::AppliesSince`]).
 #[derive(Serialize)]
 pub struct StateView<'a> {
     pub params: ParamsView<'a>,
@@ -63,7 +63,7 @@ impl<'a> StateView<'a> {
         catalogue: &'a Catalogue,
     ) -> StateView<'a> {
         StateView {
-            params: ParamsView(params),
+            params: ParamsView(params, None),
             outputs: OutputsView(state, catalogue, &NOTHING_HIDDEN),
             readouts: readouts(state, catalogue),
             spoken: spoken_in(state, catalogue),
@@ -154,13 +154,20 @@ impl<'a> StateView<'a> {
 /// Params under their URL keys, typed (numbers as numbers, toggles as booleans), in table order.
 /// A struct to serde, not a map: its keys are the table's own texts, which serde-wasm-bindgen
 /// makes into JS strings once (as [`Interned`]) instead of once per state.
-pub struct ParamsView<'a>(pub &'a Params);
+/// The second: the params the page has (the last state it was given); then only the keys whose
+/// value differs are written, and the page merges them into its own (issue 20: a change of the
+/// force sends one param, not all of them).
+pub struct ParamsView<'a>(pub &'a Params, pub Option<&'a Params>);
 
 impl Serialize for ParamsView<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let mut map = serializer.serialize_struct("params", PARAMS.len())?;
         for s in PARAMS {
-            match s.get(self.0) {
+            let value = s.get(self.0);
+            if self.1.is_some_and(|sent| s.get(sent) == value) {
+                continue;
+            }
+            match value {
                 Value::Number(v) => map.serialize_field(s.key, &v)?,
                 Value::Choice(id) => map.serialize_field(s.key, &Interned(id))?,
                 Value::Toggle(b) => map.serialize_field(s.key, &b)?,
@@ -220,11 +227,11 @@ impl Serialize for OutputsView<'_> {
 pub struct ReadoutView<'a> {
     #[serde(serialize_with = "interned")]
     pub key: &'static str,
-    pub label: &'a str,
+    pub label: Tr<'a>,
     /// A number, a text value's id, or `null` where undefined for this state.
     pub value: Out,
     /// How a text value reads (`elastic–plastic`); `null` for numbers.
-    pub text: Option<&'a str>,
+    pub text: Option<Tr<'a>>,
     /// Hidden by the link's `hide=`: the page says "hidden" (its value is `null`).
     pub hidden: bool,
 }
@@ -232,7 +239,7 @@ pub struct ReadoutView<'a> {
 /// The readouts of a state, in table order: the rows of the readout and coefficient sections
 /// that apply to its shape.
 pub fn readouts<'a>(s: &State, catalogue: &'a Catalogue) -> Vec<ReadoutView<'a>> {
-    let tr = |id: &str, english: &'static str| -> &'a str { catalogue.get(id, english) };
+    let tr = |id: &str, english: &'static str| catalogue.tr(id, english);
     OUTPUTS
         .iter()
         .filter(|o| o.section != Section::Data && o.applies(s))
@@ -246,7 +253,10 @@ pub fn readouts<'a>(s: &State, catalogue: &'a Catalogue) -> Vec<ReadoutView<'a>>
             };
             ReadoutView {
                 key: o.key(),
-                label: output_label(o, s.shape, s.test, catalogue),
+                label: {
+                    let (id, english) = output_label_for(o, s.shape, s.test);
+                    tr(&id, english)
+                },
                 value,
                 text,
                 hidden: false,

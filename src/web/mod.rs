@@ -124,8 +124,10 @@ pub struct Lab {
     /// The page's language (`setCatalogue`): the views borrow their texts from it for the length
     /// of one call. English until set.
     catalogue: Catalogue,
-    /// The `ui` of the state last given to the page ([`Lab::state`], [`Lab::update`]).
+    /// The `ui` and the params of the state last given to the page ([`Lab::state`],
+    /// [`Lab::update`]): a change sends what differs from them.
     sent_ui: Option<Applies>,
+    sent_params: Option<crate::params::Params>,
 }
 
 #[wasm_bindgen]
@@ -148,6 +150,7 @@ impl Lab {
             css_size: (1.0, 1.0, 1.0),
             catalogue: Catalogue::empty(),
             sent_ui: None,
+            sent_params: None,
         };
         lab.upload();
         lab
@@ -212,8 +215,8 @@ impl Lab {
 
     /// Applies a partial update `{ key: value }` (URL keys; numbers, strings or booleans) over the
     /// current state, through the same validation as a URL. Returns the state, with the notices
-    /// of this update, but of `ui` only the fields that differ from the last state this handle
-    /// gave: the page merges them into the state it has.
+    /// of this update, but of `ui` and `params` only the fields that differ from the last state
+    /// this handle gave: the page merges them into the state it has.
     /// The mesh goes to the GPU with the next frame ([`Lab::render`]), once however many
     /// updates came before it.
     pub fn update(&mut self, partial: JsValue) -> Result<JsValue, JsError> {
@@ -226,6 +229,7 @@ impl Lab {
     /// webgl_error, ui }`: the whole state (later updates give what changed since).
     pub fn state(&mut self) -> Result<JsValue, JsError> {
         self.sent_ui = None;
+        self.sent_params = None;
         self.changed()
     }
 }
@@ -254,12 +258,14 @@ impl Lab {
         view.webgl = self.renderer.is_some();
         view.webgl_error = self.webgl_error.clone();
         view.ui.sent = self.sent_ui.as_ref();
+        view.params.1 = self.sent_params.as_ref();
         let js = to_js(&view);
         let StateView {
             ui: AppliesSince { now, .. },
             ..
         } = view;
-        // A state the page did not get: the next one gives all of `ui` again.
+        // A state the page did not get: the next one gives all of `ui` and the params again.
+        self.sent_params = js.is_ok().then(|| s.params().clone());
         self.sent_ui = js.is_ok().then_some(now);
         js
     }
