@@ -581,8 +581,6 @@ function budgets(r) {
   const upd = r.native.update['state+mesh'].median_ms;
   const ratios = [...r.native.compute.map((c, i) => r.wasm.compute[i].median_ms / c.median_ms), r.wasm.update.median_ms / upd];
   const dflt = r.drag[0];
-  const ff = r.first.page.median_ms / r.first.floor.median_ms;
-  const fip = r.first.floor_in_page.median_ms / r.first.floor.median_ms;
   return [
     { name: 'default-resolution update < 0.2 ms native', ok: upd < 0.2, value: ms(upd) },
     { name: 'wasm within 1.5× of native', ok: Math.max(...ratios) <= 1.5, value: `worst ×${fmt(Math.max(...ratios))}` },
@@ -592,13 +590,55 @@ function budgets(r) {
     { name: 'gzipped before the first frame ≤ 200 KB (English)', ok: r.bytes.first_frame_gzip <= 200 * 1024, value: kb(r.bytes.first_frame_gzip) },
     { name: 'everything a session can load ≤ 300 KB (the math font included)', ok: r.bytes.session.total_gzip + r.bytes.session.font.gzip <= 300 * 1024, value: kb(r.bytes.session.total_gzip + r.bytes.session.font.gzip) },
     { name: 'wasm raw ≤ 340 KB', ok: r.bytes.wasm_raw <= 340 * 1024, value: kb(r.bytes.wasm_raw) },
-    { name: 'first frame within 1.3× of the floor', ok: ff <= 1.3, value: `×${fmt(ff)}` },
-    { name: 'the floor inside the page\'s HTML and CSS within 1.15× of the floor', ok: fip <= 1.15, value: `×${fmt(fip)}` },
+    ...firstFrameBudgets(r.first),
     ...changeBudgets(r.change),
   ];
 }
 
+/** The first frame of the page, the floor and the three pages between them, alternating:
+ * `box` the page's canvas box (the floor draws at its size). */
+async function firstFrames(env, box) {
+  const size = `w=${Math.round(box.width)}&h=${Math.round(box.height)}`;
+  const variants = {
+    page: ['index.html', 'tablet-first-frame'],
+    floor: [`bench/floor/index.html?${size}`, 'floor-first-frame'],
+    floor_heading: [`${floorWithHeading()}?${size}`, 'floor-first-frame'],
+    floor_in_page: [floorInPage(), 'floor-first-frame'],
+    page_code: [`${pageWasmAsFloor()}?${size}`, 'tablet-first-frame'],
+  };
+  const runs = Object.fromEntries(Object.keys(variants).map(k => [k, []]));
+  // Alternating, many runs: a cold context's first frame in SwiftShader varies by ±30 %.
+  for (let i = 0; i < FIRST_FRAME_RUNS; i++) {
+    for (const [k, [url, mark]] of Object.entries(variants)) runs[k].push(...(await firstFrame(env, `${env.base}${url}`, mark, 1)).runs);
+  }
+  return Object.fromEntries(Object.entries(runs).map(([k, v]) => [k, { median_ms: median(v), mad_ms: mad(v), runs: v }]));
+}
+
+/** The first frame's budgets (issue 20), from `first` as firstFrames gives it. */
+function firstFrameBudgets(first) {
+  const ff = first.page.median_ms / first.floor.median_ms;
+  const fip = first.floor_in_page.median_ms / first.floor.median_ms;
+  return [
+    ...firstFrameBudgets(r.first),
+  ];
+}
+
 // ---------------------------------------------------------------- main
+// BENCH_ONLY=first: only the first frames (page, floor and the pages between; a few minutes).
+if (process.env.BENCH_ONLY === 'first') {
+  if (!existsSync(join(ROOT, 'bench', 'floor', 'pkg', 'floor.js'))) throw new Error('bench/floor is not built: run ./build.sh bench');
+  const env = await start();
+  try {
+    const { canvas } = await pageBytes(env);
+    const first = await firstFrames(env, canvas);
+    console.log(`Tablet Crushing Lab: first frames, ${new Date().toISOString()}, ${os.cpus()[0]?.model} (${os.cpus().length} cores), load ${os.loadavg().map(x => x.toFixed(1)).join(' ')}`);
+    for (const [k, v] of Object.entries(first)) console.log(`${k.padEnd(16)} ${ms(v.median_ms, v.mad_ms)}  ×${fmt(v.median_ms / first.floor.median_ms)} of the floor`);
+    for (const x of firstFrameBudgets(first)) console.log(`${x.ok ? 'PASS' : 'MISS'}  ${x.name}  ${x.value}`);
+  } finally {
+    await env.stop();
+  }
+  process.exit(0);
+}
 // BENCH_ONLY=bytes: only the page's bytes (seconds).
 if (process.env.BENCH_ONLY === 'bytes') {
   const env = await start();
@@ -639,20 +679,7 @@ try {
   log('page bytes'); r.bytes = await pageBytes(env);
   const c = r.bytes.canvas;
   log('first frame: page and floor, alternating');
-  const size = `w=${Math.round(c.width)}&h=${Math.round(c.height)}`;
-  const variants = {
-    page: ['index.html', 'tablet-first-frame'],
-    floor: [`bench/floor/index.html?${size}`, 'floor-first-frame'],
-    floor_heading: [`${floorWithHeading()}?${size}`, 'floor-first-frame'],
-    floor_in_page: [floorInPage(), 'floor-first-frame'],
-    page_code: [`${pageWasmAsFloor()}?${size}`, 'tablet-first-frame'],
-  };
-  const runs = Object.fromEntries(Object.keys(variants).map(k => [k, []]));
-  // Alternating, many runs: a cold context's first frame in SwiftShader varies by ±30 %.
-  for (let i = 0; i < FIRST_FRAME_RUNS; i++) {
-    for (const [k, [url, mark]] of Object.entries(variants)) runs[k].push(...(await firstFrame(env, `${env.base}${url}`, mark, 1)).runs);
-  }
-  r.first = Object.fromEntries(Object.entries(runs).map(([k, v]) => [k, { median_ms: median(v), mad_ms: mad(v), runs: v }]));
+  r.first = await firstFrames(env, c);
   log('frame cost: page and floor');
   {
     const { page: p1, context: c1 } = await openLab(env);
