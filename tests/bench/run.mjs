@@ -619,7 +619,8 @@ function firstFrameBudgets(first) {
   const ff = first.page.median_ms / first.floor.median_ms;
   const fip = first.floor_in_page.median_ms / first.floor.median_ms;
   return [
-    ...firstFrameBudgets(r.first),
+    { name: 'first frame within 1.3× of the floor', ok: ff <= 1.3, value: `×${fmt(ff)}` },
+    { name: 'the floor inside the page\'s HTML and CSS within 1.15× of the floor', ok: fip <= 1.15, value: `×${fmt(fip)}` },
   ];
 }
 
