@@ -111,3 +111,40 @@ fn a_change_of_the_force_sends_only_the_fields_of_ui_it_changes() {
         );
     }
 }
+
+/// The params as a state sends them after `sent`.
+fn params_since(s: &Session, sent: Option<&tablet_crushing_lab::params::Params>) -> Value {
+    serde_json::to_value(tablet_crushing_lab::views::state::ParamsView(s.params(), sent)).unwrap()
+}
+
+#[test]
+fn a_change_sends_only_the_params_that_differ_and_the_page_can_merge_them() {
+    let mut s = Session::open("preset=lactose-cylinder-5mm&F=12");
+    let full = params_since(&s, None);
+    let Value::Object(full) = full else {
+        panic!("not an object")
+    };
+    assert_eq!(
+        full.len(),
+        tablet_crushing_lab::params::PARAMS.len(),
+        "no params sent: all of them"
+    );
+    let sent = s.params().clone();
+    assert_eq!(
+        params_since(&s, Some(&sent)),
+        serde_json::json!({}),
+        "nothing changed: nothing sent"
+    );
+    update(&mut s, "F", "30");
+    assert_eq!(params_since(&s, Some(&sent)), serde_json::json!({ "F": 30.0 }));
+    // A preset changes several: each is sent, and merged over what the page has they give the
+    // whole params exactly.
+    update(&mut s, "preset", "mcc-typical");
+    let Value::Object(delta) = params_since(&s, Some(&sent)) else {
+        panic!("not an object")
+    };
+    assert!(delta.len() > 1 && delta.contains_key("preset"), "{delta:?}");
+    let mut merged = full.clone();
+    merged.extend(delta);
+    assert_eq!(Value::Object(merged), params_since(&s, None));
+}
