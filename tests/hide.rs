@@ -150,6 +150,32 @@ fn a_parameter_and_the_output_of_its_value_hide_together() {
     assert!(!Hide::parse("E").output("force_n"));
 }
 
+#[test]
+fn the_breaking_force_and_the_force_a_tablet_broke_at_hide_together() {
+    for list in ["breaking_force_n", "broken_at_n", "broken_at_n,breaking_force_n"] {
+        let h = Hide::parse(list);
+        assert!(h.output("breaking_force_n") && h.output("broken_at_n"), "{list}");
+        assert_eq!(h.outputs.len(), 2, "{list}: each once");
+    }
+    // A broken tablet's state hides both in its readouts.
+    let s = Session::open("shape=cylinder&test=diametral&F=500&hide=broken_at_n");
+    let view = tablet_crushing_lab::views::StateView::new(
+        s.params(),
+        s.state(),
+        &[],
+        String::new(),
+        None,
+        &tablet_crushing_lab::i18n::ENGLISH,
+    )
+    .hiding(s.hide());
+    for key in ["breaking_force_n", "broken_at_n"] {
+        if let Some(r) = view.readouts.iter().find(|r| r.key == key) {
+            assert!(r.hidden, "{key} shown");
+        }
+    }
+    assert!(view.readouts.iter().any(|r| r.key == "breaking_force_n" && r.hidden));
+}
+
 /// The state view's Play and energy sentences as the page renders them (English).
 fn sentences(query: &str) -> (String, Option<String>) {
     let s = Session::open(query);

@@ -32,6 +32,11 @@ pub static NOTHING_HIDDEN: Hide = Hide {
 /// force unloaded from): hiding either hides both, or the other would say it.
 const SAME_QUANTITY: [(&str, &str); 2] = [("F", "force_n"), ("unload", "unload_from_n")];
 
+/// Two outputs that are always the same number: a broken tablet's `broken_at_n` is its breaking
+/// force. Hiding either hides both. (The yield force and `plastic_onset_force_n` agree only in
+/// the continuous convention: not paired, the README says so.)
+const SAME_OUTPUT: [(&str, &str); 1] = [("breaking_force_n", "broken_at_n")];
+
 /// Said in place of a hidden value's number in a sentence (a warning): the same in every language.
 pub const HIDDEN_NUMBER: &str = "?";
 
@@ -53,7 +58,8 @@ impl Hide {
         hide
     }
 
-    /// Adds the names of a comma list, and the other of each [`SAME_QUANTITY`] pair.
+    /// Adds the names of a comma list, and the other of each [`SAME_QUANTITY`] and
+    /// [`SAME_OUTPUT`] pair.
     fn add(&mut self, list: &str) {
         for name in list.split(',').map(str::trim).filter(|n| !n.is_empty()) {
             if OUTPUTS.iter().any(|o| o.has_key(name)) {
@@ -73,6 +79,12 @@ impl Hide {
                 self.outputs.push(output.to_string());
             } else if self.output(output) && !self.param(param) {
                 self.params.push(param);
+            }
+        }
+        for (a, b) in SAME_OUTPUT {
+            if self.output(a) != self.output(b) {
+                let other = if self.output(a) { b } else { a };
+                self.outputs.push(other.to_string());
             }
         }
     }
