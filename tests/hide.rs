@@ -152,9 +152,16 @@ fn a_parameter_and_the_output_of_its_value_hide_together() {
 
 #[test]
 fn the_breaking_force_and_the_force_a_tablet_broke_at_hide_together() {
-    for list in ["breaking_force_n", "broken_at_n", "broken_at_n,breaking_force_n"] {
+    for list in [
+        "breaking_force_n",
+        "broken_at_n",
+        "broken_at_n,breaking_force_n",
+    ] {
         let h = Hide::parse(list);
-        assert!(h.output("breaking_force_n") && h.output("broken_at_n"), "{list}");
+        assert!(
+            h.output("breaking_force_n") && h.output("broken_at_n"),
+            "{list}"
+        );
         assert_eq!(h.outputs.len(), 2, "{list}: each once");
     }
     // A broken tablet's state hides both in its readouts.
@@ -173,7 +180,10 @@ fn the_breaking_force_and_the_force_a_tablet_broke_at_hide_together() {
             assert!(r.hidden, "{key} shown");
         }
     }
-    assert!(view.readouts.iter().any(|r| r.key == "breaking_force_n" && r.hidden));
+    assert!(view
+        .readouts
+        .iter()
+        .any(|r| r.key == "breaking_force_n" && r.hidden));
 }
 
 /// The state view's Play and energy sentences as the page renders them (English).

@@ -114,7 +114,11 @@ fn a_change_of_the_force_sends_only_the_fields_of_ui_it_changes() {
 
 /// The params as a state sends them after `sent`.
 fn params_since(s: &Session, sent: Option<&tablet_crushing_lab::params::Params>) -> Value {
-    serde_json::to_value(tablet_crushing_lab::views::state::ParamsView(s.params(), sent)).unwrap()
+    serde_json::to_value(tablet_crushing_lab::views::state::ParamsView(
+        s.params(),
+        sent,
+    ))
+    .unwrap()
 }
 
 #[test]
@@ -136,7 +140,10 @@ fn a_change_sends_only_the_params_that_differ_and_the_page_can_merge_them() {
         "nothing changed: nothing sent"
     );
     update(&mut s, "F", "30");
-    assert_eq!(params_since(&s, Some(&sent)), serde_json::json!({ "F": 30.0 }));
+    assert_eq!(
+        params_since(&s, Some(&sent)),
+        serde_json::json!({ "F": 30.0 })
+    );
     // A preset changes several: each is sent, and merged over what the page has they give the
     // whole params exactly.
     update(&mut s, "preset", "mcc-typical");
