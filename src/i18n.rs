@@ -225,6 +225,7 @@ pub const UI_TEXTS: &[(&str, &str)] = &[
         "ui.import_model_line",
         "A shape from a file: no contact law (force and charts off).",
     ),
+    ("ui.import_shape_choice", "From the file {file}"),
     (
         "ui.import_no_link",
         "An imported shape cannot go in a share link: Copy link gives the last tablet set here, \

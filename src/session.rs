@@ -251,7 +251,13 @@ impl Session {
     pub fn update(&mut self, partial: &[(String, String)], mut notices: Vec<Notice>) {
         let (params, mut more) = params::update(&self.params, partial);
         notices.append(&mut more);
+        // A shape chosen in the menu that shows the file's leaves it, even the params' own.
+        let left_import =
+            partial.iter().any(|(k, _)| k == import::CHOICE_KEY) && self.imported.take().is_some();
         self.apply(params, notices);
+        if left_import {
+            self.remesh();
+        }
     }
 
     /// The key of the current curves, computed or not.

@@ -3,10 +3,12 @@
 //! current tablet.
 
 use glam::DVec3;
-use tablet_crushing_lab::import::{MAX_FILE_BYTES, MAX_VERTICES};
+use tablet_crushing_lab::i18n::ENGLISH;
+use tablet_crushing_lab::import::{CHOICE_KEY, MAX_FILE_BYTES, MAX_VERTICES};
 use tablet_crushing_lab::pde::{write_obj, BoundaryCurve};
 use tablet_crushing_lab::session::Session;
 use tablet_crushing_lab::text::NoticeCode;
+use tablet_crushing_lab::views::StateView;
 
 /// Four ellipses (semi-axes a × b, a ≠ b) at z = 0, t/3, 2t/3, t: no round tablet's curves.
 fn ellipses(a: f64, b: f64, t: f64) -> String {
@@ -130,6 +132,50 @@ fn other_curves_are_a_shape_only_and_the_link_keeps_the_last_tablet() {
     let ratio = big.state().volume_mm3 / v;
     eprintln!("shape only: volume {v:.3} mm³ (π a b t = {exact:.3}); scaled × 1.5: × {ratio:.5}");
     assert!((ratio / 3.375 - 1.0).abs() < 0.01, "{ratio}");
+}
+
+#[test]
+fn a_shape_only_shows_only_what_applies_and_its_menu_leaves_it() {
+    let mut s = Session::open("shape=cylinder&r=3&h=2&F=20&unload=25");
+    s.open_curves(&ellipses(5.0, 3.0, 3.0), "ellipse.obj", 0);
+    let i = s.imported().expect("a shape only");
+    let view = StateView::new(
+        s.params(),
+        s.state(),
+        s.notices(),
+        s.curves_key(),
+        None,
+        &ENGLISH,
+    )
+    .with_import(&i.file, i.curves.len(), i.shape.patches.len(), &ENGLISH);
+    let not_used = &view.ui.now.not_used;
+    // The contact law's, the test's and the tablet's controls do not apply; the shape menu,
+    // the mesh's settings and the camera do.
+    for key in [
+        "preset", "E", "nu", "sy", "r", "h", "F", "test", "law", "unload", "batch",
+    ] {
+        assert!(not_used.contains_key(key), "{key} shown");
+    }
+    for key in [CHOICE_KEY, "modes", "res", "cut", "az", "el", "zoom"] {
+        assert!(!not_used.contains_key(key), "{key} hidden");
+    }
+    assert!(
+        view.ui.now.energy_line.is_none(),
+        "the params' tablet's unloading is not said"
+    );
+    let imported = view.imported.as_ref().unwrap();
+    assert_eq!(imported.choice.key, CHOICE_KEY);
+    assert_eq!(imported.choice.text.render(), "From the file ellipse.obj");
+    // Choosing the params' own shape in that menu leaves the file's shape too.
+    let revision = s.mesh_revision();
+    s.update(&[(CHOICE_KEY.into(), "cylinder".into())], Vec::new());
+    assert!(s.imported().is_none());
+    assert_ne!(
+        s.mesh_revision(),
+        revision,
+        "the params' tablet is drawn again"
+    );
+    assert!((s.state().height_mm - 2.0).abs() < 0.5);
 }
 
 /// `text` gives notice `code` naming `line`, and the tablet, its link and its mesh stay.

@@ -5,7 +5,7 @@
 
 import { el, setProp, setAttr, setText } from './dom.js';
 import { formatNumber, fieldNumber } from './format.js';
-import { t, canonicalNumber } from './i18n.js';
+import { t, canonicalNumber, textOf } from './i18n.js';
 
 export const SLIDER_STEPS = 1000;
 
@@ -30,6 +30,20 @@ export function fromSlider(spec, min, max, s) {
  * (a sphere is always loaded axially), or null when it does; the state says (state.ui.not_used).
  * Pure. */
 export const notUsedBecause = (spec, state) => state.ui.not_used[spec.key] ?? null;
+
+/** A select's entry that is none of its table's choices (an imported shape), `text`, selected
+ * and not choosable; `null` removes it. */
+function showExtraChoice(entry, text) {
+  if (text === null) {
+    if (entry.extra) { entry.extra.remove(); entry.extra = null; }
+    return;
+  }
+  if (!entry.extra) {
+    entry.extra = el('option', { value: '', disabled: '' }, text);
+    entry.select.prepend(entry.extra);
+  }
+  setText(entry.extra, text);
+}
 
 export class Controls {
   /** `schema`: lab.schema() (the parameter rows and their groups). `embed`: the embed layout
@@ -211,7 +225,11 @@ export class Controls {
         if (!entry.editing) setProp(entry.field, 'value', fieldNumber(v));
         setAttr(entry.slider, 'aria-valuetext', `${formatNumber(v)} ${entry.spec.unit}`);
       } else if (entry.select) {
-        setProp(entry.select, 'value', String(v));
+        // An imported shape is none of the menu's choices: the state names the menu and what
+        // it says instead (state.imported.choice); choosing a shape leaves the file's.
+        const shown = state.imported?.choice?.key === key ? textOf(state.imported.choice.text) : null;
+        showExtraChoice(entry, shown);
+        setProp(entry.select, 'value', shown === null ? String(v) : '');
       } else if (entry.box) {
         setProp(entry.box, 'checked', !!v);
       }

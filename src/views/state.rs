@@ -10,7 +10,7 @@ use super::spoken::{spoken_in, SpokenPart};
 use super::warnings::WarningView;
 use crate::i18n::{output_label_for, output_text, Catalogue, Tr};
 use crate::model::State;
-use crate::params::{Notice, Params, Value, PARAMS};
+use crate::params::{Effect, Notice, Params, Value, PARAMS};
 use crate::report::{interned, Interned, Out, Section, OUTPUTS};
 use crate::text::Args;
 
@@ -46,10 +46,26 @@ pub struct ImportedView {
     pub patches: usize,
     pub shape_only: super::applies::Text,
     pub no_link: super::applies::Text,
+    /// The menu that shows the file's shape as its choice, which is none of the table's.
+    pub choice: ImportedChoice,
+}
+
+/// A choice control's entry for an imported shape: the page shows `text` as the selected
+/// entry of the control of `key` (a state with `imported: null` has none).
+#[derive(Serialize)]
+pub struct ImportedChoice {
+    #[serde(serialize_with = "interned")]
+    pub key: &'static str,
+    pub text: super::applies::Text,
 }
 
 /// The read-outs of an imported shape, which no contact law covers: its solid's own.
 const IMPORTED_READOUTS: [&str; 4] = ["height", "volume", "cells", "triangles"];
+
+/// The controls that still apply to an imported shape besides the camera's: the shape menu (to
+/// leave the file's shape) and the mesh's own settings. The others are the contact law's, the
+/// test's or the tablet's the file replaces.
+const IMPORTED_CONTROLS: [&str; 4] = ["shape", "modes", "res", "cut"];
 
 impl<'a> StateView<'a> {
     /// The view of `state` computed from `params`, with `notices`, in the language of
@@ -130,13 +146,18 @@ impl<'a> StateView<'a> {
                     && (o.section == Section::Coefficients || IMPORTED_READOUTS.contains(&o.name))
             })
         });
-        for s in PARAMS.iter().filter(|s| s.force) {
+        for s in PARAMS
+            .iter()
+            .filter(|s| s.effect != Effect::View && !IMPORTED_CONTROLS.contains(&s.key))
+        {
             self.ui
                 .now
                 .not_used
                 .insert(s.key, super::applies::NotUsed::Imported);
         }
         self.ui.now.topics.clear();
+        // The unloading sentence is the params' tablet's (no law unloads the file's shape).
+        self.ui.now.energy_line = None;
         // The law's line would name the params' tablet, which is not the one shown.
         self.ui.now.model_line =
             super::applies::Text::new(catalogue, "ui.import_model_line", vec![]);
@@ -146,6 +167,14 @@ impl<'a> StateView<'a> {
             patches,
             shape_only: super::applies::Text::new(catalogue, "ui.import_shape_only", vec![]),
             no_link: super::applies::Text::new(catalogue, "ui.import_no_link", vec![]),
+            choice: ImportedChoice {
+                key: crate::import::CHOICE_KEY,
+                text: super::applies::Text::new(
+                    catalogue,
+                    "ui.import_shape_choice",
+                    vec![("file", crate::text::Arg::text(file))],
+                ),
+            },
         });
         self
     }

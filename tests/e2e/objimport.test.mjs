@@ -113,11 +113,39 @@ for (const engine of engines()) {
       const stats = await canvasStats(page);
       writeFileSync(join(ARTIFACTS, `objimport-shape-only-${engine.name}.png`), stats.png);
       assert.ok(stats.fraction > 0.05, `the solid covers ${(stats.fraction * 100).toFixed(1)} % of the view`);
-      // A new radius leaves the imported shape for the controls' tablet: the force is back.
-      await page.evaluate(() => window.tabletSim.setParams({ r: 4 }));
+      // The shape menu says the file's shape, the material's and the law's controls are not
+      // there (no law covers the shape), the mesh's are; no unloading sentence of the last tablet.
+      const menu = await page.evaluate(() => {
+        const shape = document.getElementById('param-shape');
+        const row = id => document.getElementById(id)?.closest('.param');
+        return {
+          shown: shape.options[shape.selectedIndex].textContent,
+          value: shape.value,
+          material: row('param-preset')?.hidden,
+          law: row('param-law')?.hidden,
+          mesh: row('param-res')?.hidden,
+          energy: document.getElementById('energy-line')?.hidden,
+        };
+      });
+      assert.equal(menu.shown, 'From the file ellipse.obj');
+      assert.equal(menu.value, '');
+      assert.equal(menu.material, true, 'the material menu is not shown');
+      assert.equal(menu.law, true, 'the law is not shown');
+      assert.equal(menu.mesh, false, 'the mesh resolution is shown');
+      assert.equal(menu.energy, true, 'the unloading sentence of the last tablet is not said');
+      // Choosing a shape in that menu, even the last tablet's own, leaves the file's shape: the
+      // force and the material are back.
+      await page.evaluate(() => {
+        const shape = document.getElementById('param-shape');
+        shape.value = 'cylinder';
+        shape.dispatchEvent(new Event('change', { bubbles: true }));
+      });
+      await settled(page);
       const back = await getState(page);
       assert.equal(back.ui.not_used.F, undefined);
       assert.equal(await page.evaluate(() => document.getElementById('param-F').disabled), false);
+      assert.equal(await page.evaluate(() => document.getElementById('param-shape').options[0].value), 'sphere', 'the file\'s entry is gone');
+      assert.equal(await page.evaluate(() => document.getElementById('param-preset').closest('.param').hidden), false);
     });
 
     t('each bad file: a message naming the line, and the state and the canvas unchanged', async open => {
