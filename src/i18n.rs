@@ -390,7 +390,7 @@ pub static ENGLISH: Catalogue = Catalogue::empty();
 /// A text in the catalogue's language, as [`Catalogue::tr`] gives it: the table's own English
 /// (static: it crosses to JS as one shared string, made once, as [`crate::report::Interned`]) or
 /// the catalogue's translation. Reads as the `str` it holds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug)]
 pub enum Tr<'a> {
     English(&'static str),
     Translated(&'a str),
@@ -405,6 +405,15 @@ impl std::ops::Deref for Tr<'_> {
         }
     }
 }
+
+/// Equal when the texts are: where a text came from does not make it another.
+impl PartialEq for Tr<'_> {
+    fn eq(&self, other: &Tr<'_>) -> bool {
+        **self == **other
+    }
+}
+
+impl Eq for Tr<'_> {}
 
 impl PartialEq<&str> for Tr<'_> {
     fn eq(&self, other: &&str) -> bool {

@@ -12,7 +12,7 @@
 
 import { readFileSync, writeFileSync, readdirSync, existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import subsetFont from 'subset-font';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -53,7 +53,10 @@ export function characters() {
   return [...new Set(text)].join('');
 }
 
-const font = readFileSync(source);
-const subset = await subsetFont(font, characters(), { targetFormat: 'woff2' });
-writeFileSync(out, subset);
-console.log(`math font: ${font.length} → ${subset.length} bytes (${[...characters()].length} characters)`);
+// Run as a script (build.sh); imported (a test), it only gives its functions.
+if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) {
+  const font = readFileSync(source);
+  const subset = await subsetFont(font, characters(), { targetFormat: 'woff2' });
+  writeFileSync(out, subset);
+  console.log(`math font: ${font.length} → ${subset.length} bytes (${[...characters()].length} characters)`);
+}

@@ -131,8 +131,10 @@ impl OutputSpec {
             .find(|(name, key)| *name == self.name && self.has_key(key))
             .map(|&(_, key)| key)
             .unwrap_or_else(|| {
-                // Not a row of the table (none is made elsewhere): not kept.
-                Box::leak(format!("{}{}", self.name, self.unit.suffix()).into_boxed_str())
+                // Every row is one of the table's (its constructors are private to it); a row
+                // made elsewhere would get its name, not a new string per call.
+                debug_assert!(false, "{} is not a row of OUTPUTS", self.name);
+                self.name
             })
     }
 

@@ -193,7 +193,12 @@ impl Serialize for ParamsView<'_> {
         let mut map = serializer.serialize_struct("params", PARAMS.len())?;
         for s in PARAMS {
             let value = s.get(self.0);
-            if self.1.is_some_and(|sent| s.get(sent) == value) {
+            // By bits: -0 and 0 are other texts in the link, so the page must get the change.
+            let same = |sent: &Params| match (s.get(sent), value) {
+                (Value::Number(a), Value::Number(b)) => a.to_bits() == b.to_bits(),
+                (a, b) => a == b,
+            };
+            if self.1.is_some_and(same) {
                 continue;
             }
             match value {
