@@ -22,10 +22,6 @@ use crate::pde::{read_polylines, BoundaryCurve, ObjError, ObjLimits, ObjProblem}
 use crate::shape::{shape_from_curves, TabletShape};
 use crate::text::{Arg, NoticeCode};
 
-/// The parameter whose menu shows an imported shape as its choice: setting it, to any value,
-/// leaves the file's shape for the params' tablet (the menu's other entries).
-pub const CHOICE_KEY: &str = "shape";
-
 /// The largest file the page opens (bytes); the shell checks it too, before reading.
 pub const MAX_FILE_BYTES: usize = 5 * 1024 * 1024;
 /// The most vertices a file may have.

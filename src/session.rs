@@ -15,6 +15,7 @@ use crate::params::{self, Notice, Params};
 use crate::pde::SolidGrid;
 use crate::shape::TabletShape;
 use crate::text::{Arg, NoticeCode};
+use crate::views::state::IMPORTED_CHOICE_KEY;
 use crate::views::Hide;
 
 /// Where the tablet sits in the scene and how big the frame around it is (mm).
@@ -253,7 +254,7 @@ impl Session {
         notices.append(&mut more);
         // A shape chosen in the menu that shows the file's leaves it, even the params' own.
         let left_import =
-            partial.iter().any(|(k, _)| k == import::CHOICE_KEY) && self.imported.take().is_some();
+            partial.iter().any(|(k, _)| k == IMPORTED_CHOICE_KEY) && self.imported.take().is_some();
         self.apply(params, notices);
         if left_import {
             self.remesh();

@@ -4,10 +4,11 @@
 
 use glam::DVec3;
 use tablet_crushing_lab::i18n::ENGLISH;
-use tablet_crushing_lab::import::{CHOICE_KEY, MAX_FILE_BYTES, MAX_VERTICES};
+use tablet_crushing_lab::import::{MAX_FILE_BYTES, MAX_VERTICES};
 use tablet_crushing_lab::pde::{write_obj, BoundaryCurve};
 use tablet_crushing_lab::session::Session;
 use tablet_crushing_lab::text::NoticeCode;
+use tablet_crushing_lab::views::state::IMPORTED_CHOICE_KEY as CHOICE_KEY;
 use tablet_crushing_lab::views::StateView;
 
 /// Four ellipses (semi-axes a × b, a ≠ b) at z = 0, t/3, 2t/3, t: no round tablet's curves.

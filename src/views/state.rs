@@ -50,6 +50,10 @@ pub struct ImportedView {
     pub choice: ImportedChoice,
 }
 
+/// The parameter whose menu shows an imported shape as its choice ([`ImportedChoice`]): setting
+/// it, to any value, leaves the file's shape for the params' tablet (the session does).
+pub const IMPORTED_CHOICE_KEY: &str = "shape";
+
 /// A choice control's entry for an imported shape: the page shows `text` as the selected
 /// entry of the control of `key` (a state with `imported: null` has none).
 #[derive(Serialize)]
@@ -168,7 +172,7 @@ impl<'a> StateView<'a> {
             shape_only: super::applies::Text::new(catalogue, "ui.import_shape_only", vec![]),
             no_link: super::applies::Text::new(catalogue, "ui.import_no_link", vec![]),
             choice: ImportedChoice {
-                key: crate::import::CHOICE_KEY,
+                key: IMPORTED_CHOICE_KEY,
                 text: super::applies::Text::new(
                     catalogue,
                     "ui.import_shape_choice",
