@@ -625,53 +625,53 @@ function firstFrameBudgets(first) {
 }
 
 // ---------------------------------------------------------------- main
-// BENCH_ONLY=first: only the first frames (page, floor and the pages between; a few minutes).
-if (process.env.BENCH_ONLY === 'first') {
+// BENCH_ONLY=first|bytes|change: one part alone, in a browser of its own, then exit.
+const machine = () => `${new Date().toISOString()}, ${os.cpus()[0]?.model} (${os.cpus().length} cores), load ${os.loadavg().map(x => x.toFixed(1)).join(' ')}`;
+const floorBuilt = () => {
   if (!existsSync(join(ROOT, 'bench', 'floor', 'pkg', 'floor.js'))) throw new Error('bench/floor is not built: run ./build.sh bench');
-  const env = await start();
-  try {
+};
+const PARTS = {
+  // The first frames (page, floor and the pages between; a few minutes).
+  async first(env) {
+    floorBuilt();
     const { canvas } = await pageBytes(env);
     const first = await firstFrames(env, canvas);
-    console.log(`Tablet Crushing Lab: first frames, ${new Date().toISOString()}, ${os.cpus()[0]?.model} (${os.cpus().length} cores), load ${os.loadavg().map(x => x.toFixed(1)).join(' ')}`);
+    console.log(`Tablet Crushing Lab: first frames, ${machine()}`);
     for (const [k, v] of Object.entries(first)) console.log(`${k.padEnd(16)} ${ms(v.median_ms, v.mad_ms)}  ×${fmt(v.median_ms / first.floor.median_ms)} of the floor`);
     for (const x of firstFrameBudgets(first)) console.log(`${x.ok ? 'PASS' : 'MISS'}  ${x.name}  ${x.value}`);
-  } finally {
-    await env.stop();
-  }
-  process.exit(0);
-}
-// BENCH_ONLY=bytes: only the page's bytes (seconds).
-if (process.env.BENCH_ONLY === 'bytes') {
-  const env = await start();
-  try {
+  },
+  // The page's bytes (seconds).
+  async bytes(env) {
     const b = await pageBytes(env);
     console.log(`Tablet Crushing Lab: bytes, ${new Date().toISOString()}`);
     for (const f of b.files) console.log(`${f.path.padEnd(44)} ${kb(f.gzip).padStart(9)}${f.early ? '  before the first frame' : ''}`);
     console.log(`total ${kb(b.total_gzip)}; before the first frame ${kb(b.first_frame_gzip)}; everything a session can load ${kb(b.session.total_gzip)} (${b.session.lang}), math font ${kb(b.session.font.gzip)}; wasm raw ${kb(b.wasm_raw)}`);
-  } finally {
-    await env.stop();
-  }
-  process.exit(0);
-}
-// BENCH_ONLY=change: only the cost of a change (a minute, not the whole run's ten).
-if (process.env.BENCH_ONLY === 'change') {
-  const env = await start();
-  try {
+  },
+  // The cost of a change (a minute, not the whole run's ten).
+  async change(env) {
     log('the cost of a change');
     const c = await changeCost(env);
     const rows = [];
     changeSection(() => {}, (k, v) => rows.push([k, v]), c);
     for (const x of changeBudgets(c)) rows.push([`${x.ok ? 'PASS' : 'MISS'}  ${x.name}`, x.value]);
     const w = Math.max(...rows.map(([k]) => k.length));
-    console.log(`Tablet Crushing Lab: the cost of a change, ${new Date().toISOString()}, ${os.cpus()[0]?.model} (${os.cpus().length} cores), load ${os.loadavg().map(x => x.toFixed(1)).join(' ')}`);
+    console.log(`Tablet Crushing Lab: the cost of a change, ${machine()}`);
     console.log(rows.map(([k, v]) => `${k.padEnd(w)}  ${v}`).join('\n'));
+  },
+};
+const only = process.env.BENCH_ONLY;
+if (only) {
+  if (!PARTS[only]) throw new Error(`BENCH_ONLY=${only}: one of ${Object.keys(PARTS).join(', ')}`);
+  const env = await start();
+  try {
+    await PARTS[only](env);
   } finally {
     await env.stop();
   }
   process.exit(0);
 }
 const r = { load_start: os.loadavg()[0].toFixed(1) };
-if (!existsSync(join(ROOT, 'bench', 'floor', 'pkg', 'floor.js'))) throw new Error('bench/floor is not built: run ./build.sh bench');
+floorBuilt();
 r.native = nativeCore();
 const env = await start();
 try {
