@@ -1,6 +1,7 @@
 //! The leaf of message text: template arguments ([`Arg`], [`Args`]), the one-pass template
-//! filler ([`render`]), the number formats of notices ([`notice_number`], [`round_sig`]) and
-//! the notice codes ([`NoticeCode`]) with their English templates.
+//! filler ([`render`]), the number formats of notices ([`notice_number`], [`round_sig`]), the
+//! one reader of decimal numbers ([`parse_number`]) and the notice codes ([`NoticeCode`]) with
+//! their English templates.
 //!
 //! It imports nothing of the crate, so every layer may use it: the laws build their warnings'
 //! arguments here, the parameter parser its notices, the catalogue (`crate::i18n`, on top)
@@ -33,8 +34,8 @@ impl Arg {
     /// A value echoed back from the input or the state (`kept`, `used`): a number as a number
     /// given (at most 6 significant digits), anything else as text.
     pub fn echo(s: &str) -> Arg {
-        match s.trim().parse::<f64>() {
-            Ok(v) if v.is_finite() => Arg::Typed { typed: v, unit: "" },
+        match parse_number(s.trim()) {
+            Some(v) if v.is_finite() => Arg::Typed { typed: v, unit: "" },
             _ => Arg::Text(s.to_string()),
         }
     }
@@ -118,11 +119,28 @@ pub fn round_sig(x: f64, digits: i32) -> f64 {
     (x * p).round() / p
 }
 
+/// A decimal number in Rust's `f64` syntax (`2.5`, `.5`, `1e-3`, `-4E+2`, `inf`), correctly
+/// rounded; `None` for anything else. Every number the crate reads from text (a link's value,
+/// an OBJ coordinate, an exercise file) comes through here.
+///
+/// lexical's `compact` parser instead of `str::parse`: the standard library's carries a 10 KB
+/// table of powers of five for speed (Eisel–Lemire), incompressible, a twentieth of the page's
+/// gzipped wasm, to read a handful of numbers. The two agree bit for bit on every string
+/// (tests/number_parse.rs, against `str::parse`).
+pub fn parse_number(text: &str) -> Option<f64> {
+    lexical_parse_float::FromLexical::from_lexical(text.as_bytes()).ok()
+}
+
+/// `x` rounded to `digits` (≥ 1) significant decimal digits, as `{:.*e}` prints it: the value
+/// whose shortest text has at most those digits (`round_sig` computes in binary instead).
+pub fn decimal_digits(x: f64, digits: usize) -> f64 {
+    parse_number(&format!("{x:.*e}", digits.max(1) - 1)).unwrap_or(x)
+}
+
 /// A number as a notice shows it: 4 significant digits (`113.1`, `4.295e9`), so that no
 /// sentence carries a limit's 17 digits; the params keep the exact value.
 pub fn notice_number(v: f64) -> String {
-    // `{:.3e}` rounds to 4 significant digits in decimal; parsing back gives the shortest text.
-    let rounded = format!("{v:.3e}").parse::<f64>().unwrap_or(v);
+    let rounded = decimal_digits(v, 4);
     // Exponent form from 1e6 on: written out, 4295000000 would read as 10 digits.
     if rounded.abs() >= 1e6 {
         format!("{rounded:e}")
@@ -134,8 +152,7 @@ pub fn notice_number(v: f64) -> String {
 /// A number the user gave, echoed as given up to 6 significant digits (a link's 17-digit value
 /// would bury the sentence; `1.5` stays `1.5`), never 300 digits long.
 pub fn typed_number(v: f64) -> String {
-    // `{:.5e}` rounds to 6 significant digits in decimal; parsing back gives the shortest text.
-    let v = format!("{v:.5e}").parse::<f64>().unwrap_or(v);
+    let v = decimal_digits(v, 6);
     let a = v.abs();
     // Exponent form from 1e6 on, as notice_number: written out, 1e11 would read as 12 digits.
     if a != 0.0 && !(1e-6..1e6).contains(&a) {

@@ -183,8 +183,8 @@ impl Parser<'_> {
         let bare_point = digits.ends_with('.') || digits.contains(".e") || digits.contains(".E");
         let well_formed =
             digits.starts_with(|c: char| c.is_ascii_digit()) && !leading_zero && !bare_point;
-        match text.parse::<f64>() {
-            Ok(v) if well_formed && v.is_finite() => Ok(Json::Number(v)),
+        match crate::text::parse_number(text) {
+            Some(v) if well_formed && v.is_finite() => Ok(Json::Number(v)),
             _ => {
                 self.at = start;
                 Err(self.error("not a number"))

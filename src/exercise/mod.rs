@@ -18,6 +18,7 @@ pub mod json;
 pub mod texts;
 
 use crate::report::OUTPUTS;
+use crate::text::parse_number;
 use crate::views::Hide;
 use json::Json;
 
@@ -405,11 +406,11 @@ impl Checker {
             Some(Json::Number(t)) if *t >= 0.0 => Some(Tolerance::Absolute(*t)),
             Some(Json::Number(t)) => self.fail(path, format!("{EXPECTED}, not negative ({t})")),
             Some(Json::String(s)) => {
-                match s.trim().strip_suffix('%').map(|n| n.trim().parse::<f64>()) {
-                    Some(Ok(p)) if p.is_finite() && p >= 0.0 => {
+                match s.trim().strip_suffix('%').map(|n| parse_number(n.trim())) {
+                    Some(Some(p)) if p.is_finite() && p >= 0.0 => {
                         Some(Tolerance::Relative(p / 100.0))
                     }
-                    Some(Ok(p)) if p < 0.0 => {
+                    Some(Some(p)) if p < 0.0 => {
                         self.fail(path, format!("{EXPECTED}, not negative ({s})"))
                     }
                     _ => self.fail(path, format!("{EXPECTED}, found \"{s}\"")),

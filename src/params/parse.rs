@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
 use crate::contact::{preset, Shape, PRESETS};
-use crate::text::{Arg, NoticeCode};
+use crate::text::{parse_number, Arg, NoticeCode};
 
 use super::constraints::{keep_band_inside, keep_elongated, keep_tablet_in_batch};
 use super::limits::{default_force_n, force_limit_n};
@@ -209,7 +209,7 @@ fn parse_toggle(text: &str) -> Option<bool> {
 /// Whether `text` is a value of the right kind for `spec` (in range or not).
 fn well_formed(spec: &Spec, text: &str) -> bool {
     match spec.kind {
-        Kind::Number { .. } => text.parse::<f64>().is_ok_and(f64::is_finite),
+        Kind::Number { .. } => parse_number(text).is_some_and(f64::is_finite),
         Kind::Choice(choices) => choices.iter().any(|(id, _)| *id == text),
         Kind::Toggle => parse_toggle(text).is_some(),
     }
@@ -246,8 +246,8 @@ fn parse_number_in(
         number,
         unit: s.unit,
     };
-    match text.parse::<f64>() {
-        Ok(v) if v.is_finite() => {
+    match parse_number(text) {
+        Some(v) if v.is_finite() => {
             if v < min || v > max {
                 let c = v.clamp(min, max);
                 notices.push(Notice::new(

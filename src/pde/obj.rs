@@ -15,6 +15,7 @@
 
 use super::boundary::BoundaryCurve;
 use super::BoundaryConditions;
+use crate::text::parse_number;
 use glam::DVec3;
 use std::fmt;
 use std::fmt::Write as _;
@@ -171,9 +172,9 @@ pub fn read_polylines(
                 }
                 let mut c = [0.0; 3];
                 for (x, a) in c.iter_mut().zip(args) {
-                    *x = match a.parse::<f64>() {
-                        Ok(x) if x.is_finite() && x.abs() <= limits.max_abs_coordinate_mm => x,
-                        Ok(x) if x.is_finite() => {
+                    *x = match parse_number(a) {
+                        Some(x) if x.is_finite() && x.abs() <= limits.max_abs_coordinate_mm => x,
+                        Some(x) if x.is_finite() => {
                             return err_of(
                                 line,
                                 ObjProblem::HugeCoordinate {

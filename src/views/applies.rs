@@ -15,7 +15,7 @@ use crate::contact::{LoadTest, Shape, YieldConvention};
 use crate::i18n::{param_choice, Catalogue, UI_TEXTS};
 use crate::model::State;
 use crate::params::{spec, Kind, Params, Spec, PARAMS};
-use crate::text::{Arg, Args};
+use crate::text::{decimal_digits, Arg, Args};
 use crate::units::Unit;
 
 /// A text of [`UI_TEXTS`] in the catalogue's language, `{name}`s still to fill from `args`.
@@ -179,12 +179,7 @@ fn round_up_4(x: f64) -> f64 {
         return x;
     }
     let unit = 10f64.powi(x.log10().floor() as i32 - 3);
-    to_4_digits((x / unit - 1e-9).ceil() * unit)
-}
-
-/// `x` to 4 significant figures.
-fn to_4_digits(x: f64) -> f64 {
-    format!("{x:.3e}").parse().unwrap_or(x)
+    decimal_digits((x / unit - 1e-9).ceil() * unit, 4)
 }
 
 fn quantity(number: f64, unit: Unit) -> Arg {
@@ -278,7 +273,7 @@ fn play(params: &Params, state: &State, c: &Catalogue) -> Play {
     };
     Play {
         loads_only,
-        default_max_force_n: to_4_digits(fmax.min(state.force_limit_n)),
+        default_max_force_n: decimal_digits(fmax.min(state.force_limit_n), 4),
         basis: play_basis(params),
         locked_max_force_n: locked_max_force_n(params, state),
         ready: Text::new(c, ready, vec![]),

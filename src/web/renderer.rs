@@ -50,7 +50,9 @@ fn canvas_setup(canvas: &HtmlCanvasElement) -> Result<(JsValue, [f32; 3]), Strin
     let mut background = [1.0; 3];
     if let Some(text) = canvas.get_attribute("data-background") {
         for (c, v) in background.iter_mut().zip(text.split_whitespace()) {
-            *c = v.parse::<f32>().unwrap_or(1.0).clamp(0.0, 1.0);
+            *c = crate::text::parse_number(v)
+                .map_or(1.0, |v| v as f32)
+                .clamp(0.0, 1.0);
         }
     }
     Ok((options, background))
