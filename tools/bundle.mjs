@@ -12,7 +12,7 @@
 // wasm-bindgen glue stays its own file in www/pkg/ (its wasm URL is relative to it).
 
 import { build } from 'esbuild';
-import { readdirSync, rmSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -38,7 +38,39 @@ export async function bundle({ www = WWW } = {}) {
     metafile: true,
   });
   const css = await build({ ...common, entryPoints: ['page.css'], entryNames: '[name].bundle', metafile: true });
+  const index = join(www, '..', 'index.html');
+  if (existsSync(index)) writePreloads(index, firstFrameChunks(js.metafile.outputs));
   return { js: Object.keys(js.metafile.outputs), css: Object.keys(css.metafile.outputs) };
+}
+
+/** The chunks main.bundle.js imports statically, and theirs (file names in www/, in the order
+ * found): the first frame waits for all of them. Pure, of esbuild's metafile outputs. */
+export function firstFrameChunks(outputs) {
+  const main = Object.keys(outputs).find(k => outputs[k].entryPoint === 'main.js');
+  if (!main) throw new Error('no output of main.js in the metafile');
+  const found = [];
+  const visit = key => {
+    for (const i of outputs[key]?.imports ?? []) {
+      if (i.kind !== 'import-statement' || i.external || found.includes(i.path)) continue;
+      found.push(i.path);
+      visit(i.path);
+    }
+  };
+  visit(main);
+  return found.map(p => p.split('/').pop());
+}
+
+const PRELOADS = /(<!-- modulepreload:begin[^>]*-->\n)[\s\S]*?(<!-- modulepreload:end -->)/;
+
+/** index.html's modulepreload links between its two marks, one per chunk: fetched with
+ * main.bundle.js rather than after it is parsed, when each waited for the parser's inline
+ * scripts (tests/bench: ~20 ms of the first frame). Written only when they change. */
+function writePreloads(index, chunks) {
+  const html = readFileSync(index, 'utf8');
+  if (!PRELOADS.test(html)) throw new Error(`${index}: no <!-- modulepreload:begin … --> … <!-- modulepreload:end --> block`);
+  const links = chunks.map(c => `<link rel="modulepreload" href="www/${c}">\n`).join('');
+  const next = html.replace(PRELOADS, (_, begin, end) => `${begin}${links}${end}`);
+  if (next !== html) writeFileSync(index, next);
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {

@@ -27,19 +27,32 @@ const markFirstFrame = () => {
 
 // A panic in Rust is reported here before the module traps: the page says so instead of freezing.
 window.__tabletSimPanic = message => {
-  fatal(t('ui.fatal_panic', { message }));
+  useLanguage().then(() => fatal(t('ui.fatal_panic', { message })));
 };
 
+/** The wasm module set up: null, or the error that stopped it. */
 async function loadWasm() {
   try {
     const compiled = await window.__tabletSimWasm;
     await init(compiled ? { module_or_path: compiled } : undefined);
-    return true;
+    return null;
   } catch (e) {
-    fatal(t('ui.fatal_wasm', { error: e && e.message ? e.message : e }));
-    apiFailed(e);
-    return false;
+    return e;
   }
+}
+
+/** The page's language put in place once (its catalogue, the document's texts, the link's lang=):
+ * the catalogue as loaded. */
+let language = null;
+function useLanguage() {
+  language ??= texts.then(loaded => {
+    setLanguage(loaded.error ? 'en' : chosen.lang, loaded.texts);
+    translateDom();
+    // A link's invalid lang= is not kept in the page's links; a valid one is (www/shellkeys.js).
+    if (chosen.refused !== null || loaded.error) keys.set('lang', null);
+    return loaded;
+  });
+  return language;
 }
 
 /** The language's notices (a link's unknown tag, a catalogue that did not load), in English
@@ -52,16 +65,22 @@ function languageNotices(loaded) {
 }
 
 async function main() {
-  const loaded = await texts;
-  setLanguage(loaded.error ? 'en' : chosen.lang, loaded.texts);
-  translateDom();
-  // A link's invalid lang= is not kept in the page's links; a valid one is (www/shellkeys.js).
-  if (chosen.refused !== null || loaded.error) keys.set('lang', null);
+  // Another language's texts go into the document before the view is measured, so that the
+  // first frame is drawn in the page's final layout. An English document is already in its
+  // language: its catalogue (the shell's sentences) is not waited for before the first frame,
+  // which it would delay by a module's round trip (tests/bench: ~20 ms).
+  if (chosen.lang !== 'en') await useLanguage();
   if (keys.embed) {
     document.body.classList.add('embed');
     applyPanels(document.body, keys.initial);
   }
-  if (!await loadWasm()) return;
+  const wasmError = await loadWasm();
+  if (wasmError) {
+    await useLanguage();
+    fatal(t('ui.fatal_wasm', { error: wasmError && wasmError.message ? wasmError.message : wasmError }));
+    apiFailed(wasmError);
+    return;
+  }
   const canvas = $('view');
   const surface = new Surface(canvas, $('canvas-box'));
   // The drawing buffer gets its size before the WebGL context exists: allocated once, not at
@@ -73,6 +92,7 @@ async function main() {
   // Draw the tablet at once, before the state crosses to JS and controls and charts are built.
   surface.fit(lab);
   if (lab.render()) markFirstFrame();
+  const loaded = await useLanguage();
   // The handle's labels (schema, readouts, warnings, spoken parts, charts) in the page's language.
   lab.setCatalogue(loaded.error ? {} : loaded.texts);
   const state = lab.state();
@@ -98,7 +118,8 @@ async function main() {
   calibrateWhenIdle();
 }
 
-main().catch(e => {
+main().catch(async e => {
+  await useLanguage();
   fatal(t('ui.fatal_start', { error: e && e.message ? e.message : e }));
   apiFailed(e);
 });
