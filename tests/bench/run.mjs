@@ -526,6 +526,7 @@ function table(r) {
   row('  the floor with one heading of text above it', `${ms(r.first.floor_heading.median_ms, r.first.floor_heading.mad_ms)}   ×${fmt(r.first.floor_heading.median_ms / r.first.floor.median_ms)} of the floor`);
   row('  the floor inside the page\'s HTML and CSS', `${ms(r.first.floor_in_page.median_ms, r.first.floor_in_page.mad_ms)}   ×${fmt(r.first.floor_in_page.median_ms / r.first.floor.median_ms)} of the floor`);
   row('  the page\'s wasm (Lab) set up as the floor, on a bare page', `${ms(r.first.page_code.median_ms, r.first.page_code.mad_ms)}   ×${fmt(r.first.page_code.median_ms / r.first.floor.median_ms)} of the floor`);
+  row('  control, the compositor in software (WebGL still SwiftShader)', `floor ${ms(r.first_sw.floor.median_ms, r.first_sw.floor.mad_ms)}; ${ratiosToFloor(r.first_sw)}`);
   row(`full frame GPU time, page (canvas ${r.frame.canvas.join(' × ')})`, `${ms(r.frame.calibration.full_ms)} (of which fixed ${ms(r.frame.calibration.fixed_ms)}) → interactive scale ${fmt(r.frame.calibration.scale)}`);
   row('full frame GPU time, floor', `${ms(r.frame.floor_gpu_ms)}   ratio ×${fmt(r.frame.calibration.full_ms / r.frame.floor_gpu_ms)}`);
   row('frame interval, page turned 1° a frame (interactive scale)', ms(r.frame.page_ms));
@@ -595,9 +596,9 @@ function budgets(r) {
   ];
 }
 
-/** The first frame of the page, the floor and the three pages between them, alternating:
- * `box` the page's canvas box (the floor draws at its size). */
-async function firstFrames(env, box) {
+/** The first frame of the page, the floor and the three pages between them (or those of
+ * `only`), alternating: `box` the page's canvas box (the floor draws at its size). */
+async function firstFrames(env, box, only = null) {
   const size = `w=${Math.round(box.width)}&h=${Math.round(box.height)}`;
   const variants = {
     page: ['index.html', 'tablet-first-frame'],
@@ -606,6 +607,7 @@ async function firstFrames(env, box) {
     floor_in_page: [floorInPage(), 'floor-first-frame'],
     page_code: [`${pageWasmAsFloor()}?${size}`, 'tablet-first-frame'],
   };
+  if (only) for (const k of Object.keys(variants)) if (!only.includes(k)) delete variants[k];
   const runs = Object.fromEntries(Object.keys(variants).map(k => [k, []]));
   // Alternating, many runs: a cold context's first frame in SwiftShader varies by ±30 %.
   for (let i = 0; i < FIRST_FRAME_RUNS; i++) {
@@ -613,6 +615,22 @@ async function firstFrames(env, box) {
   }
   return Object.fromEntries(Object.entries(runs).map(([k, v]) => [k, { median_ms: median(v), mad_ms: mad(v), runs: v }]));
 }
+
+/** The control of the first frames: the same pages in a browser whose compositor draws in
+ * software (`--disable-gpu-compositing`; WebGL stays in SwiftShader). What the ratios lose there
+ * is SwiftShader compositing the page's text and boxes, which a GPU does in well under a
+ * millisecond; what they keep is the CPU's work (parsing, layout, modules, the wasm's set-up). */
+async function firstFramesSoftwareCompositing(box) {
+  const control = await start({ extraFlags: ['--disable-gpu-compositing'] });
+  try {
+    return await firstFrames(control, box, ['page', 'floor', 'floor_heading', 'floor_in_page']);
+  } finally {
+    await control.stop();
+  }
+}
+
+/** `first`'s ratios to its floor, as the bench prints them. */
+const ratiosToFloor = first => Object.entries(first).filter(([k]) => k !== 'floor').map(([k, v]) => `${k} ×${fmt(v.median_ms / first.floor.median_ms)}`).join(', ');
 
 /** The first frame's budgets (issue 20), from `first` as firstFrames gives it. */
 function firstFrameBudgets(first) {
@@ -639,6 +657,8 @@ const PARTS = {
     console.log(`Tablet Crushing Lab: first frames, ${machine()}`);
     for (const [k, v] of Object.entries(first)) console.log(`${k.padEnd(16)} ${ms(v.median_ms, v.mad_ms)}  ×${fmt(v.median_ms / first.floor.median_ms)} of the floor`);
     for (const x of firstFrameBudgets(first)) console.log(`${x.ok ? 'PASS' : 'MISS'}  ${x.name}  ${x.value}`);
+    const sw = await firstFramesSoftwareCompositing(canvas);
+    console.log(`control, the compositor in software: floor ${ms(sw.floor.median_ms, sw.floor.mad_ms)}; ${ratiosToFloor(sw)}`);
   },
   // The page's bytes (seconds).
   async bytes(env) {
@@ -703,6 +723,8 @@ try {
 } finally {
   await env.stop();
 }
+log('first frame: control, the compositor in software');
+r.first_sw = await firstFramesSoftwareCompositing(r.bytes.canvas);
 // The same drag with WebGL off: the page's DOM, charts and URL work and this machine's jitter,
 // without the 3D view: what the dropped frames above would be if drawing were free.
 {
