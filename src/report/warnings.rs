@@ -101,9 +101,9 @@ impl ValidityWarning {
     pub fn flag(&self) -> &'static str {
         match self {
             ValidityWarning::PaperYieldJump => "⚠ √2 jump at yield (Eq. 5 as printed)",
-            ValidityWarning::CrownAsSphere { .. } => "ⓘ crown loaded as a sphere of R_cup",
+            ValidityWarning::CrownAsSphere { .. } => "ℹ crown loaded as a sphere of R_cup",
             ValidityWarning::PittOutsideFit { .. } => "⚠ outside Pitt's fitted range",
-            ValidityWarning::ElongatedNoContactLaw => "ⓘ Pitt & Heasley (2013), L/D ≥ 1.7",
+            ValidityWarning::ElongatedNoContactLaw => "ℹ Pitt & Heasley (2013), L/D ≥ 1.7",
             _ => "⚠ outside validity",
         }
     }
