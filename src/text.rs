@@ -119,14 +119,16 @@ pub fn round_sig(x: f64, digits: i32) -> f64 {
     (x * p).round() / p
 }
 
-/// A decimal number in Rust's `f64` syntax (`2.5`, `.5`, `1e-3`, `-4E+2`, `inf`), correctly
-/// rounded; `None` for anything else. Every number the crate reads from text (a link's value,
-/// an OBJ coordinate, an exercise file) comes through here.
+/// A decimal number in Rust's `f64` syntax (`2.5`, `.5`, `1e-3`, `-4E+2`, `inf`); `None` for
+/// anything else. Every number the crate reads from text (a link's value, an OBJ coordinate, an
+/// exercise file) comes through here.
 ///
 /// lexical's `compact` parser instead of `str::parse`: the standard library's carries a 10 KB
 /// table of powers of five for speed (Eisel–Lemire), incompressible, a twentieth of the page's
-/// gzipped wasm, to read a handful of numbers. The two agree bit for bit on every string
-/// (tests/number_parse.rs, against `str::parse`).
+/// gzipped wasm, to read a handful of numbers. The two accept the same strings and agree bit for
+/// bit up to 18 significant digits, ties included; beyond that a number within a hair of halfway
+/// between two floats can come out one ulp off (tests/number_parse.rs, against `str::parse`).
+/// The lab's own links write at most 17 digits.
 pub fn parse_number(text: &str) -> Option<f64> {
     lexical_parse_float::FromLexical::from_lexical(text.as_bytes()).ok()
 }

@@ -1,6 +1,10 @@
 //! `text::parse_number` (lexical's compact parser, the crate's one reader of decimal numbers)
 //! against the standard library's `str::parse::<f64>`, which it replaces to keep the power-of-five
-//! table out of the wasm: the same strings are numbers, and the same numbers, bit for bit.
+//! table out of the wasm: the same strings are numbers, and the same numbers, bit for bit up to 18
+//! significant digits. Beyond 18, lexical's compact path can round a number that lies within a
+//! hair of halfway between two floats to the wrong one, one ulp off (a reviewer found 0.05–0.1 %
+//! of such 19–40-digit numbers; the last test keeps three): no link, field or file of the lab
+//! writes so many digits (the page's own links use at most 17), and one ulp is 1e-16 of the value.
 
 use proptest::prelude::*;
 use tablet_crushing_lab::text::{decimal_digits, parse_number};
@@ -123,8 +127,70 @@ fn rounding_to_decimal_digits_is_as_printed() {
     assert_eq!(decimal_digits(f64::INFINITY, 4), f64::INFINITY);
 }
 
+/// A decimal of `digits` significant digits within a hair of the midpoint between the float of
+/// `bits` and the next one up (the hardest inputs to round), or None at the format's edges.
+fn near_tie(bits: u64, digits: usize) -> Option<String> {
+    let x = f64::from_bits(bits & !(1 << 63));
+    let y = x.next_up();
+    if !x.is_normal() || !y.is_finite() {
+        return None;
+    }
+    // Both to 31 significant digits, exactly rounded, as integers of one decimal exponent.
+    let split = |v: f64| {
+        let t = format!("{v:.30e}");
+        let (m, e) = t.split_once('e')?;
+        Some((
+            m.replace('.', "").parse::<u128>().ok()?,
+            e.parse::<i32>().ok()?,
+        ))
+    };
+    let ((a, ea), (b, eb)) = (split(x)?, split(y)?);
+    if ea != eb {
+        return None;
+    }
+    let mid = ((a + b) / 2).to_string();
+    let (head, next) = (&mid[..digits], mid.as_bytes()[digits]);
+    let rounded = head.parse::<u128>().ok()? + u128::from(next >= b'5');
+    let text = rounded.to_string();
+    (text.len() == digits).then(|| format!("{}.{}e{ea}", &text[..1], &text[1..]))
+}
+
+/// How many floats apart two readings are.
+fn ulps(a: f64, b: f64) -> u64 {
+    a.to_bits().abs_diff(b.to_bits())
+}
+
+#[test]
+fn known_one_ulp_differences_beyond_18_digits() {
+    for s in [
+        "0.011308220729818799049",
+        "114262881.39026195559",
+        "1.0525458663096950859e98",
+    ] {
+        let (ours, std) = (parse_number(s).unwrap(), s.parse::<f64>().unwrap());
+        assert!(ulps(ours, std) <= 1, "{s}: {ours} against std's {std}");
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    /// Near-halfway numbers of up to 18 significant digits round exactly as std rounds them.
+    #[test]
+    fn near_ties_up_to_18_digits(bits in any::<u64>(), digits in 15usize..=18) {
+        if let Some(s) = near_tie(bits, digits) {
+            agree(&s)?;
+        }
+    }
+
+    /// Longer near-halfway numbers: at most one ulp from std's.
+    #[test]
+    fn near_ties_beyond_18_digits(bits in any::<u64>(), digits in 19usize..=30) {
+        if let Some(s) = near_tie(bits, digits) {
+            let (ours, std) = (parse_number(&s).unwrap(), s.parse::<f64>().unwrap());
+            prop_assert!(ulps(ours, std) <= 1, "{}: {} against std's {}", s, ours, std);
+        }
+    }
 
     /// Numbers as a link, a field or a file writes them, with up to 25 digits on each side.
     #[test]

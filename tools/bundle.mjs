@@ -60,7 +60,7 @@ export function firstFrameChunks(outputs) {
   return found.map(p => p.split('/').pop());
 }
 
-const PRELOADS = /(<!-- modulepreload:begin[^>]*-->\n)[\s\S]*?(<!-- modulepreload:end -->)/;
+const PRELOADS = /(<!-- modulepreload:begin[^>]*-->\r?\n)[\s\S]*?(<!-- modulepreload:end -->)/;
 
 /** index.html's modulepreload links between its two marks, one per chunk: fetched with
  * main.bundle.js rather than after it is parsed, when each waited for the parser's inline

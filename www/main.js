@@ -27,7 +27,10 @@ const markFirstFrame = () => {
 
 // A panic in Rust is reported here before the module traps: the page says so instead of freezing.
 window.__tabletSimPanic = message => {
-  useLanguage().then(() => fatal(t('ui.fatal_panic', { message })));
+  // Said at once when the language is in place (after the start), so that the message of the
+  // call the trap breaks (drawing, the state) still replaces it; before that, once it is.
+  if (languageReady) fatal(t('ui.fatal_panic', { message }));
+  else languageSettled().then(() => fatal(t('ui.fatal_panic', { message })));
 };
 
 /** The wasm module set up: null, or the error that stopped it. */
@@ -44,16 +47,21 @@ async function loadWasm() {
 /** The page's language put in place once (its catalogue, the document's texts, the link's lang=):
  * the catalogue as loaded. */
 let language = null;
+let languageReady = false;
 function useLanguage() {
   language ??= texts.then(loaded => {
     setLanguage(loaded.error ? 'en' : chosen.lang, loaded.texts);
     translateDom();
     // A link's invalid lang= is not kept in the page's links; a valid one is (www/shellkeys.js).
     if (chosen.refused !== null || loaded.error) keys.set('lang', null);
+    languageReady = true;
     return loaded;
   });
   return language;
 }
+/** Before an error is said: the language in place, or given up on (a failure there must not
+ * hide the error itself). */
+const languageSettled = () => useLanguage().catch(() => null);
 
 /** The language's notices (a link's unknown tag, a catalogue that did not load), in English
  * templates like the core's notices: { key, code, args, message }. */
@@ -76,7 +84,7 @@ async function main() {
   }
   const wasmError = await loadWasm();
   if (wasmError) {
-    await useLanguage();
+    await languageSettled();
     fatal(t('ui.fatal_wasm', { error: wasmError && wasmError.message ? wasmError.message : wasmError }));
     apiFailed(wasmError);
     return;
@@ -119,7 +127,7 @@ async function main() {
 }
 
 main().catch(async e => {
-  await useLanguage();
+  await languageSettled();
   fatal(t('ui.fatal_start', { error: e && e.message ? e.message : e }));
   apiFailed(e);
 });

@@ -24,7 +24,7 @@ function closure(file) {
 
 test('index.html preloads exactly the chunks main.bundle.js waits for, and each exists', { skip: !existsSync(join(www, 'main.bundle.js')) && 'not built' }, () => {
   const html = readFileSync(join(root, 'index.html'), 'utf8');
-  const block = html.match(/<!-- modulepreload:begin[^>]*-->\n([\s\S]*?)<!-- modulepreload:end -->/);
+  const block = html.match(/<!-- modulepreload:begin[^>]*-->\r?\n([\s\S]*?)<!-- modulepreload:end -->/);
   assert.ok(block, 'index.html has its modulepreload block');
   const listed = [...block[1].matchAll(/<link rel="modulepreload" href="www\/([^"]+)">/g)].map(m => m[1]);
   assert.ok(listed.length > 0, 'the block lists the chunks');
