@@ -8,6 +8,7 @@
 
 use crate::contact::Shape;
 use crate::export;
+use crate::i18n::Catalogue;
 use crate::import::{self, Imported, Outcome};
 use crate::mesh::TriangleMesh;
 use crate::model::{self, Curves, ModelError, State};
@@ -16,7 +17,7 @@ use crate::pde::SolidGrid;
 use crate::shape::TabletShape;
 use crate::text::{Arg, NoticeCode};
 use crate::views::state::IMPORTED_CHOICE_KEY;
-use crate::views::Hide;
+use crate::views::{Hide, StateView};
 
 /// Where the tablet sits in the scene and how big the frame around it is (mm).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -136,6 +137,24 @@ impl Session {
     /// The shape opened from a file and shown as a shape only, if any.
     pub fn imported(&self) -> Option<&Imported> {
         self.imported.as_ref().map(|(i, _)| &**i)
+    }
+
+    /// What the page shows of this session, in `catalogue`'s language: the state's view with
+    /// the link's `hide=` applied and, for a shape from a file, only what applies to it.
+    pub fn view<'a>(&'a self, catalogue: &'a Catalogue) -> StateView<'a> {
+        let view = StateView::new(
+            self.params(),
+            self.state(),
+            self.notices(),
+            self.curves_key(),
+            self.unloading_key(),
+            catalogue,
+        )
+        .hiding(self.hide());
+        match self.imported() {
+            Some(i) => view.with_import(&i.file, i.curves.len(), i.shape.patches.len(), catalogue),
+            None => view,
+        }
     }
 
     /// Opens boundary curves (the text of a file named `file`): a round tablet's set its

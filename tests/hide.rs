@@ -4,7 +4,7 @@
 use tablet_crushing_lab::i18n::ENGLISH;
 use tablet_crushing_lab::report::Out;
 use tablet_crushing_lab::session::Session;
-use tablet_crushing_lab::views::{CurvesView, Hide, SpokenPart, StateView};
+use tablet_crushing_lab::views::{CurvesView, Hide, SpokenPart};
 
 const MYSTERY: &str = "preset=custom&E=2345&sy=67.8&F=1&hide=E,sy&lock=E,nu,sy,r";
 
@@ -44,15 +44,7 @@ fn the_query_line_loses_the_hidden_pairs_only() {
 #[test]
 fn a_state_view_hides_readouts_and_spoken_parts_but_the_outputs_keep_them() {
     let s = Session::open("preset=kostrolith-sphere&F=12&hide=yield_force_n,displacement_mm");
-    let view = StateView::new(
-        s.params(),
-        s.state(),
-        s.notices(),
-        s.curves_key(),
-        None,
-        &ENGLISH,
-    )
-    .hiding(s.hide());
+    let view = s.view(&ENGLISH);
     let y = view
         .readouts
         .iter()
@@ -166,15 +158,7 @@ fn the_breaking_force_and_the_force_a_tablet_broke_at_hide_together() {
     }
     // A broken tablet's state hides both in its readouts.
     let s = Session::open("shape=cylinder&test=diametral&F=500&hide=broken_at_n");
-    let view = tablet_crushing_lab::views::StateView::new(
-        s.params(),
-        s.state(),
-        &[],
-        String::new(),
-        None,
-        &tablet_crushing_lab::i18n::ENGLISH,
-    )
-    .hiding(s.hide());
+    let view = s.view(&ENGLISH);
     for key in ["breaking_force_n", "broken_at_n"] {
         if let Some(r) = view.readouts.iter().find(|r| r.key == key) {
             assert!(r.hidden, "{key} shown");
@@ -189,15 +173,7 @@ fn the_breaking_force_and_the_force_a_tablet_broke_at_hide_together() {
 /// The state view's Play and energy sentences as the page renders them (English).
 fn sentences(query: &str) -> (String, Option<String>) {
     let s = Session::open(query);
-    let view = StateView::new(
-        s.params(),
-        s.state(),
-        s.notices(),
-        s.curves_key(),
-        None,
-        &ENGLISH,
-    )
-    .hiding(s.hide());
+    let view = s.view(&ENGLISH);
     (
         view.ui.now.play.end.render(),
         view.ui.now.energy_line.as_ref().map(|t| t.render()),
@@ -225,15 +201,7 @@ fn the_sentences_of_play_and_the_energy_line_mask_a_hidden_output() {
     let d = "shape=cylinder&test=diametral&F=1";
     let at = |q: &str| {
         let s = Session::open(q);
-        let v = StateView::new(
-            s.params(),
-            s.state(),
-            s.notices(),
-            s.curves_key(),
-            None,
-            &ENGLISH,
-        )
-        .hiding(s.hide());
+        let v = s.view(&ENGLISH);
         (
             v.ui.now.play.default_max_force_n,
             s.state().breaking_force_n.unwrap(),

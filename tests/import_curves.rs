@@ -9,7 +9,6 @@ use tablet_crushing_lab::pde::{write_obj, BoundaryCurve};
 use tablet_crushing_lab::session::Session;
 use tablet_crushing_lab::text::NoticeCode;
 use tablet_crushing_lab::views::state::IMPORTED_CHOICE_KEY as CHOICE_KEY;
-use tablet_crushing_lab::views::StateView;
 
 /// Four ellipses (semi-axes a × b, a ≠ b) at z = 0, t/3, 2t/3, t: no round tablet's curves.
 fn ellipses(a: f64, b: f64, t: f64) -> String {
@@ -139,16 +138,8 @@ fn other_curves_are_a_shape_only_and_the_link_keeps_the_last_tablet() {
 fn a_shape_only_shows_only_what_applies_and_its_menu_leaves_it() {
     let mut s = Session::open("shape=cylinder&r=3&h=2&F=20&unload=25");
     s.open_curves(&ellipses(5.0, 3.0, 3.0), "ellipse.obj", 0);
-    let i = s.imported().expect("a shape only");
-    let view = StateView::new(
-        s.params(),
-        s.state(),
-        s.notices(),
-        s.curves_key(),
-        None,
-        &ENGLISH,
-    )
-    .with_import(&i.file, i.curves.len(), i.shape.patches.len(), &ENGLISH);
+    assert!(s.imported().is_some(), "a shape only");
+    let view = s.view(&ENGLISH);
     let not_used = &view.ui.now.not_used;
     // The contact law's, the test's and the tablet's controls do not apply; the shape menu,
     // the mesh's settings and the camera do.

@@ -6,7 +6,6 @@ use serde_json::Value;
 use tablet_crushing_lab::i18n::ENGLISH;
 use tablet_crushing_lab::session::Session;
 use tablet_crushing_lab::views::applies::{applies, Applies, AppliesSince};
-use tablet_crushing_lab::views::StateView;
 
 fn ui_of(s: &Session) -> Applies {
     applies(s.params(), s.state(), &ENGLISH)
@@ -53,14 +52,7 @@ fn without_a_ui_sent_the_whole_ui_is_sent_as_derived() {
     }
     // The state's own JSON, as `Lab.state()` gives it, has the whole `ui`.
     let s = Session::open("");
-    let view = StateView::new(
-        s.params(),
-        s.state(),
-        s.notices(),
-        s.curves_key(),
-        s.unloading_key(),
-        &ENGLISH,
-    );
+    let view = s.view(&ENGLISH);
     let state = serde_json::to_value(&view).unwrap();
     assert_eq!(state["ui"], serde_json::to_value(ui_of(&s)).unwrap());
 }

@@ -67,14 +67,7 @@ pub fn bench_state_view(query: &str, iterations: u32) -> f64 {
     let catalogue = crate::i18n::Catalogue::empty();
     let mut sum = 0.0;
     for _ in 0..iterations {
-        let view = crate::views::StateView::new(
-            session.params(),
-            session.state(),
-            session.notices(),
-            session.curves_key(),
-            session.unloading_key(),
-            &catalogue,
-        );
+        let view = session.view(&catalogue);
         sum += (view.readouts.len() + view.spoken.len() + view.query.len()) as f64
             + view.ui.now.topics.len() as f64;
     }

@@ -237,24 +237,7 @@ impl Lab {
 impl Lab {
     /// The state, of its `ui` the fields that changed since the last one given.
     fn changed(&mut self) -> Result<JsValue, JsError> {
-        let s = &self.session;
-        let mut view = StateView::new(
-            s.params(),
-            s.state(),
-            s.notices(),
-            s.curves_key(),
-            s.unloading_key(),
-            &self.catalogue,
-        )
-        .hiding(s.hide());
-        if let Some(i) = s.imported() {
-            view = view.with_import(
-                &i.file,
-                i.curves.len(),
-                i.shape.patches.len(),
-                &self.catalogue,
-            );
-        }
+        let mut view = self.session.view(&self.catalogue);
         view.webgl = self.renderer.is_some();
         view.webgl_error = self.webgl_error.clone();
         view.ui.sent = self.sent_ui.as_ref();
@@ -265,7 +248,7 @@ impl Lab {
             ..
         } = view;
         // A state the page did not get: the next one gives all of `ui` and the params again.
-        self.sent_params = js.is_ok().then(|| s.params().clone());
+        self.sent_params = js.is_ok().then(|| self.session.params().clone());
         self.sent_ui = js.is_ok().then_some(now);
         js
     }
