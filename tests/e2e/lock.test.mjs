@@ -123,7 +123,13 @@ async function openBuilder(page) {
   return previewOf(page);
 }
 async function previewOf(page) {
-  await page.waitForFunction(() => document.getElementById('embed-preview')?.getAttribute('src') === document.getElementById('embed-link').value, null, { timeout: 5000 });
+  // The preview follows the dialog after a delay, link and size at once: wait for both, since a
+  // size alone does not change the link (an earlier preview may already show the final link).
+  await page.waitForFunction(() => {
+    const f = document.getElementById('embed-preview');
+    const [, w, h] = document.getElementById('embed-snippet').value.match(/width="(\d+)" height="(\d+)"/) || [];
+    return f?.getAttribute('src') === document.getElementById('embed-link').value && f.style.width === `${w}px` && f.style.height === `${h}px`;
+  }, null, { timeout: 5000 });
   const frame = await (await page.$('#embed-preview')).contentFrame();
   await frame.waitForFunction(() => document.body?.dataset.ready === '1', null, { timeout: 30000 });
   return frame;
