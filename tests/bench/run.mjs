@@ -643,7 +643,8 @@ function firstFrameBudgets(first) {
 }
 
 // ---------------------------------------------------------------- main
-// BENCH_ONLY=first|bytes|change: one part alone, in a browser of its own, then exit.
+// BENCH_ONLY=first|bytes|change: one part alone, in a browser of its own, then exit. A part may
+// return what is left to run after that browser has closed.
 const machine = () => `${new Date().toISOString()}, ${os.cpus()[0]?.model} (${os.cpus().length} cores), load ${os.loadavg().map(x => x.toFixed(1)).join(' ')}`;
 const floorBuilt = () => {
   if (!existsSync(join(ROOT, 'bench', 'floor', 'pkg', 'floor.js'))) throw new Error('bench/floor is not built: run ./build.sh bench');
@@ -657,8 +658,11 @@ const PARTS = {
     console.log(`Tablet Crushing Lab: first frames, ${machine()}`);
     for (const [k, v] of Object.entries(first)) console.log(`${k.padEnd(16)} ${ms(v.median_ms, v.mad_ms)}  ×${fmt(v.median_ms / first.floor.median_ms)} of the floor`);
     for (const x of firstFrameBudgets(first)) console.log(`${x.ok ? 'PASS' : 'MISS'}  ${x.name}  ${x.value}`);
-    const sw = await firstFramesSoftwareCompositing(canvas);
-    console.log(`control, the compositor in software: floor ${ms(sw.floor.median_ms, sw.floor.mad_ms)}; ${ratiosToFloor(sw)}`);
+    // The control's browser once this one has closed, so that an idle browser does not share the CPU with it.
+    return async () => {
+      const sw = await firstFramesSoftwareCompositing(canvas);
+      console.log(`control, the compositor in software: floor ${ms(sw.floor.median_ms, sw.floor.mad_ms)}; ${ratiosToFloor(sw)}`);
+    };
   },
   // The page's bytes (seconds).
   async bytes(env) {
@@ -683,11 +687,13 @@ const only = process.env.BENCH_ONLY;
 if (only) {
   if (!PARTS[only]) throw new Error(`BENCH_ONLY=${only}: one of ${Object.keys(PARTS).join(', ')}`);
   const env = await start();
+  let after;
   try {
-    await PARTS[only](env);
+    after = await PARTS[only](env);
   } finally {
     await env.stop();
   }
+  if (after) await after();
   process.exit(0);
 }
 const r = { load_start: os.loadavg()[0].toFixed(1) };
