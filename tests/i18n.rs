@@ -142,6 +142,31 @@ fn a_catalogue_translates_known_ids_and_falls_back_to_english() {
 }
 
 #[test]
+fn a_catalogue_finds_every_id_of_a_whole_language_and_keeps_the_first_of_a_repeated_one() {
+    // A real catalogue, in its file's order (not sorted): each id gives its own text.
+    let de: serde_json::Map<String, serde_json::Value> =
+        serde_json::from_str(include_str!("../www/i18n/de.json")).unwrap();
+    let pairs: Vec<(String, String)> = de
+        .iter()
+        .filter_map(|(k, v)| Some((k.clone(), v.as_str()?.to_string())))
+        .collect();
+    let c = Catalogue::new(pairs.clone());
+    assert_eq!(c.len(), pairs.len());
+    for (id, text) in &pairs {
+        assert_eq!(c.get(id, "English"), text, "{id}");
+    }
+    assert_eq!(c.get("no.such.id", "English"), "English");
+    // An id given twice has its first text.
+    let twice = Catalogue::new([
+        ("b".to_string(), "first".to_string()),
+        ("a".to_string(), "A".to_string()),
+        ("b".to_string(), "second".to_string()),
+    ]);
+    assert_eq!(twice.get("b", "English"), "first");
+    assert_eq!(twice.get("a", "English"), "A");
+}
+
+#[test]
 fn notices_carry_their_code_and_canonical_arguments() {
     let (_, n) = parse_query("F=1e9");
     assert_eq!(n.len(), 1);
