@@ -6,7 +6,7 @@
 import { fatal, showNotices } from './notices.js';
 import { resolveLock, filterLocked, unknownLockNotices } from './lock.js';
 import { embedPanels, panelNotices } from './panels.js';
-import { t, catalogue } from './i18n.js';
+import { t, errorText, catalogue } from './i18n.js';
 
 /** `state` with `notices` added to its own. */
 const withNotices = (state, notices) => (notices.length ? { ...state, notices: [...notices, ...state.notices] } : state);
@@ -177,7 +177,7 @@ export class App {
       this.stats.conversions++;
       this.core = mergeState(this.core, parts);
     } catch (e) {
-      fatal(t('ui.fatal_state', { error: e && e.message ? e.message : e }));
+      fatal(t('ui.fatal_state', { error: errorText(e) }));
     }
   }
 

@@ -75,7 +75,7 @@ export async function loadCatalogue(lang, dir = '') {
   } catch (e) {
     // The page falls back to English: it needs the shell's English after all.
     await english();
-    return { texts: {}, error: e && e.message ? e.message : String(e) };
+    return { texts: {}, error: errorText(e) };
   }
 }
 
@@ -87,7 +87,7 @@ async function loadShellEnglish() {
     shellTexts = (await import('./i18n/en.js')).EN;
     return null;
   } catch (e) {
-    return e && e.message ? e.message : String(e);
+    return errorText(e);
   }
 }
 
@@ -102,7 +102,7 @@ export async function loadExplainTexts() {
     current = { ...current, texts: { ...current.texts, ...await r.json() } };
     return null;
   } catch (e) {
-    return e && e.message ? e.message : String(e);
+    return errorText(e);
   }
 }
 
@@ -148,6 +148,10 @@ export function t(id, args, english) {
   const template = current.texts[id] ?? shellTexts[id] ?? english ?? id;
   return args ? fill(template, args) : template;
 }
+
+/** What a caught value says in a message's {error}: an Error's message, or the value as text; a
+ * value with no text (a falsy throw) says so, rather than leave the message a bare "()". */
+export const errorText = e => (e && e.message) || String(e ?? '') || t('ui.error_no_details');
 
 /** A notice of the shell's own, like the core's: `{ key, code, args, message }`, the message in
  * English (the scripting API's) from the template `notice.<code>` of www/i18n/en.js. */

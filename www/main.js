@@ -10,7 +10,7 @@ import { startApi, apiReady, apiFailed } from './api.js';
 import { ShellKeys } from './shellkeys.js';
 import { Surface } from './surface.js';
 import { applyPanels } from './panels.js';
-import { pickLanguage, browserLanguages, loadCatalogue, setLanguage, translateDom, t, shellNotice, LANGUAGES } from './i18n.js';
+import { pickLanguage, browserLanguages, loadCatalogue, setLanguage, translateDom, t, errorText, shellNotice, LANGUAGES } from './i18n.js';
 
 startApi();
 const keys = new ShellKeys(location.search);
@@ -33,14 +33,15 @@ window.__tabletSimPanic = message => {
   else languageSettled().then(() => fatal(t('ui.fatal_panic', { message })));
 };
 
-/** The wasm module set up: null, or the error that stopped it. */
+/** The wasm module set up: { ok: true }, or { ok: false, error } with what stopped it (which
+ * may be any thrown value, even a falsy one). */
 async function loadWasm() {
   try {
     const compiled = await window.__tabletSimWasm;
     await init(compiled ? { module_or_path: compiled } : undefined);
-    return null;
-  } catch (e) {
-    return e;
+    return { ok: true };
+  } catch (error) {
+    return { ok: false, error };
   }
 }
 
@@ -82,11 +83,11 @@ async function main() {
     document.body.classList.add('embed');
     applyPanels(document.body, keys.initial);
   }
-  const wasmError = await loadWasm();
-  if (wasmError) {
+  const wasm = await loadWasm();
+  if (!wasm.ok) {
     await languageSettled();
-    fatal(t('ui.fatal_wasm', { error: wasmError && wasmError.message ? wasmError.message : wasmError }));
-    apiFailed(wasmError);
+    fatal(t('ui.fatal_wasm', { error: errorText(wasm.error) }));
+    apiFailed(wasm.error);
     return;
   }
   const canvas = $('view');
@@ -128,6 +129,6 @@ async function main() {
 
 main().catch(async e => {
   await languageSettled();
-  fatal(t('ui.fatal_start', { error: e && e.message ? e.message : e }));
+  fatal(t('ui.fatal_start', { error: errorText(e) }));
   apiFailed(e);
 });

@@ -1,6 +1,6 @@
 // Share and embed: copy the page's link; the Embed dialog builds an embed link (www/builder.js).
 import { $ } from './dom.js';
-import { t } from './i18n.js';
+import { t, errorText } from './i18n.js';
 
 /** `getQuery()`: the state's query; `flushUrl()` writes a pending link now; `app` (www/app.js). */
 export function attachShare({ getQuery, flushUrl, app }) {
@@ -24,7 +24,7 @@ export function attachShare({ getQuery, flushUrl, app }) {
       attachBuilder(app, getQuery);
       button.click();
     } catch (error) {
-      $('copy-status').textContent = t('ui.module_failed', { error: error?.message || String(error) });
+      $('copy-status').textContent = t('ui.module_failed', { error: errorText(error) });
     }
   };
   button.addEventListener('click', first);

@@ -5,7 +5,7 @@
 // input → Rust params → state → views. Nothing from the URL or the state is inserted as HTML.
 
 import { $ } from './dom.js';
-import { t } from './i18n.js';
+import { t, errorText } from './i18n.js';
 import { showNotices } from './notices.js';
 import { createContrast } from './teach/contrast.js';
 import { createPin } from './teach/pin.js';
@@ -34,7 +34,7 @@ function lazyExplain(app) {
     return explain.loaded;
   }, error => {
     loading = null;
-    $('explain-body').textContent = t('ui.module_failed', { error: error?.message || String(error) });
+    $('explain-body').textContent = t('ui.module_failed', { error: errorText(error) });
   }));
   if (initial.explain) { details.open = true; app.keys.set('explain', '1'); }
   details.addEventListener('toggle', () => {
@@ -56,7 +56,7 @@ function lazyExplain(app) {
 function attachExports(app) {
   for (const b of document.querySelectorAll('[data-export]')) {
     b.addEventListener('click', () => import('./teach/export.js').then(m => m.runExport(app, b.dataset.export), e => {
-      showNotices([{ key: 'export', message: t('ui.export_failed', { kind: b.dataset.export, error: e && e.message ? e.message : e }) }]);
+      showNotices([{ key: 'export', message: t('ui.export_failed', { kind: b.dataset.export, error: errorText(e) }) }]);
     }));
   }
   if (!app.getState().webgl) document.querySelector('[data-export="png-view"]').disabled = true;
@@ -99,7 +99,7 @@ function lazyBatch(app) {
   }, error => {
     loading = null;
     const box = $('batch');
-    box.textContent = t('ui.module_failed', { error: error?.message || String(error) });
+    box.textContent = t('ui.module_failed', { error: errorText(error) });
     box.hidden = false;
     throw error;
   }));

@@ -16,11 +16,17 @@ let env;
 before(async () => { env = await start(); });
 after(async () => { await env?.stop(); });
 
-async function withoutWasm(query) {
+async function withoutWasm(query, { thrown } = {}) {
   const context = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
   // The module's bytes never arrive: no WebAssembly for this page.
   await page.route('**/*.wasm', route => route.abort());
+  // Or its set-up throws a value that is no Error (index.html's pre-compile stands in for it).
+  if (thrown !== undefined) {
+    await page.addInitScript(value => {
+      Object.defineProperty(window, '__tabletSimWasm', { get: () => Promise.reject(value), set() {} });
+    }, thrown);
+  }
   await page.goto(`${env.base}index.html${query}`);
   await page.waitForFunction(() => !document.getElementById('fatal').hidden, null, { timeout: 30000 });
   const message = await page.locator('#fatal').textContent();
@@ -41,4 +47,12 @@ test('without its wasm, a German page says so in German', async () => {
   const { message, ready } = await withoutWasm('?lang=de');
   assert.match(message, saying(GERMAN['ui.fatal_wasm']));
   assert.match(ready, /^rejected/);
+});
+
+test('a set-up that throws a falsy value is still said as the wasm failing, not taken for success', async () => {
+  for (const thrown of [0, '']) {
+    const { message, ready } = await withoutWasm('', { thrown });
+    assert.match(message, saying(EN['ui.fatal_wasm']), JSON.stringify(thrown));
+    assert.match(ready, /^rejected/);
+  }
 });

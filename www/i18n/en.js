@@ -27,6 +27,7 @@ export const EN = {
   'ui.preview_title': 'Preview of the embedded lab',
   'ui.reset_done': 'Reset to the state the link opened with.',
   'ui.explain_texts_failed': 'The explanation in this language could not be loaded ({error}); it is shown in English.',
+  'ui.error_no_details': 'no details',
   'ui.module_failed': 'This part of the page could not be loaded ({error}); try again, or reload the page.',
   'ui.export_failed': 'The {kind} export failed ({error}); nothing was downloaded.',
   'ui.play_loading': 'Loading: {force} of {fmax}.',

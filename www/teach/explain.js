@@ -3,7 +3,7 @@
 // contact, the PDE), with the current values in them. Open with the link's explain=1.
 import { $, setText, setHidden } from '../dom.js';
 import { formatNumber, formatValue as fmt } from '../format.js';
-import { t, textOf, translateDom, loadExplainTexts } from '../i18n.js';
+import { t, errorText, textOf, translateDom, loadExplainTexts } from '../i18n.js';
 
 /** Which sections (data-topic) a state shows: the state's ui.topics. Pure. */
 export const topicsFor = state => new Set(state.ui.topics);
@@ -66,7 +66,7 @@ export function createExplain(app) {
     if (last) show(last);
   }, error => {
     loading = null;
-    body.textContent = t('ui.module_failed', { error: error?.message || String(error) });
+    body.textContent = t('ui.module_failed', { error: errorText(error) });
   }));
   const opened = () => { mathFont(); return load(); };
   const loaded = opened();

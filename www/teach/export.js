@@ -2,7 +2,7 @@
 // the 3D view and of the charts. Files named after the state.
 import { el, download } from '../dom.js';
 import { formatNumber, decimalMark } from '../format.js';
-import { t } from '../i18n.js';
+import { t, errorText } from '../i18n.js';
 import { drawMarker } from '../chartmarks.js';
 import { showNotices } from '../notices.js';
 
@@ -84,6 +84,6 @@ export async function runExport(app, kind) {
   try {
     download(`${stem()}${suffix}`, await contentOf(make, type));
   } catch (e) {
-    showNotices([{ key: 'export', message: t('ui.export_failed', { kind, error: e && e.message ? e.message : e }) }]);
+    showNotices([{ key: 'export', message: t('ui.export_failed', { kind, error: errorText(e) }) }]);
   }
 }
