@@ -42,21 +42,27 @@ export function drawMarkers(u, points) {
   }
 }
 
-// A marker's label ('yield 1.145 N') beside it, on the side with room, inside the plot.
+// A marker's label ('yield 1.145 N') beside it, clear of its curve: the labelled points (yield
+// points) sit on rising curves, which run below a point to its left and above it to its right,
+// so the label goes above and to the left where it fits, else below and to the right. On a
+// white tag, so that another series passing under it cannot cut it.
 function drawLabel(u, x, y, p) {
-  const { left, top, width } = u.bbox;
+  const { left, top, width, height } = u.bbox;
   const ctx = u.ctx;
   const px = devicePixelRatio;
   ctx.save();
   ctx.font = `${11 * px}px system-ui, sans-serif`;
+  const w = ctx.measureText(p.label).width;
+  const gap = 8 * px;
+  const onLeft = x - gap - w >= left;
+  const tx = onLeft ? x - gap : x + gap;
+  // The text's baseline: the glyphs span about 10 px above it and 3 below.
+  const ty = onLeft ? Math.max(top + 12 * px, y - gap) : Math.min(top + height - 4 * px, y + gap + 10 * px);
+  ctx.textAlign = onLeft ? 'right' : 'left';
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.85)';
+  ctx.fillRect(onLeft ? tx - w - 2 * px : tx - 2 * px, ty - 10 * px, w + 4 * px, 13 * px);
   ctx.fillStyle = p.fill;
-  const right = x < left + width / 2;
-  ctx.textAlign = right ? 'left' : 'right';
-  const ty = Math.max(top + 12 * px, y - 8 * px);
-  ctx.lineWidth = 3 * px;
-  ctx.strokeStyle = '#ffffff';
-  ctx.strokeText(p.label, x + (right ? 8 : -8) * px, ty);
-  ctx.fillText(p.label, x + (right ? 8 : -8) * px, ty);
+  ctx.fillText(p.label, tx, ty);
   ctx.restore();
 }
 
@@ -88,10 +94,9 @@ export function drawBreaking(u, mark, markers) {
 
 // The force range where the core flags the law (validity), shaded under the curves.
 export function drawValidity(u, limit) {
-  if (!Number.isFinite(limit)) return;
-  const { left, top, width, height } = u.bbox;
-  const x0 = Math.max(left, u.valToPos(limit, 'x', true));
-  if (x0 >= left + width) return;
+  const x0 = validityStart(u, limit);
+  if (x0 === null) return;
+  const { top, left, width, height } = u.bbox;
   const ctx = u.ctx;
   ctx.save();
   ctx.fillStyle = COLOR.validityFill;
@@ -100,9 +105,45 @@ export function drawValidity(u, limit) {
   ctx.setLineDash([4 * devicePixelRatio, 3 * devicePixelRatio]);
   ctx.lineWidth = devicePixelRatio;
   ctx.beginPath(); ctx.moveTo(x0, top); ctx.lineTo(x0, top + height); ctx.stroke();
-  ctx.fillStyle = COLOR.validityText;
-  ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
-  ctx.textAlign = 'right';
-  ctx.fillText(t('ui.validity_band'), left + width - 4 * devicePixelRatio, top + 13 * devicePixelRatio);
   ctx.restore();
+}
+
+// The band's label, over the curves: in the band's top right corner unless a curve ends in the
+// plot's upper third (a rising one), then at the bottom; on a tag of the band's colour, so that a
+// curve ending in both thirds passes under it rather than through it.
+export function drawValidityLabel(u, limit) {
+  if (validityStart(u, limit) === null) return;
+  const { left, top, width, height } = u.bbox;
+  const ctx = u.ctx;
+  const px = devicePixelRatio;
+  const ends = u.series.slice(1).flatMap((s, k) => {
+    if (s.show === false) return [];
+    const ys = u.data[k + 1] ?? [];
+    for (let j = ys.length - 1; j >= 0; j--) if (Number.isFinite(ys[j])) return [u.valToPos(ys[j], s.scale ?? 'y', true)];
+    return [];
+  });
+  const atBottom = ends.some(y => y < top + height / 3);
+  const ty = atBottom ? top + height - 5 * px : top + 13 * px;
+  const label = t('ui.validity_band');
+  ctx.save();
+  ctx.font = `${11 * px}px system-ui, sans-serif`;
+  const w = ctx.measureText(label).width;
+  const tx = left + width - 4 * px;
+  // The band's own colour, made opaque: its translucent fill over the chart's white.
+  for (const fill of ['#ffffff', COLOR.validityFill]) {
+    ctx.fillStyle = fill;
+    ctx.fillRect(tx - w - 2 * px, ty - 10 * px, w + 4 * px, 13 * px);
+  }
+  ctx.fillStyle = COLOR.validityText;
+  ctx.textAlign = 'right';
+  ctx.fillText(label, tx, ty);
+  ctx.restore();
+}
+
+/** Where the validity band starts on the canvas, or null when it is not in the plot. */
+function validityStart(u, limit) {
+  if (!Number.isFinite(limit)) return null;
+  const { left, width } = u.bbox;
+  const x0 = Math.max(left, u.valToPos(limit, 'x', true));
+  return x0 >= left + width ? null : x0;
 }

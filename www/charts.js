@@ -9,7 +9,7 @@ import { ROLE_COLOR, seriesStyle } from './series.js';
 
 import { resample } from './resample.js';
 import { t } from './i18n.js';
-import { drawMarkers, drawBreaking, drawValidity } from './chartmarks.js';
+import { drawMarkers, drawBreaking, drawValidity, drawValidityLabel } from './chartmarks.js';
 import { localize, formatValue } from './format.js';
 import { setProp } from './dom.js';
 
@@ -116,7 +116,7 @@ export class Charts {
       hooks: {
         drawClear: [u => drawValidity(u, self.validityLimit)],
         // uPlot commits a new size or data in a microtask: the current points follow its draw.
-        draw: [u => drawBreaking(u, self.breaking, self.markers[i]), u => drawMarkers(u, self.markers[i]), () => { if (self.plots.length) self.placePoints(); }],
+        draw: [u => drawValidityLabel(u, self.validityLimit), u => drawBreaking(u, self.breaking, self.markers[i]), u => drawMarkers(u, self.markers[i]), () => { if (self.plots.length) self.placePoints(); }],
         ready: [u => self.attachPointer(u)],
       },
     };
