@@ -341,7 +341,7 @@ fn chart_series_are_curve_columns_and_their_points_outputs() {
     // Diametral: approach, half-width and loaded diameter, one series each, for both shapes.
     for shape in [Shape::Cylinder, Shape::Biconvex] {
         let d = views::charts(shape, YieldConvention::Paper, LoadTest::Diametral);
-        assert_eq!(d[0].y_label, "approach Δ (mm)");
+        assert_eq!(d[0].y_label, "Δ (mm)");
         assert_eq!(d[0].caption, "Platen approach against force");
         assert!(d.iter().all(|c| c.series.len() == 1), "{d:?}");
         assert_eq!(d[1].series[0].curve, "contact_radius_mm");

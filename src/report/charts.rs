@@ -49,7 +49,8 @@ pub struct ChartSpec {
     pub id: &'static str,
     /// Short y-axis labels (the figure caption says the rest), for a sphere and a cylinder.
     pub y_label: (&'static str, &'static str),
-    /// The y-axis label in the diametral test.
+    /// The y-axis label in the diametral test: its symbol only, since the breaking test's charts
+    /// are low (a plot ~60 px high on a laptop's first screen) and a word clipped there.
     pub y_diametral: &'static str,
     /// The figure caption: axial (every shape), and in the diametral test.
     pub caption: (&'static str, &'static str),
@@ -78,7 +79,7 @@ pub const CHARTS: &[ChartSpec] = &[
     ChartSpec {
         id: "displacement",
         y_label: ("ω (mm)", "stroke (mm)"),
-        y_diametral: "approach Δ (mm)",
+        y_diametral: "Δ (mm)",
         caption: (
             "Displacement against force",
             "Platen approach against force",
@@ -105,7 +106,7 @@ pub const CHARTS: &[ChartSpec] = &[
     ChartSpec {
         id: "radius",
         y_label: ("radius (mm)", "radius (mm)"),
-        y_diametral: "half-width b (mm)",
+        y_diametral: "b (mm)",
         caption: (
             "Contact radius against force",
             "Contact half-width against force",
@@ -126,7 +127,7 @@ pub const CHARTS: &[ChartSpec] = &[
     ChartSpec {
         id: "height",
         y_label: ("height (mm)", "height (mm)"),
-        y_diametral: "loaded diameter (mm)",
+        y_diametral: "D − Δ (mm)",
         caption: ("Height against force", "Loaded diameter against force"),
         overlay: "height_mm",
         series: &[SeriesSpec {
