@@ -100,3 +100,21 @@ test('show=play,export shows those panels in embed mode and hides the others; un
   assert.deepEqual([...errors, ...d.errors, ...x.errors], []);
   await context.close();
 });
+
+test('embed=1: every group box on screen shows a control; one whose rows all do not apply goes', async () => {
+  // The breaking test's cylinder has none of the sphere's model rows (yield point, law past yield);
+  // the sphere has them; a link can change the shape after the page opened.
+  for (const [query, gone] of [['?embed=1&screen=breaking', 'model'], ['?embed=1&test=diametral&shape=cylinder', 'model'], ['?embed=1', null]]) {
+    const { page, errors, context } = await open(env, query, { viewport: { width: 800, height: 600 } });
+    const boxes = await page.evaluate(() => [...document.querySelectorAll('fieldset.group')].map(fs => ({
+      group: [...fs.classList].find(c => c.startsWith('group-')).slice(6),
+      shown: fs.getBoundingClientRect().height > 0,
+      controls: [...fs.querySelectorAll('.param')].filter(r => r.getBoundingClientRect().height > 0).length,
+    })));
+    for (const b of boxes.filter(b => b.shown)) assert.ok(b.controls > 0, `${query}: the ${b.group} box is shown empty: ${JSON.stringify(boxes)}`);
+    if (gone) assert.equal(boxes.find(b => b.group === gone)?.shown, false, `${query}: ${JSON.stringify(boxes)}`);
+    else assert.equal(boxes.find(b => b.group === 'model')?.shown, true, `${query}: the sphere's model box: ${JSON.stringify(boxes)}`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});
