@@ -16,13 +16,18 @@ export const decimalMark = () => mark;
 /** A canonical number text ('0.05806', '1.5e-7') with the page's decimal mark. */
 export const localize = text => (mark === '.' ? text : text.replace('.', mark));
 
-/** `digits` significant figures; exponent form outside [1e-3, 1e5); '–' for no number. */
-export function formatNumber(v, digits = 4) {
+/** `digits` significant figures; exponent form outside [1e-3, 1e5); '–' for no number. Trailing
+ * zeros go (a readout says 4.17 MPa) unless `keepZeros` (a table's column, whose numbers then
+ * all show the same precision: 4.170 under 3.962). */
+export function formatNumber(v, digits = 4, keepZeros = false) {
   if (v === null || v === undefined || !Number.isFinite(v)) return '–';
   if (v === 0) return '0';
   const a = Math.abs(v);
   if (a >= 1e5 || a < 1e-3) return localize(v.toExponential(digits - 1));
-  return localize(Number(v.toPrecision(digits)).toString());
+  const text = v.toPrecision(digits);
+  // Where it rounds to 10^digits or more toPrecision writes an exponent; the plain digits have no
+  // zeros to keep.
+  return localize(keepZeros && !text.includes('e') ? text : Number(text).toString());
 }
 
 /** A parameter's typed field as it shows a value: 6 significant digits (as a typed number is

@@ -12,6 +12,19 @@ test('four significant figures by default, trailing zeros dropped', () => {
   assert.equal(formatNumber(3.14159, 3), '3.14');
 });
 
+test('a table column keeps its trailing zeros, so its numbers show one precision', () => {
+  assert.equal(formatNumber(4.17, 4, true), '4.170');
+  assert.equal(formatNumber(3.9624, 4, true), '3.962');
+  assert.equal(formatNumber(200, 4, true), '200.0');
+  assert.equal(formatNumber(0.05, 3, true), '0.0500');
+  // From 10^digits there are no decimals: the plain digits, not toPrecision's exponent.
+  assert.equal(formatNumber(12345.6, 4, true), '12350');
+  assert.equal(formatNumber(9999.7, 4, true), '10000');
+  assert.equal(formatNumber(123456, 4, true), '1.235e+5');
+  setDecimalMark(',');
+  try { assert.equal(formatNumber(4.17, 4, true), '4,170'); } finally { setDecimalMark('.'); }
+});
+
 test('exponent form for large and tiny values', () => {
   assert.equal(formatNumber(123456), '1.235e+5');
   assert.equal(formatNumber(0.000123456), '1.235e-4');

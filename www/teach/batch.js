@@ -146,7 +146,7 @@ export function createBatch(app) {
   const forceText = f => fmt(hidden.force ? null : f, force.unit);
   const cell = (value, row, isHidden) => (isHidden
     ? el('td', { class: 'value-hidden' }, t('ui.hidden'))
-    : el('td', { 'data-value': String(value) }, formatNumber(value, row.digits)));
+    : el('td', { 'data-value': String(value) }, formatNumber(value, row.digits, true)));
   for (const col of [ui.current, ui.kept]) setProp(col.figure, 'hidden', hidden.force);
   const locked = app.locked('F') || app.locked('tablet') || app.locked('batch');
   if (locked) {
