@@ -120,11 +120,17 @@ fn other_curves_are_a_shape_only_and_the_link_keeps_the_last_tablet() {
     assert!(s.mesh().triangle_count() > 0);
     assert!(s.export_obj().contains("\nf "));
     assert!(s.export_curves_obj().contains("\nl "));
+    // No law gives the file's shape a curve: the page hides the charts (not the last tablet's).
+    assert!(!s.view(&ENGLISH).ui.now.charts);
     // The cut-away keeps the shape; a new radius leaves it for the params' tablet.
     s.update(&[("cut".into(), "1".into())], Vec::new());
     assert!(s.imported().is_some());
     s.update(&[("r".into(), "4".into())], Vec::new());
     assert!(s.imported().is_none());
+    assert!(
+        s.view(&ENGLISH).ui.now.charts,
+        "the cylinder's charts again"
+    );
 
     // Scaled by 1.5, the same shape 1.5 times larger: volume × 3.375 (the PDE is linear).
     let mut big = Session::open("");

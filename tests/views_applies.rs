@@ -271,3 +271,29 @@ fn an_elongated_tablet_has_the_batch_no_test_menu_and_its_own_texts() {
     assert!(ids(Screen::Breaking).contains(&"capsule") && ids(Screen::Breaking).contains(&"oval"));
     assert!(!ids(Screen::Breaking).contains(&"sphere"));
 }
+
+/// `ui.charts` says what the curves hold: the charts are shown exactly where one of their series
+/// has a point, for every shape in either test (an elongated tablet's curves are all empty: no
+/// law gives its approach or contact width).
+#[test]
+fn the_charts_are_shown_exactly_where_their_curves_have_points() {
+    use tablet_crushing_lab::session::Session;
+    use tablet_crushing_lab::views::charts;
+    for shape in ["sphere", "cylinder", "biconvex", "capsule", "oval"] {
+        for test in ["axial", "diametral"] {
+            let query = format!("shape={shape}&test={test}");
+            let mut s = Session::open(&query);
+            let shown = s.view(&Catalogue::default()).ui.now.charts;
+            let (p, curves, _) = s.curves_with_hide();
+            let drawn = charts(p.shape, p.yield_convention, p.effective_test())
+                .iter()
+                .flat_map(|c| c.series.iter())
+                .any(|series| {
+                    curves.columns().iter().any(|(name, column)| {
+                        *name == series.curve && column.iter().any(|v| v.is_finite())
+                    })
+                });
+            assert_eq!(shown, drawn, "{query}");
+        }
+    }
+}

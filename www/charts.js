@@ -197,8 +197,16 @@ export class Charts {
   // Current point and yield markers: the chart canvases are redrawn only when the yield markers
   // change; the current points move as elements.
   show(state, curves) {
+    // Only where a law gives the curves (state.ui.charts): an elongated tablet's or a file's
+    // shape would show empty axes. Inert too, as a pointer on a chart sets the force.
+    const section = this.containers[0]?.closest('.charts');
+    const on = state.ui.charts !== false;
+    const shownAgain = !!section && on && section.hidden;
+    if (section && section.hidden === on) { section.hidden = !on; section.inert = !on; }
     const rebuilt = this.fullKey(curves) !== this.key;
     if (rebuilt) this.build(state, curves);
+    // Plots built while hidden took the least width: their box's now.
+    if (shownAgain) this.resize();
     const o = state.outputs;
     const F = o.force_n;
     const yieldMarkers = [];

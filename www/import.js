@@ -2,7 +2,7 @@
 // OBJ of boundary curves to the core (lab.openCurves through app.openCurves), which parses,
 // recognises and solves it and says what it did in the state's notices. This module reads the
 // file (none over the core's size limit) and shows what the state says of an imported shape
-// (state.imported): its sentences, the force rows the state marks not used, the charts off.
+// (state.imported): its sentences, the force rows the state marks not used, the crush off.
 import { $ } from './dom.js';
 import { textOf } from './i18n.js';
 import { maxCurvesFileBytes } from './pkg/tablet_crushing_lab.js';
@@ -13,16 +13,14 @@ async function openFile(app, file) {
   app.openCurves(text, file.name, file.size);
 }
 
-function showImported(state, note, charts) {
+function showImported(state, note) {
   const imported = state.imported;
   note.hidden = !imported;
   note.textContent = imported ? `${textOf(imported.shape_only)} ${textOf(imported.no_link)}` : '';
-  // The charts and the crush (it drives the force) are off; a running crush stops.
-  for (const panel of [charts, $('play')]) {
-    if (!panel) continue;
-    panel.inert = !!imported;
-    panel.style.opacity = imported ? '0.35' : '';
-  }
+  // The crush (it drives the force) is not there, as the charts are not (state.ui.charts,
+  // www/charts.js): hidden, not greyed; a running crush stops.
+  const play = $('play');
+  if (play && play.hidden !== !!imported) { play.hidden = !!imported; play.inert = !!imported; }
   if (imported) window.tabletSim?.crush?.pause();
   // The force rows the state marks not used for an imported shape are off; a lock stays as it was.
   for (const row of document.querySelectorAll('#control-form [data-why]')) {
@@ -42,7 +40,6 @@ export function attachImport(app) {
   const button = $('open-curves');
   const input = $('open-curves-file');
   const box = $('canvas-box');
-  const charts = document.querySelector('.charts');
   const note = document.createElement('p');
   note.id = 'import-note';
   note.className = 'import-note';
@@ -71,7 +68,7 @@ export function attachImport(app) {
   const show = state => {
     if (!state.imported && !wasImported) return;
     wasImported = !!state.imported;
-    showImported(state, note, charts);
+    showImported(state, note);
   };
   app.onShown(show);
   show(app.getState());

@@ -63,6 +63,9 @@ function attachExports(app) {
   // The batch CSV where the state offers it (state.ui.batch_csv: a diametral test with batch > 0).
   const batchButton = document.querySelector('[data-export="batch-csv"]');
   app.onShown(state => { const none = !state.ui.batch_csv; if (batchButton.hidden !== none) batchButton.hidden = none; });
+  // The charts' PNG and Compare (a pinned curve is drawn on the charts) go with the charts.
+  const chartsOnly = [document.querySelector('[data-export="png-charts"]'), document.querySelector('.tool-compare')];
+  app.onShown(state => { const none = state.ui.charts === false; for (const el of chartsOnly) if (el && el.hidden !== none) el.hidden = none; });
   // The kept batch's CSV while a batch is kept (www/teach/batch.js sets keep=).
   const keptButton = document.querySelector('[data-export="kept-batch-csv"]');
   const showKept = () => { const none = !app.keys.get('keep'); if (keptButton.hidden !== none) keptButton.hidden = none; };

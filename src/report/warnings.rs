@@ -70,7 +70,7 @@ impl ValidityWarning {
                 "The tensile stress of this elongated tablet is Pitt & Heasley's (2013): 2/3 of \
                  the round tablet's of the same width, from finite-element analysis, for \
                  L/D ≥ 1.7. No published law gives the platens' approach or the contact width \
-                 across its short axis, so neither is shown and the charts stay empty."
+                 across its short axis, so neither is shown, nor are their charts."
             }
         }
     }

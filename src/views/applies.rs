@@ -94,6 +94,11 @@ pub struct Applies {
     pub batch_panel: bool,
     /// The batch CSV export: there is a batch.
     pub batch_csv: bool,
+    /// The charts (and what only draws on them: a pinned curve, their PNG): a law gives the
+    /// state's curves. Not for an elongated tablet, whose approach and contact width no
+    /// published law gives, nor for an imported shape ([`super::StateView::with_import`]);
+    /// their charts would be empty axes.
+    pub charts: bool,
     pub play: Play,
     /// What a pinned curve of this state is: its preset, or the custom material.
     pub pin: Text,
@@ -128,7 +133,7 @@ impl Serialize for AppliesSince<'_> {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
         let (now, sent) = (&self.now, self.sent);
-        let mut map = serializer.serialize_struct("Applies", 11)?;
+        let mut map = serializer.serialize_struct("Applies", 12)?;
         // Every field of [`Applies`], in its order (tests/state_delta.rs: the same JSON as the
         // derived one without `sent`).
         macro_rules! changed {
@@ -143,6 +148,7 @@ impl Serialize for AppliesSince<'_> {
         changed!(
             batch_panel,
             batch_csv,
+            charts,
             play,
             pin,
             law,
@@ -430,6 +436,7 @@ pub fn applies(params: &Params, state: &State, catalogue: &Catalogue) -> Applies
     Applies {
         batch_panel: row_applies("batch", params),
         batch_csv: state.batch.is_some(),
+        charts: !state.shape.is_elongated(),
         play: play(params, state, catalogue),
         pin: material(params, catalogue),
         law: law(params, state, catalogue),

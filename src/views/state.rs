@@ -160,6 +160,8 @@ impl<'a> StateView<'a> {
                 .insert(s.key, super::applies::NotUsed::Imported);
         }
         self.ui.now.topics.clear();
+        // No law gives the file's shape a curve: the params' tablet's would be the wrong ones.
+        self.ui.now.charts = false;
         // The unloading sentence is the params' tablet's (no law unloads the file's shape).
         self.ui.now.energy_line = None;
         // The law's line would name the params' tablet, which is not the one shown.

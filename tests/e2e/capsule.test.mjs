@@ -47,6 +47,18 @@ test('a capsule link opens on the breaking test with Pitt & Heasley\'s stress an
   // The warning says why, the test menu does not apply, the explanation has the formula.
   assert.ok(s.outputs.warnings.some(w => w.id === 'elongated-no-contact-law'), JSON.stringify(s.outputs.warnings));
   assert.equal(s.ui.not_used.test, 'shape');
+  // No law gives its curves: no empty axes, and nothing that only draws on them (Compare, the
+  // charts' PNG); a cylinder of the same width has them all again.
+  const chartsShown = () => page.evaluate(() => ['.charts', '.tool-compare', '[data-export="png-charts"]']
+    .map(sel => { const el = document.querySelector(sel); return !!el && !el.closest('[hidden]') && el.getBoundingClientRect().height > 0; }));
+  assert.equal(s.ui.charts, false);
+  assert.deepEqual(await chartsShown(), [false, false, false]);
+  await setAndDraw(page, { shape: 'cylinder' });
+  assert.deepEqual(await chartsShown(), [true, true, true]);
+  assert.ok(await page.evaluate(() => document.getElementById('chart-displacement').getBoundingClientRect().width > 300),
+    'the plots take their box again, not the least width they were built with while hidden');
+  s = await setAndDraw(page, { shape: 'capsule', L: 16 });
+  assert.deepEqual(await chartsShown(), [false, false, false]);
   // No test menu for it, and the line under the readouts says why.
   assert.equal(await page.evaluate(() => document.querySelector('.param[data-key="test"]').hidden), true);
   assert.match(await page.textContent('#convention'), /tested this way only: no exact or published law covers their axial contact/);

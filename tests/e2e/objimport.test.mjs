@@ -93,6 +93,8 @@ for (const engine of engines()) {
         force: document.getElementById('param-F').disabled,
         field: document.getElementById('param-F-field').disabled,
         charts: document.querySelector('.charts').inert,
+        chartsHidden: document.querySelector('.charts').hidden,
+        playHidden: document.getElementById('play').hidden,
         note: document.getElementById('import-note').hidden ? null : document.getElementById('import-note').textContent,
         volume: document.getElementById('out-volume_mm3')?.hidden,
         displacement: document.getElementById('out-displacement_mm')?.hidden,
@@ -100,6 +102,8 @@ for (const engine of engines()) {
       assert.equal(ui.force, true, 'the force slider is off');
       assert.equal(ui.field, true, 'the force field is off');
       assert.equal(ui.charts, true, 'the charts are off');
+      assert.equal(ui.chartsHidden, true, 'no law gives the shape a curve: the charts are not shown (not the last tablet\'s, greyed)');
+      assert.equal(ui.playHidden, true, 'no crush without a law: hidden, not greyed');
       assert.match(ui.note ?? '', /no contact law/, String(ui.note));
       assert.match(ui.note ?? '', /cannot go in a share link/, String(ui.note));
       assert.equal(ui.volume, false, 'the volume is shown');
@@ -146,6 +150,8 @@ for (const engine of engines()) {
       assert.equal(await page.evaluate(() => document.getElementById('param-F').disabled), false);
       assert.equal(await page.evaluate(() => document.getElementById('param-shape').options[0].value), 'sphere', 'the file\'s entry is gone');
       assert.equal(await page.evaluate(() => document.getElementById('param-preset').closest('.param').hidden), false);
+      assert.deepEqual(await page.evaluate(() => [document.querySelector('.charts').hidden, document.querySelector('.charts').inert, document.getElementById('play').hidden]),
+        [false, false, false], 'the charts and the crush are back');
     });
 
     t('each bad file: a message naming the line, and the state and the canvas unchanged', async open => {
