@@ -58,12 +58,23 @@ function drawLabel(u, x, y, p) {
   const tx = onLeft ? x - gap : x + gap;
   // The text's baseline: the glyphs span about 10 px above it and 3 below.
   const ty = onLeft ? Math.max(top + 12 * px, y - gap) : Math.min(top + height - 4 * px, y + gap + 10 * px);
-  ctx.textAlign = onLeft ? 'right' : 'left';
-  ctx.fillStyle = 'rgba(255, 255, 255, 0.85)';
-  ctx.fillRect(onLeft ? tx - w - 2 * px : tx - 2 * px, ty - 10 * px, w + 4 * px, 13 * px);
-  ctx.fillStyle = p.fill;
-  ctx.fillText(p.label, tx, ty);
+  tagText(ctx, p.label, tx, ty, onLeft ? 'right' : 'left', ['rgba(255, 255, 255, 0.85)'], p.fill);
   ctx.restore();
+}
+
+// `text` at (tx, ty) aligned `align`, on a tag filled with each of `fills` in turn (11 px font
+// set): a curve passing under it cannot cut it.
+function tagText(ctx, text, tx, ty, align, fills, color) {
+  const px = devicePixelRatio;
+  const w = ctx.measureText(text).width;
+  const x0 = align === 'right' ? tx - w - 2 * px : tx - 2 * px;
+  for (const fill of fills) {
+    ctx.fillStyle = fill;
+    ctx.fillRect(x0, ty - 10 * px, w + 4 * px, 13 * px);
+  }
+  ctx.textAlign = align;
+  ctx.fillStyle = color;
+  ctx.fillText(text, tx, ty);
 }
 
 // The breaking force (diametral test): a dashed line across the plot at F_b, labelled; the
@@ -127,16 +138,8 @@ export function drawValidityLabel(u, limit) {
   const label = t('ui.validity_band');
   ctx.save();
   ctx.font = `${11 * px}px system-ui, sans-serif`;
-  const w = ctx.measureText(label).width;
-  const tx = left + width - 4 * px;
   // The band's own colour, made opaque: its translucent fill over the chart's white.
-  for (const fill of ['#ffffff', COLOR.validityFill]) {
-    ctx.fillStyle = fill;
-    ctx.fillRect(tx - w - 2 * px, ty - 10 * px, w + 4 * px, 13 * px);
-  }
-  ctx.fillStyle = COLOR.validityText;
-  ctx.textAlign = 'right';
-  ctx.fillText(label, tx, ty);
+  tagText(ctx, label, left + width - 4 * px, ty, 'right', ['#ffffff', COLOR.validityFill], COLOR.validityText);
   ctx.restore();
 }
 

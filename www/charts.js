@@ -61,6 +61,8 @@ export class Charts {
     this.points = [[], [], []];
     this.pointElements = [[], [], []];
     this.containers = containers;
+    // Shown only where a law gives the curves (state.ui.charts, see show).
+    this.section = containers[0]?.closest('.charts') ?? null;
     this.key = null;
     this.plots = [];
     this.sync = uPlot.sync('tablet-force');
@@ -199,10 +201,9 @@ export class Charts {
   show(state, curves) {
     // Only where a law gives the curves (state.ui.charts): an elongated tablet's or a file's
     // shape would show empty axes. Inert too, as a pointer on a chart sets the force.
-    const section = this.containers[0]?.closest('.charts');
-    const on = state.ui.charts !== false;
-    const shownAgain = !!section && on && section.hidden;
-    if (section && section.hidden === on) { section.hidden = !on; section.inert = !on; }
+    const off = state.ui.charts === false;
+    const shownAgain = !!this.section && !off && this.section.hidden;
+    if (this.section) { setProp(this.section, 'hidden', off); setProp(this.section, 'inert', off); }
     const rebuilt = this.fullKey(curves) !== this.key;
     if (rebuilt) this.build(state, curves);
     // Plots built while hidden took the least width: their box's now.

@@ -3,7 +3,7 @@
 // recognises and solves it and says what it did in the state's notices. This module reads the
 // file (none over the core's size limit) and shows what the state says of an imported shape
 // (state.imported): its sentences, the force rows the state marks not used, the crush off.
-import { $ } from './dom.js';
+import { $, setProp } from './dom.js';
 import { textOf } from './i18n.js';
 import { maxCurvesFileBytes } from './pkg/tablet_crushing_lab.js';
 
@@ -20,7 +20,7 @@ function showImported(state, note) {
   // The crush (it drives the force) is not there, as the charts are not (state.ui.charts,
   // www/charts.js): hidden, not greyed; a running crush stops.
   const play = $('play');
-  if (play && play.hidden !== !!imported) { play.hidden = !!imported; play.inert = !!imported; }
+  if (play) { setProp(play, 'hidden', !!imported); setProp(play, 'inert', !!imported); }
   if (imported) window.tabletSim?.crush?.pause();
   // The force rows the state marks not used for an imported shape are off; a lock stays as it was.
   for (const row of document.querySelectorAll('#control-form [data-why]')) {

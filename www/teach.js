@@ -4,7 +4,7 @@
 // It drives the simulation only through the app's own paths (www/app.js: apply / setQuery):
 // input → Rust params → state → views. Nothing from the URL or the state is inserted as HTML.
 
-import { $ } from './dom.js';
+import { $, setProp } from './dom.js';
 import { t, errorText } from './i18n.js';
 import { showNotices } from './notices.js';
 import { createContrast } from './teach/contrast.js';
@@ -65,7 +65,7 @@ function attachExports(app) {
   app.onShown(state => { const none = !state.ui.batch_csv; if (batchButton.hidden !== none) batchButton.hidden = none; });
   // The charts' PNG and Compare (a pinned curve is drawn on the charts) go with the charts.
   const chartsOnly = [document.querySelector('[data-export="png-charts"]'), document.querySelector('.tool-compare')];
-  app.onShown(state => { const none = state.ui.charts === false; for (const el of chartsOnly) if (el && el.hidden !== none) el.hidden = none; });
+  app.onShown(state => { for (const el of chartsOnly) if (el) setProp(el, 'hidden', state.ui.charts === false); });
   // The kept batch's CSV while a batch is kept (www/teach/batch.js sets keep=).
   const keptButton = document.querySelector('[data-export="kept-batch-csv"]');
   const showKept = () => { const none = !app.keys.get('keep'); if (keptButton.hidden !== none) keptButton.hidden = none; };
