@@ -187,6 +187,11 @@ impl CsvStyle {
     fn query_and_format(&self, s: &mut String, params: &Params, hide: &Hide) {
         let query = hide.strip_query(&params.to_query());
         self.line(s, &["# query".into(), self.field(&query)]);
+        self.format_line(s);
+    }
+
+    /// The `# format` line: the separator and the decimal mark.
+    fn format_line(&self, s: &mut String) {
         self.line(
             s,
             &[
@@ -422,6 +427,24 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
     }
     let material = material.render();
     st.line(&mut s, &["# material".into(), st.field(&material)]);
+    // Which tablets: the shape and its size, and the seed of the strengths (issue 31: the
+    // file says what it is of without its query).
+    let mut tablet = vec!["# tablet".into(), params.shape.id().to_string()];
+    for (key, label, value) in [
+        ("r", "D (mm)", 2.0 * params.radius_mm),
+        ("h", "t (mm)", params.height_mm),
+        ("band", "W (mm)", params.band_mm),
+        ("L", "L (mm)", params.length_mm),
+    ] {
+        let applies = crate::params::spec(key).is_some_and(|s| s.shapes.contains(&params.shape));
+        if applies && !hide.param(key) {
+            tablet.extend([label.to_string(), st.number(value)]);
+        }
+    }
+    st.line(&mut s, &tablet);
+    if !hide.param("seed") {
+        st.line(&mut s, &["# seed".into(), params.seed.to_string()]);
+    }
     st.line(
         &mut s,
         &["# tablets".into(), batch.forces_n.len().to_string()],
@@ -466,4 +489,114 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
         );
     }
     s
+}
+
+/// A shape from a file as CSV (issue 31: its own, not the last tablet's): the file, its curves
+/// and patches, and the outputs of its solid (`state`: height, volume, cells, triangles,
+/// coefficients); no curves, as no contact law covers it, and no query, as no link holds a file.
+pub fn imported_to_csv(
+    file: &str,
+    curves: usize,
+    patches: usize,
+    state: &State,
+    style: CsvStyle,
+) -> String {
+    use crate::report::Section;
+    use crate::views::state::IMPORTED_READOUTS;
+    let st = style;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# Tablet Crushing Lab export (a shape from a file, no contact law)"
+    );
+    st.line(&mut s, &["# file".into(), st.field(file)]);
+    let counts = [("# curves", curves), ("patches", patches)];
+    st.line(
+        &mut s,
+        &counts.map(|(k, n)| [k.to_string(), n.to_string()]).concat(),
+    );
+    st.format_line(&mut s);
+    st.line(
+        &mut s,
+        &["# output", "key", "value", "unit"].map(String::from),
+    );
+    for o in OUTPUTS
+        .iter()
+        .filter(|o| o.section == Section::Coefficients || IMPORTED_READOUTS.contains(&o.name))
+    {
+        if let Out::Number(v) = (o.value)(state) {
+            st.line(
+                &mut s,
+                &[
+                    "# output".into(),
+                    o.name.into(),
+                    st.number(v),
+                    o.unit.ascii().into(),
+                ],
+            );
+        }
+    }
+    s
+}
+
+/// A file name stem for the exports of `kind` (`batch`, or anything else: the state's), named
+/// after what makes it and without what the link hides: the state's by its material (or
+/// `custom`) and force (`tablet-mcc-typical-F12N`); a batch's by its size, shape, dimensions,
+/// material and seed (`tablet-batch10-cylinder-D10mm-t3mm-mcc-typical-seed7`).
+pub fn file_stem(params: &Params, hide: &Hide, kind: &str) -> String {
+    let p = params;
+    // (key, prefix, value, suffix): a number is left out where its key is hidden.
+    fn name(s: &str) -> (Option<&'static str>, &str, Option<f64>, &'static str) {
+        (None, s, None, "")
+    }
+    let material = p
+        .preset
+        .filter(|_| !hide.param("preset"))
+        .unwrap_or("custom");
+    let parts = if kind == "batch" {
+        [
+            (Some("batch"), "batch", Some(p.batch as f64), ""),
+            name(p.shape.id()),
+            (Some("r"), "D", Some(2.0 * p.radius_mm), "mm"),
+            (
+                Some("h"),
+                "t",
+                Some(p.height_mm).filter(|_| p.shape.stands_on_edge()),
+                "mm",
+            ),
+            name(material),
+            (Some("seed"), "seed", Some(p.seed as f64), ""),
+        ]
+    } else {
+        let unload = Some(p.unload_from_n).filter(|u| *u > 0.0);
+        [
+            name(material),
+            (Some("F"), "F", Some(p.force_n), "N"),
+            (Some("unload"), "unloading-from-", unload, "N"),
+            name(""),
+            name(""),
+            name(""),
+        ]
+    };
+    let mut out = String::from("tablet");
+    for (key, prefix, value, suffix) in parts {
+        let number = match (key, value) {
+            (Some(k), Some(v)) if !hide.param(k) => crate::text::typed_number(v),
+            (Some(_), _) => continue,
+            (None, _) if prefix.is_empty() => continue,
+            (None, _) => String::new(),
+        };
+        for s in ["-", prefix, &number, suffix] {
+            out.push_str(s);
+        }
+    }
+    out.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
 }

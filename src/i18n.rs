@@ -231,6 +231,20 @@ pub const UI_TEXTS: &[(&str, &str)] = &[
         "An imported shape cannot go in a share link: Copy link gives the last tablet set here, \
          without the file.",
     ),
+    (
+        "ui.file_off",
+        "{key} is set by the course author, so no file can be opened here.",
+    ),
+    (
+        "ui.links_off",
+        "This page hides some values, and a link of it would carry them: Copy link and Embed \
+         are off here.",
+    ),
+    (
+        "ui.batch_tablet_line",
+        "Under the platens: tablet {i} of the batch, strength {strength} (the batch's \
+         characteristic strength σ₀ is {ts}).",
+    ),
     ("ui.pin_preset", "{preset}"),
     ("ui.pin_custom", "custom {shape}, E {E} MPa"),
     ("ui.pin_law_sphere", "{convention}"),

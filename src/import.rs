@@ -24,8 +24,15 @@ use crate::text::{Arg, NoticeCode};
 
 /// The largest file the page opens (bytes); the shell checks it too, before reading.
 pub const MAX_FILE_BYTES: usize = 5 * 1024 * 1024;
-/// The most vertices a file may have.
+/// The most vertices a file may have (and points in all its curves together).
 pub const MAX_VERTICES: usize = 200_000;
+/// The most curves a file may have: 32 patches of 4, eleven times a biconvex tablet's 12.
+pub const MAX_CURVES: usize = 128;
+/// The most points a curve may have (the page's own curves have 64).
+pub const MAX_CURVE_POINTS: usize = 4096;
+/// The most nodes the solid's mesh may have, at the mesh resolution in use: its patches ×
+/// (u × v + the ends' w × v); the page's own tablets have at most 3 patches, 25 000 at res 64.
+pub const MAX_MESH_NODES: usize = 400_000;
 /// The largest |coordinate| (mm): a tablet a metre across is not a tablet, and the solver's
 /// sums stay far from overflow.
 pub const MAX_COORDINATE_MM: f64 = 1000.0;
@@ -38,6 +45,26 @@ pub struct Imported {
     pub file: String,
     pub curves: Vec<BoundaryCurve>,
     pub shape: TabletShape,
+    /// The solid's volume (mm³), computed once with the shape (it is a quadrature over the
+    /// patches: not again at every change of the page).
+    pub volume_mm3: f64,
+    /// The Fourier modes the shape was solved with (the page's `modes`, within the curves'
+    /// sampling): a change of `modes` solves it again.
+    pub modes: usize,
+}
+
+impl Imported {
+    /// The shape solved again with `modes` Fourier modes (the page's `modes` changed).
+    pub fn solved_with(&self, modes: usize) -> Result<Imported, crate::pde::PdeError> {
+        let shape = shape_from_curves(&self.curves, modes)?;
+        Ok(Imported {
+            file: self.file.clone(),
+            curves: self.curves.clone(),
+            volume_mm3: shape.volume_mm3(),
+            shape,
+            modes,
+        })
+    }
 }
 
 /// What opening a file gives.
@@ -88,6 +115,21 @@ fn obj_notice(file: &str, e: ObjError) -> Notice {
             line,
             vec![("limit", Arg::text(MAX_VERTICES.to_string()))],
         ),
+        ObjProblem::TooManyCurves => bad(
+            NoticeCode::ImportTooManyCurves,
+            file,
+            line,
+            vec![("limit", Arg::text(MAX_CURVES.to_string()))],
+        ),
+        ObjProblem::TooManyPoints => bad(
+            NoticeCode::ImportTooManyPoints,
+            file,
+            line,
+            vec![
+                ("limit", Arg::text(MAX_CURVE_POINTS.to_string())),
+                ("total", Arg::text(MAX_VERTICES.to_string())),
+            ],
+        ),
         ObjProblem::NoCurves => bad(NoticeCode::ImportNoCurves, file, line, vec![]),
         ObjProblem::Malformed => bad(
             NoticeCode::ImportMalformed,
@@ -125,6 +167,8 @@ pub fn open(
     let limits = ObjLimits {
         max_vertices: MAX_VERTICES,
         max_abs_coordinate_mm: MAX_COORDINATE_MM,
+        max_curves: MAX_CURVES,
+        max_curve_points: MAX_CURVE_POINTS,
     };
     let (polylines, last_line) = read_polylines(text, limits).map_err(|e| obj_notice(file, e))?;
     if let Some(open) = polylines.iter().find(|p| !p.closed) {
@@ -152,6 +196,15 @@ pub fn open(
                 ],
             ));
         }
+    }
+    // A curve of one point, or of points on a line, bounds no solid (a 0 mm³ shape): said.
+    if let Some(p) = polylines.iter().find(|p| degenerate(&p.curve)) {
+        return Err(bad(NoticeCode::ImportDegenerate, file, p.line, vec![]));
+    }
+    // The mesh is bounded before the solve: patches × the nodes of one at this resolution.
+    let nodes = mesh_nodes(polylines.len() / 4, &model::grid(params));
+    if nodes > MAX_MESH_NODES {
+        return Err(mesh_notice(file, nodes));
     }
     let curves: Vec<BoundaryCurve> = polylines.into_iter().map(|p| p.curve).collect();
     if let Some(pairs) = recognise(&curves, params) {
@@ -187,12 +240,74 @@ pub fn open(
             ("patches", Arg::text(shape.patches.len().to_string())),
         ],
     );
+    // Curves that enclose nothing (four copies of one curve) make a solid of no volume: said.
+    let volume_mm3 = shape.volume_mm3();
+    let size = curves
+        .iter()
+        .flat_map(|c| c.points.iter())
+        .map(|p| p.abs().max_element())
+        .fold(0.0, f64::max);
+    let encloses = volume_mm3.abs() > 1e-9 * size.powi(3);
+    if !encloses {
+        return Err(Notice::new(
+            "import",
+            NoticeCode::ImportNoVolume,
+            vec![("file", Arg::text(file))],
+        ));
+    }
     let imported = Imported {
         file: file.to_string(),
         curves,
         shape,
+        volume_mm3,
+        modes: params.modes,
     };
     Ok(Outcome::ShapeOnly(Box::new(imported), notice))
+}
+
+/// The nodes of the mesh of `patches` patches on `grid`: the outer surface (u × v per patch) and
+/// the two ends and cut faces (w × v, u × w), as `crate::mesh::chain_mesh` makes them.
+pub fn mesh_nodes(patches: usize, grid: &crate::pde::SolidGrid) -> usize {
+    let (w, v) = (grid.w_divisions + 1, grid.v_divisions + 1);
+    let rows = patches * grid.u_divisions + 1;
+    rows * v + 2 * w * v + 2 * rows * w
+}
+
+/// The notice of a file whose solid's mesh would have `nodes` nodes, over [`MAX_MESH_NODES`].
+pub fn mesh_notice(file: &str, nodes: usize) -> Notice {
+    Notice::new(
+        "import",
+        NoticeCode::ImportMeshTooBig,
+        vec![
+            ("file", Arg::text(file)),
+            ("nodes", Arg::text(nodes.to_string())),
+            ("limit", Arg::text(MAX_MESH_NODES.to_string())),
+        ],
+    )
+}
+
+/// Whether a curve bounds nothing: its points all in one place or on one line.
+fn degenerate(curve: &BoundaryCurve) -> bool {
+    let Some(&a) = curve.points.first() else {
+        return true;
+    };
+    let size = curve
+        .points
+        .iter()
+        .map(|p| p.distance(a))
+        .fold(0.0, f64::max);
+    let Some(&b) = curve
+        .points
+        .iter()
+        .find(|p| p.distance(a) > 1e-9 * size.max(1e-300))
+    else {
+        return true;
+    };
+    let line = (b - a).normalize();
+    curve
+        .points
+        .iter()
+        .all(|p| (*p - a).cross(line).length() <= 1e-9 * size)
 }
 
 /// A circle about the z axis: (radius, z), or `None`, to `tol` mm.

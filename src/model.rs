@@ -468,10 +468,27 @@ fn diametral_state(params: &Params) -> Result<(State, TabletShape), ModelError> 
 /// The theory curves over [0, force_max_n] and the PDE read-outs along them; diametral: over
 /// [0, F_b], where the tablet breaks.
 pub fn compute_curves(params: &Params) -> Result<Curves, ModelError> {
+    compute_curves_sampled(params, Sampling::default())
+}
+
+/// How the curves are sampled where a page hides a point they would mark (issue 31): their
+/// samples, as a chart's data table lists them, would say it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Sampling {
+    /// A diametral test's curves run past the break to the charts' range (the breaking force is
+    /// hidden): the intact contact's curves, no end at F_b.
+    pub past_break: bool,
+    /// A sphere law's curves are uniform in ω, with no points at the yield nor a cluster
+    /// around it (the yield point is hidden).
+    pub no_yield_points: bool,
+}
+
+/// The theory curves, sampled as `sampling` says.
+pub fn compute_curves_sampled(params: &Params, sampling: Sampling) -> Result<Curves, ModelError> {
     let max = force_max_n(params);
     let key = Curves::key_of(params);
     if params.is_diametral() {
-        return Ok(diametral_curves(params, key));
+        return Ok(diametral_curves(params, key, sampling.past_break));
     }
     match params.shape {
         Shape::Sphere | Shape::Biconvex => {
@@ -480,7 +497,7 @@ pub fn compute_curves(params: &Params) -> Result<Curves, ModelError> {
                 force_n,
                 displacement_mm,
                 contact_radius_mm,
-            } = law.loading_curve(max, CURVE_POINTS);
+            } = law.loading_curve_sampled(max, CURVE_POINTS, !sampling.no_yield_points);
             let mut pde_contact_radius_mm = Vec::with_capacity(force_n.len());
             let mut height_mm = Vec::with_capacity(force_n.len());
             for (&omega, &rc) in displacement_mm.iter().zip(&contact_radius_mm) {
@@ -535,7 +552,7 @@ pub fn compute_curves(params: &Params) -> Result<Curves, ModelError> {
 /// The diametral test from F = 0 to F_b: the approach, the contact half-width (in the contact
 /// radius column, which the "radius" chart draws) and the loaded diameter D − Δ (in the height
 /// column). The force samples end at F_b exactly.
-fn diametral_curves(params: &Params, key: String) -> Curves {
+fn diametral_curves(params: &Params, key: String, past_break: bool) -> Curves {
     let mut c = Curves {
         key,
         ..Curves::default()
@@ -546,14 +563,19 @@ fn diametral_curves(params: &Params, key: String) -> Curves {
     else {
         return c;
     };
-    c.breaking_force_n = Some(f_b);
+    let last = if past_break {
+        force_max_n(params)
+    } else {
+        c.breaking_force_n = Some(f_b);
+        f_b
+    };
     if params.shape.is_elongated() {
         // No law for an elongated tablet's approach or contact width: no curves to draw.
         return c;
     }
     let d = 2.0 * params.radius_mm;
     for i in 0..CURVE_POINTS {
-        let f = f_b * i as f64 / (CURVE_POINTS - 1) as f64;
+        let f = last * i as f64 / (CURVE_POINTS - 1) as f64;
         if let Some(p) = diametral_point(params, f) {
             c.force_n.push(f);
             c.displacement_mm.push(p.approach_mm);

@@ -133,6 +133,49 @@ pub fn parse_number(text: &str) -> Option<f64> {
     lexical_parse_float::FromLexical::from_lexical(text.as_bytes()).ok()
 }
 
+/// A number as a person types it (a field, a link's value): what [`read_typed_number`] makes of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Typed {
+    Number(f64),
+    /// A comma that could be a decimal mark or a thousands separator (`1,500`).
+    Ambiguous {
+        decimal: f64,
+        grouped: f64,
+    },
+    NotNumber,
+}
+
+/// A typed number: [`parse_number`]'s syntax, or with a decimal comma in place of the point
+/// where the comma cannot mean anything else (`1,5`, `0,25`, `,5`, `-2,75e3`: a thousands
+/// separator is followed by three digits, and never follows a lone 0). One comma and three
+/// digits after it, after a non-zero integer part (`1,500`), could be either: ambiguous.
+pub fn read_typed_number(text: &str) -> Typed {
+    if let Some(v) = parse_number(text) {
+        return Typed::Number(v);
+    }
+    let t = text.trim();
+    let Some(comma) = t.find(',') else {
+        return Typed::NotNumber;
+    };
+    let (int, frac) = (&t[..comma], &t[comma + 1..]);
+    // One comma and no point: the text with a point for it.
+    let with = |mark: &str| parse_number(&[int, mark, frac].concat());
+    let Some(decimal) = with(".").filter(|_| !frac.contains([',', '.']) && !int.contains('.'))
+    else {
+        return Typed::NotNumber;
+    };
+    let int_digits = int.trim_start_matches(['+', '-']);
+    let grouping = frac.len() == 3
+        && frac.bytes().all(|b| b.is_ascii_digit())
+        && (1..=3).contains(&int_digits.len())
+        && int_digits.bytes().all(|b| b.is_ascii_digit())
+        && int_digits != "0";
+    match with("") {
+        Some(grouped) if grouping => Typed::Ambiguous { decimal, grouped },
+        _ => Typed::Number(decimal),
+    }
+}
+
 /// `x` rounded to `digits` (≥ 1) significant decimal digits, as `{:.*e}` prints it: the value
 /// whose shortest text has at most those digits (`round_sig` computes in binary instead).
 pub fn decimal_digits(x: f64, digits: usize) -> f64 {
@@ -162,6 +205,15 @@ pub fn typed_number(v: f64) -> String {
     } else {
         format!("{v}")
     }
+}
+
+/// A key made of values (a cache key, what Play's default is derived from) as the page gets it:
+/// opaque, a 64-bit FNV-1a hash, so that no value in it reaches the page; equal keys, equal hashes.
+pub fn opaque_key(text: &str) -> String {
+    let hash = text.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    });
+    format!("{hash:016x}")
 }
 
 /// Declares [`NoticeCode`] from one list of (variant, code, English template).
@@ -209,12 +261,16 @@ notice_codes! {
     NotToggle => "not_toggle", "{key} = \"{given}\" is not 0 or 1; used {used}";
     OutOfRange => "out_of_range", "{key} = {given} is outside {min} … {max}; used {used}";
     NotNumber => "not_number", "{key} = \"{given}\" is not a finite number; used {used}";
+    AmbiguousComma => "ambiguous_comma",
+        "{key} = \"{given}\" could be {decimal} or {grouped}: write it with a point or without the comma; kept {used}";
     OpenFailed => "open_failed", "{error}; opened with the default tablet instead";
     CurvesFailed => "curves_failed", "{error}; the charts are empty";
     UpdateFailed => "update_failed", "{error}; kept the previous state";
     UpdateNotObject => "update_not_object",
         "setParams expects an object such as { F: 2.5 }; nothing changed";
     ValueType => "value_type", "{key} must be a number or a string; ignored";
+    UpdateUnreadable => "update_unreadable",
+        "setParams could not read its argument ({error}); nothing changed";
     BandTooThick => "band_too_thick",
         "band = {given} must be thinner than the tablet (h = {height}); used {used}";
     BandTooThin => "band_too_thin",
@@ -235,6 +291,16 @@ notice_codes! {
         "{file}, line {line}: the coordinate {given} lies beyond ±{limit} mm; kept the current tablet";
     ImportTooManyVertices => "import_too_many_vertices",
         "{file}, line {line}: more than {limit} vertices; kept the current tablet";
+    ImportTooManyCurves => "import_too_many_curves",
+        "{file}, line {line}: more than {limit} curves; kept the current tablet";
+    ImportTooManyPoints => "import_too_many_points",
+        "{file}, line {line}: a curve of more than {limit} points, or more than {total} points in all; kept the current tablet";
+    ImportMeshTooBig => "import_mesh_too_big",
+        "{file}: its solid would be a mesh of {nodes} nodes at this mesh resolution, over the limit of {limit}; kept the current tablet";
+    ImportDegenerate => "import_degenerate",
+        "{file}, line {line}: the curve's points lie in one place or on one line, so it bounds no solid; kept the current tablet";
+    ImportNoVolume => "import_no_volume",
+        "{file}: its curves enclose no volume (are they all the same curve?); kept the current tablet";
     ImportNoCurves => "import_no_curves",
         "{file}, line {line}: no curve (no 'l' element) in the file; kept the current tablet";
     ImportTooFewCurves => "import_too_few_curves",
@@ -258,6 +324,17 @@ notice_codes! {
     KeepNoBatch => "keep_no_batch",
         "keep = \"{given}\" holds no batch of the diametral test; no batch is kept";
     HideUnknown => "hide_unknown", "hide: unknown output or parameter \"{name}\" ignored";
+    Locked => "locked", "{key} is set by the course author";
+    LockedBy => "locked_by", "{key} is set by the course author (it would change {by})";
+    LockUnknown => "lock_unknown", "lock: unknown parameter \"{name}\" ignored";
+    LockedChange => "locked_change",
+        "{key} was not changed: the change would also change {by}, which the course author set";
+    ImportLocked => "import_locked",
+        "{file} was not opened: it would change {key}, which the course author set; kept the current tablet";
+    BatchCleared => "batch_cleared",
+        "the batch of {n} tablets was cleared: {key} changed, and its results were of the tablets before";
+    ListCut => "list_cut",
+        "{key}: a list of at most {names} names of at most {chars} characters is read; the rest was ignored";
 }
 
 impl NoticeCode {

@@ -1,5 +1,6 @@
 //! `hide=` (issue 21): which names it resolves, the notice of an unknown one, and what a state,
-//! its curves and its CSV exports leave out (hidden from view; the API's outputs keep the values).
+//! its curves and its CSV exports leave out: nothing of a hidden value reaches the page (the host
+//! page gets the values by the message API, `Lab.values`).
 
 use tablet_crushing_lab::i18n::ENGLISH;
 use tablet_crushing_lab::report::Out;
@@ -11,7 +12,8 @@ const MYSTERY: &str = "preset=custom&E=2345&sy=67.8&F=1&hide=E,sy&lock=E,nu,sy,r
 #[test]
 fn names_resolve_to_outputs_and_params_and_unknown_ones_are_noticed() {
     let hide = Hide::parse(" yield_force_n, E ,,sy,nonsense,E,yield_force");
-    assert_eq!(hide.outputs, vec!["yield_force_n".to_string()]);
+    // The plastic onset is the yield force in the continuous convention: hidden with it.
+    assert_eq!(hide.outputs, vec!["yield_force_n", "plastic_onset_force_n"]);
     assert_eq!(hide.params, vec!["E", "sy"]);
     // The CSV name is not the API key: unknown (the link names outputs as state.outputs does).
     assert_eq!(hide.unknown, vec!["nonsense", "yield_force"]);
@@ -42,7 +44,7 @@ fn the_query_line_loses_the_hidden_pairs_only() {
 }
 
 #[test]
-fn a_state_view_hides_readouts_and_spoken_parts_but_the_outputs_keep_them() {
+fn a_state_view_hides_readouts_spoken_parts_and_the_values_themselves() {
     let s = Session::open("preset=kostrolith-sphere&F=12&hide=yield_force_n,displacement_mm");
     let view = s.view(&ENGLISH);
     let y = view
@@ -62,8 +64,12 @@ fn a_state_view_hides_readouts_and_spoken_parts_but_the_outputs_keep_them() {
         .spoken
         .iter()
         .any(|p| matches!(p, SpokenPart::Number { key, .. } if *key == "displacement_mm")));
+    // Nothing of the value reaches the page (issue 31): the host gets it (Lab.values).
     let json = serde_json::to_value(&view).unwrap();
-    assert!(json["outputs"]["yield_force_n"].as_f64().unwrap() > 0.0);
+    assert!(json["outputs"]["yield_force_n"].is_null());
+    assert!(json["outputs"]["plastic_onset_force_n"].is_null());
+    assert!(json["outputs"]["contact_radius_mm"].as_f64().unwrap() > 0.0);
+    assert!(s.state().yield_force_n.unwrap() > 0.0);
 }
 
 #[test]

@@ -214,12 +214,19 @@ fn notices_carry_their_code_and_canonical_arguments() {
         }
     }
     assert!(codes.len() >= 7, "{codes:?}");
-    // A typed value goes through the same path.
-    let (_, n) = update(&Params::default(), &[("E".into(), "1,5".into())]);
+    // A typed value goes through the same path. A decimal comma that cannot mean anything else
+    // is read in every language; one that could be a thousands separator is said.
+    let (p, n) = update(&Params::default(), &[("nu".into(), "0,35".into())]);
+    assert!(n.is_empty(), "{n:?}");
+    assert_eq!(p.poisson_ratio, 0.35);
+    let (p, n) = update(&Params::default(), &[("E".into(), "1,500".into())]);
+    assert_eq!(n[0].code, "ambiguous_comma");
+    let kept = Params::default().youngs_modulus_mpa;
     assert_eq!(
-        n[0].code, "malformed_kept",
-        "the core reads dots only: the shell turns a comma into one"
+        n[0].message,
+        format!("E = \"1,500\" could be 1.5 or 1500: write it with a point or without the comma; kept {kept}")
     );
+    assert_eq!(p.youngs_modulus_mpa, kept);
 }
 
 #[test]
@@ -320,7 +327,7 @@ fn shell_ids() -> BTreeSet<String> {
 fn no_language_keeps_an_id_english_no_longer_has() {
     let shell = shell_ids();
     assert!(shell.contains("ui.copy_link") && shell.contains("explain.pde.p3"));
-    assert!(shell.contains("ui.canvas_label") && shell.contains("notice.locked"));
+    assert!(shell.contains("ui.canvas_label") && shell.contains("notice.screen_unknown"));
     let core: BTreeSet<String> = english().into_iter().map(|(k, _)| k).collect();
     assert!(
         shell.is_disjoint(&core),
@@ -508,20 +515,20 @@ fn significant_digit_counts(text: &str) -> Vec<usize> {
 
 #[test]
 fn notice_numbers_show_four_significant_digits_and_the_params_keep_the_exact_value() {
-    // Diametral cylinder of the default 10 mm × 3 mm lactose tablet: F ≤ 113.097… N.
-    let (p, n) = parse_query("shape=cylinder&test=diametral&F=150");
+    // The Kostrolith sphere: F ≤ 48.904… N, where it is flattened by its radius.
+    let (p, n) = parse_query("preset=kostrolith-sphere&F=150");
     assert_eq!(n.len(), 1, "{n:?}");
     assert_eq!(
-        n[0].message, "F = 150 N is outside 0 N … 113.1 N; used 113.1 N",
+        n[0].message, "F = 150 N is outside 0 N … 48.9 N; used 48.9 N",
         "the sentence rounds"
     );
     assert!(
-        (p.force_n - 113.097_335_529_232_55).abs() < 1e-9,
+        (p.force_n - 48.904_215_625_026_42).abs() < 1e-9,
         "the params keep the exact limit: {}",
         p.force_n
     );
     // What the user typed is echoed as typed, to 6 significant digits.
-    let (_, n) = parse_query("shape=cylinder&test=diametral&F=150.123456789");
+    let (_, n) = parse_query("preset=kostrolith-sphere&F=150.123456789");
     assert!(
         n[0].message.starts_with("F = 150.123 N is outside"),
         "{}",
@@ -532,7 +539,7 @@ fn notice_numbers_show_four_significant_digits_and_the_params_keep_the_exact_val
     assert!(n[0].message.ends_with("kept 0.0482788"), "{}", n[0].message);
     // Every number of a notice has at most 6 significant digits (4 as written, 6 as given).
     let links = [
-        "shape=cylinder&test=diametral&F=150",
+        "shape=cylinder&test=diametral&F=1500",
         "seed=99999999999",
         "seed=12.5",
         "E=1e9",

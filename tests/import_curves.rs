@@ -246,3 +246,113 @@ fn each_bad_file_names_its_line_and_keeps_the_tablet() {
         Some(3),
     );
 }
+
+/// A stack of `patches` patches of ellipses, each patch's last curve the next one's first.
+fn stack(patches: usize) -> String {
+    let curves: Vec<BoundaryCurve> = (0..patches)
+        .flat_map(|p| {
+            (0..4).map(move |k| {
+                let z = (3 * p + k) as f64 * 0.5;
+                BoundaryCurve::ellipse(DVec3::new(0.0, 0.0, z), 5.0, 3.0, 16)
+            })
+        })
+        .collect();
+    write_obj(&curves)
+}
+
+#[test]
+fn a_file_is_bounded_before_any_solve_or_mesh_by_its_curves_points_and_mesh() {
+    use tablet_crushing_lab::import::{MAX_CURVES, MAX_CURVE_POINTS, MAX_MESH_NODES};
+    // 5 MB of short polylines over 32 vertices made 49 453 patches (issue 31): refused at the
+    // first curve past the cap, in well under a second.
+    let mut text: String = (0..32).map(|i| format!("v {i} {} 0\n", i % 3)).collect();
+    let line = "l 1 2 3 1\n";
+    while text.len() + line.len() < MAX_FILE_BYTES {
+        text.push_str(line);
+    }
+    let t0 = std::time::Instant::now();
+    refused(
+        &text,
+        NoticeCode::ImportTooManyCurves,
+        Some(32 + MAX_CURVES + 1),
+    );
+    assert!(t0.elapsed().as_secs_f64() < 2.0, "{:?}", t0.elapsed());
+    // A curve of too many points, and points reused past the total.
+    let long = format!(
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nl {} 1\n",
+        "1 2 3 ".repeat(MAX_CURVE_POINTS / 3 + 1)
+    );
+    refused(&long, NoticeCode::ImportTooManyPoints, Some(4));
+    let reused = "v 0 0 0\nv 1 0 0\nv 0 1 0\n".to_string()
+        + &format!("l {} 1\n", "1 2 3 ".repeat(MAX_CURVE_POINTS / 3 - 1)).repeat(MAX_CURVES);
+    refused(&reused, NoticeCode::ImportTooManyPoints, None);
+    // The mesh: 32 patches are refused at res 64, open at res 10, and a change to res 64 is
+    // refused then.
+    let big = stack(32);
+    let mut fine = Session::open("shape=cylinder&r=3&h=2&res=64");
+    fine.open_curves(&big, "stack.obj", big.len());
+    assert!(fine.imported().is_none());
+    assert_eq!(fine.notices()[0].code, NoticeCode::ImportMeshTooBig);
+    let mut s = Session::open("shape=cylinder&r=3&h=2&res=10");
+    s.open_curves(&big, "stack.obj", big.len());
+    assert!(s.imported().is_some(), "{:?}", s.notices());
+    s.update(&[("res".into(), "64".into())], Vec::new());
+    assert_eq!(s.params().resolution, 10);
+    assert_eq!(
+        s.notices()[0].code,
+        NoticeCode::ImportMeshTooBig,
+        "{:?}",
+        s.notices()
+    );
+    assert!(s.notices()[0].message.contains(&MAX_MESH_NODES.to_string()));
+}
+
+#[test]
+fn curves_that_bound_nothing_are_said_not_opened_as_a_0_mm3_shape() {
+    let point = "v 1 1 1\nv 1 1 1\nv 1 1 1\n".to_string() + &"l 1 2 3 1\n".repeat(4);
+    refused(&point, NoticeCode::ImportDegenerate, Some(4));
+    let line = "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\n".to_string() + &"l 1 2 3 4 1\n".repeat(4);
+    refused(&line, NoticeCode::ImportDegenerate, Some(5));
+    // Four copies of one curve enclose nothing.
+    let one = BoundaryCurve::ellipse(DVec3::ZERO, 5.0, 3.0, 32);
+    let same = write_obj(&[one.clone(), one.clone(), one.clone(), one]);
+    refused(&same, NoticeCode::ImportNoVolume, None);
+}
+
+#[test]
+fn a_shape_from_a_file_solves_again_with_new_modes_and_exports_its_own_csv() {
+    // Curves of three lobes, r = 4 + 0.8 cos 3v: more than one Fourier mode.
+    let lobes = |z: f64| BoundaryCurve {
+        points: (0..48)
+            .map(|i| {
+                let v = std::f64::consts::TAU * i as f64 / 48.0;
+                let r = 4.0 + 0.8 * (3.0 * v).cos();
+                DVec3::new(r * v.cos(), r * v.sin(), z)
+            })
+            .collect(),
+    };
+    let obj = write_obj(&[lobes(0.0), lobes(1.0), lobes(2.0), lobes(3.0)]);
+    let mut s = Session::open("shape=cylinder&r=3&h=2&modes=1");
+    s.open_curves(&obj, "lobes.obj", obj.len());
+    assert!(s.imported().is_some(), "{:?}", s.notices());
+    let one = s.state().coefficients.clone();
+    let volume = s.state().volume_mm3;
+    s.update(&[("modes".into(), "6".into())], Vec::new());
+    assert_eq!(s.imported().unwrap().modes, 6);
+    assert_ne!(
+        s.state().coefficients,
+        one,
+        "modes re-solve the file's shape"
+    );
+    assert!(
+        (s.state().volume_mm3 - volume).abs() > 1e-9,
+        "and its volume"
+    );
+    let csv = s.export_csv();
+    assert!(csv.contains("# file,lobes.obj"), "{csv}");
+    assert!(csv.contains("# output,volume,"), "{csv}");
+    assert!(
+        !csv.contains("force_N") && !csv.contains("# query"),
+        "not the last tablet's: {csv}"
+    );
+}

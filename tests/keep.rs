@@ -41,18 +41,24 @@ fn a_kept_batch_is_recomputed_from_its_text_exactly() {
 
 #[test]
 fn the_view_names_the_material_and_holds_the_batch() {
-    let view = KeptView::new(MCC, &ENGLISH);
+    let view = KeptView::new(MCC, &ENGLISH, &NOTHING_HIDDEN);
     assert!(view.notices.is_empty());
     assert_eq!(view.material.unwrap().render(), "MCC tablet (typical)");
     assert_eq!(view.seed, Some(7));
-    assert_eq!(view.batch.unwrap().forces_n.len(), 10);
-    let dcp = KeptView::new("preset=dcp-typical&test=diametral&batch=10", &ENGLISH);
+    assert_eq!(view.batch.unwrap().0.forces_n.len(), 10);
+    let dcp = KeptView::new(
+        "preset=dcp-typical&test=diametral&batch=10",
+        &ENGLISH,
+        &NOTHING_HIDDEN,
+    );
     assert_eq!(dcp.material.unwrap().render(), "DCP tablet (typical)");
     // The canonical text: the preset's values written out, as in the page's own link.
     let query = dcp.query.unwrap();
     assert!(query.contains("preset=dcp-typical&E=8000&"), "{query}");
     assert_eq!(
-        KeptView::new(&query, &ENGLISH).query.as_deref(),
+        KeptView::new(&query, &ENGLISH, &NOTHING_HIDDEN)
+            .query
+            .as_deref(),
         Some(query.as_str())
     );
 }
@@ -96,7 +102,7 @@ fn a_text_that_holds_no_batch_gives_one_notice_and_no_batch() {
             "{}",
             notice.message
         );
-        let view = KeptView::new(text, &ENGLISH);
+        let view = KeptView::new(text, &ENGLISH, &NOTHING_HIDDEN);
         assert!(view.batch.is_none() && view.query.is_none() && view.material.is_none());
         assert_eq!(view.notices.len(), 1, "{text:?}");
         assert!(kept_batch_to_csv(text, CsvStyle::default(), &NOTHING_HIDDEN).is_none());

@@ -109,6 +109,7 @@ fn params_since(s: &Session, sent: Option<&tablet_crushing_lab::params::Params>)
     serde_json::to_value(tablet_crushing_lab::views::state::ParamsView(
         s.params(),
         sent,
+        &tablet_crushing_lab::views::NOTHING_HIDDEN,
     ))
     .unwrap()
 }

@@ -27,6 +27,15 @@ fn canvas() -> web_sys::HtmlCanvasElement {
     c
 }
 
+/// `lab.update` as the shell calls it (www/app.js pairsOf): keys and values as text, from the page.
+fn set(lab: &mut Lab, pairs: &[(&str, &str)]) -> JsValue {
+    let keys = pairs.iter().map(|(k, _)| k.to_string()).collect();
+    let values = pairs.iter().map(|(_, v)| v.to_string()).collect();
+    lab.update(keys, values, Vec::new(), None, "page")
+        .ok()
+        .unwrap()
+}
+
 #[wasm_bindgen_test]
 fn opens_on_the_default_state_and_draws() {
     let c = canvas();
@@ -64,10 +73,7 @@ fn without_a_canvas_the_numbers_still_work() {
 #[wasm_bindgen_test]
 fn update_goes_through_validation_and_reports_notices() {
     let mut lab = Lab::new(None, "");
-    let partial = js_sys::Object::new();
-    js_sys::Reflect::set(&partial, &"nu".into(), &JsValue::from_f64(0.7)).unwrap();
-    js_sys::Reflect::set(&partial, &"F".into(), &JsValue::from_str("abc")).unwrap();
-    let s = lab.update(partial.into()).ok().unwrap();
+    let s = set(&mut lab, &[("nu", "0.7"), ("F", "abc")]);
     let notices: js_sys::Array = get(&s, &["notices"]).dyn_into().unwrap();
     assert_eq!(notices.length(), 2, "one notice per bad value");
     assert_eq!(
@@ -81,35 +87,36 @@ fn update_goes_through_validation_and_reports_notices() {
         "nu clamped to the table's maximum"
     );
     assert!(num(&s, &["outputs", "displacement_mm"]).is_finite());
-    // Not an object: a notice, nothing changes.
+    // What the shell could not read (not an object, a value of another type): a notice each,
+    // nothing changes.
     let before = lab.query();
-    let s = lab.update(JsValue::from_f64(3.0)).ok().unwrap();
-    assert_eq!(lab.query(), before);
-    assert_eq!(js_sys::Array::from(&get(&s, &["notices"])).length(), 1);
-    // Nor is a Map, an array or a function (they changed nothing and said nothing).
-    let map = js_sys::Map::new();
-    map.set(&"F".into(), &JsValue::from_f64(3.0));
-    let array = js_sys::Array::of1(&JsValue::from_f64(3.0));
-    let function = js_sys::Function::new_no_args("return 1");
-    for v in [JsValue::from(map), array.into(), function.into()] {
-        let s = lab.update(v).ok().unwrap();
+    for (bad, problem) in [
+        (vec![], Some("not_object")),
+        (vec!["F".to_string()], None),
+        (vec![], Some("a getter threw")),
+    ] {
+        let s = lab
+            .update(
+                Vec::new(),
+                Vec::new(),
+                bad,
+                problem.map(String::from),
+                "page",
+            )
+            .ok()
+            .unwrap();
         assert_eq!(lab.query(), before);
-        let notices = js_sys::Array::from(&get(&s, &["notices"]));
-        assert_eq!(notices.length(), 1);
-        assert_eq!(
-            js_sys::Reflect::get(&notices.get(0), &"key".into()).unwrap(),
-            "update"
-        );
+        assert_eq!(js_sys::Array::from(&get(&s, &["notices"])).length(), 1);
     }
-    // A plain object without a prototype is one.
-    let bare: js_sys::Object = js_sys::Object::create(JsValue::NULL.unchecked_ref());
-    js_sys::Reflect::set(&bare, &"F".into(), &JsValue::from_f64(2.0)).unwrap();
-    lab.update(bare.into()).ok().unwrap();
-    assert!(
-        lab.query().split('&').any(|p| p == "F=2"),
-        "{}",
-        lab.query()
-    );
+    // The guard: a locked key is the host's alone.
+    let mut locked = Lab::new(None, "F=2&lock=F");
+    let s = set(&mut locked, &[("F", "1")]);
+    assert_eq!(num(&s, &["params", "F"]), 2.0);
+    let s = locked
+        .update(vec!["F".into()], vec!["1".into()], Vec::new(), None, "host")
+        .ok()
+        .unwrap();
+    assert_eq!(num(&s, &["params", "F"]), 1.0);
 }
 
 #[wasm_bindgen_test]
@@ -125,9 +132,7 @@ fn the_query_restores_exactly_the_same_outputs() {
     ] {
         assert_eq!(num(&sa, &["outputs", k]), num(&sb, &["outputs", k]), "{k}");
     }
-    let partial = js_sys::Object::new();
-    js_sys::Reflect::set(&partial, &"F".into(), &JsValue::from_f64(0.1 + 0.2)).unwrap();
-    a.update(partial.into()).ok().unwrap();
+    set(&mut a, &[("F", &(0.1 + 0.2_f64).to_string())]);
     let mut c = Lab::new(None, &a.query());
     assert_eq!(num(&c.state().ok().unwrap(), &["params", "F"]), 0.1 + 0.2);
 }
@@ -195,10 +200,7 @@ fn a_lost_context_gets_no_gpu_work_and_the_numbers_go_on() {
     );
     let lose: js_sys::Function = get(&ext, &["loseContext"]).dyn_into().unwrap();
     lose.call0(&ext).unwrap();
-    let partial = js_sys::Object::new();
-    js_sys::Reflect::set(&partial, &"res".into(), &JsValue::from_f64(20.0)).unwrap();
-    js_sys::Reflect::set(&partial, &"shape".into(), &JsValue::from_str("cylinder")).unwrap();
-    let s = lab.update(partial.into()).ok().unwrap();
+    let s = set(&mut lab, &[("res", "20"), ("shape", "cylinder")]);
     assert_eq!(
         get(&s, &["params", "shape"]).as_string().unwrap(),
         "cylinder"
@@ -405,9 +407,7 @@ fn a_diametral_tablet_stands_on_its_edge_and_splits_at_f_b() {
     assert_ne!(pixel_at(&c, off(2.0), off(3.0)), [255, 255, 255]);
     let s = lab.state().ok().unwrap();
     let f_b = num(&s, &["outputs", "breaking_force_n"]);
-    let partial = js_sys::Object::new();
-    js_sys::Reflect::set(&partial, &"F".into(), &JsValue::from_f64(f_b)).unwrap();
-    let s = lab.update(partial.into()).ok().unwrap();
+    let s = set(&mut lab, &[("F", &f_b.to_string())]);
     assert_eq!(get(&s, &["outputs", "broken"]).as_bool(), Some(true));
     assert!(lab.render());
     assert_eq!(
@@ -421,10 +421,7 @@ fn a_diametral_tablet_stands_on_its_edge_and_splits_at_f_b() {
         "a half is there"
     );
     // Axial, the same view looks at the tablet's rim from the side: tablet in the middle.
-    let partial = js_sys::Object::new();
-    js_sys::Reflect::set(&partial, &"test".into(), &JsValue::from_str("axial")).unwrap();
-    js_sys::Reflect::set(&partial, &"F".into(), &JsValue::from_f64(10.0)).unwrap();
-    lab.update(partial.into()).ok().unwrap();
+    set(&mut lab, &[("test", "axial"), ("F", "10")]);
     assert!(lab.render());
     assert_ne!(centre_pixel(&c), [255, 255, 255]);
     assert_eq!(

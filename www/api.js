@@ -37,7 +37,8 @@ export const copyState = s => lazyCopy(stateCopies(s));
  * the message API, www/messages.js); returns `{ params, outputs, warnings, notices }`. Rust
  * checks the argument: anything but an object gives a notice and changes nothing. */
 export function setParams(app, partial, source) {
-  const s = app.apply(partial, { source });
+  // A script's loop of changes shows its first at once and its last at the end of its task.
+  const s = app.apply(partial, { source, defer: true });
   return lazyCopy({ ...stateCopies(s), warnings: () => s.outputs.warnings, notices: () => s.notices });
 }
 

@@ -120,8 +120,9 @@ export class Controls {
         type: 'text', id: `${id}-field`, 'aria-label': t('ui.typed_value', { label: spec.label + unit }),
         inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false',
       });
-      // The language's decimal comma is read as a dot (the core reads canonical numbers); the
-      // note under the field says what was understood: "1,5 → 1,5 MPa" (until the slider moves).
+      // The note under the field says what was understood: "1,5 → 1,5 MPa" (until the slider
+      // moves), or, for a value the core did not take as typed, its notice (www/notices.js:
+      // what was typed, why, what is kept), marked as refused.
       const understood = el('small', { id: `${id}-understood`, class: 'understood', 'aria-live': 'polite' });
       slider.addEventListener('blur', () => { if (this.state) this.show(this.state); });
       slider.addEventListener('input', () => {
@@ -138,8 +139,11 @@ export class Controls {
       field.addEventListener('change', () => {
         entry.editing = false;
         const typed = field.value;
-        const state = this.onChange({ [spec.key]: canonicalNumber(typed) });
+        const state = this.onChange({ [spec.key]: canonicalNumber(typed) }, { field: spec.key });
+        // A notice of this key is said here already (www/notices.js): not the echo over it.
+        if (state?.notices?.some(n => n.key === spec.key)) return;
         const used = state?.params?.[spec.key] ?? this.state?.params?.[spec.key];
+        understood.classList.remove('refused');
         understood.textContent = Number.isFinite(used)
           ? t('ui.typed_understood', { typed: typed.trim(), value: `${fieldNumber(used)}${spec.unit ? ' ' + spec.unit : ''}` })
           : '';

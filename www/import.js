@@ -7,9 +7,10 @@ import { $, setProp } from './dom.js';
 import { textOf } from './i18n.js';
 import { maxCurvesFileBytes } from './pkg/tablet_crushing_lab.js';
 
-/** Reads `file` (a File) and opens it; a file over the limit is not read, the core refuses it by its size. */
-async function openFile(app, file) {
-  const text = file.size > maxCurvesFileBytes() ? '' : await file.text();
+/** Reads `file` (a File) and opens it; a file over the limit, or where none may be opened
+ * (`off`), is not read: the core refuses it by its size, or says why none opens. */
+async function openFile(app, file, off = false) {
+  const text = off || file.size > maxCurvesFileBytes() ? '' : await file.text();
   app.openCurves(text, file.name, file.size);
 }
 
@@ -47,20 +48,34 @@ export function attachImport(app) {
   note.hidden = true;
   // At the top of the task's column, where the force was: seen with the tablet.
   $('screen-intro').after(note);
-  button.addEventListener('click', () => input.click());
+  // Where the link locks a key a file sets, no file is opened (the core refuses one too): the
+  // button is off, saying why, and the view takes no drop.
+  const off = app.guard.file_off;
+  if (off) {
+    button.disabled = true;
+    input.disabled = true;
+    const why = document.createElement('small');
+    why.id = 'open-curves-off';
+    why.className = 'locked-note';
+    why.textContent = textOf(off);
+    button.after(why);
+    button.setAttribute('aria-describedby', why.id);
+  }
+  button.addEventListener('click', () => { if (!off) input.click(); });
   input.addEventListener('change', () => {
     const file = input.files?.[0];
     input.value = '';
     if (file) openFile(app, file);
   });
   box.addEventListener('dragover', e => {
-    if ([...(e.dataTransfer?.types ?? [])].includes('Files')) e.preventDefault();
+    if (!off && [...(e.dataTransfer?.types ?? [])].includes('Files')) e.preventDefault();
   });
   box.addEventListener('drop', e => {
     const file = e.dataTransfer?.files?.[0];
     if (!file) return;
     e.preventDefault();
-    openFile(app, file);
+    // A file dropped where none may be opened is said, not opened (the core says why).
+    openFile(app, file, !!off);
   });
   // With the views' pass (at most once a frame, www/app.js), and only while there is an
   // imported shape to show or to undo: a change of the force otherwise writes nothing here.

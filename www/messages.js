@@ -7,11 +7,19 @@
 import { METHODS, EVENTS, VERSION, isOurs, checkRequest, resultReply, errorReply, eventMessage, originAllowed, plainArrays } from './protocol.js';
 import { copyState, setParams } from './api.js';
 
+/** The host's copy of the state: its values, hidden ones included (app.hostValues: the page's
+ * own state has them null), for a course page that grades with them. */
+const hostState = (app, state = app.getState()) => copyState({ ...state, ...app.hostValues() });
+
 /** The methods: (app, params) → result. setParams is the host's: locks (lock=) let it through. */
 const HANDLERS = {
   hello: () => ({ v: VERSION, methods: METHODS, events: EVENTS }),
-  getState: app => copyState(app.getState()),
-  setParams: (app, params) => setParams(app, params, 'host'),
+  getState: app => hostState(app),
+  setParams: (app, params) => {
+    const result = setParams(app, params, 'host');
+    const values = app.hostValues();
+    return { ...result, params: values.params, outputs: values.outputs, warnings: values.outputs.warnings };
+  },
   // Plain arrays, not Float64Array: the same in every host, and JSON as it is.
   getCurves: app => plainArrays(app.lab.curves()),
 };
@@ -48,7 +56,7 @@ export function startMessages(app, { allowed, heights }) {
     }
   });
   window.addEventListener('tablet-sim:change', e => {
-    if (subscribers.size) broadcast(eventMessage('change', { state: copyState(e.detail) }));
+    if (subscribers.size) broadcast(eventMessage('change', { state: hostState(app, e.detail) }));
   });
   heights.on(h => { if (subscribers.size) broadcast(eventMessage('resize', { height: h })); });
 }

@@ -1,8 +1,8 @@
 // What the page says about itself: a fatal error (the page cannot go on) and the notices of
-// values Rust adjusted. Text only, never HTML. A refused change of a locked key (lock=,
-// www/lock.js) is said in the key's own note next to its control, where it does not cover the
-// lab (in embed mode the notice box floats over the frame's bottom: issue 23); the box only
-// when that note is not shown.
+// values Rust adjusted. Text only, never HTML. A notice is said where its value was entered: a
+// refused change of a locked key in the key's locked note, a typed value's notice under its
+// field (www/controls.js), each where it does not cover the lab; the rest (a link's values, the
+// API's, a file's) in the box, which floats over the page so that it moves nothing (issue 31).
 import { $ } from './dom.js';
 import { t, noticeText } from './i18n.js';
 
@@ -17,28 +17,40 @@ export function fatal(message) {
 /** Codes of the notices of a refused change of a locked key (www/lock.js lockedNotice). */
 export const REFUSED_CODES = ['locked', 'locked_by'];
 
-/** Splits `notices` into those said next to a shown control (`noteOf(key)` gives its note) and
- * the rest, for the box. Pure: tests/unit/lock.test.mjs. */
+/** Splits `notices` into those said next to a shown control (`noteOf(notice)` gives its note)
+ * and the rest, for the box. Pure: tests/unit/lock.test.mjs. */
 export function splitNotices(notices, noteOf) {
   const inline = [];
   const boxed = [];
-  for (const n of notices) (REFUSED_CODES.includes(n.code) && noteOf(n.key) ? inline : boxed).push(n);
+  for (const n of notices) (noteOf(n) ? inline : boxed).push(n);
   return { inline, boxed };
 }
 
-// The locked note of `key` (www/controls.js lock), if it is rendered.
-const lockedNoteOf = key => {
-  const note = document.getElementById(`param-${key}-locked`);
-  return note && note.getClientRects().length ? note : null;
-};
+const rendered = el => (el && el.getClientRects().length ? el : null);
 
-/** Lists `notices` ([{ key, message, code, args }] from Rust or the shell), in the page's language, or hides the box when there are none. */
-export function showNotices(all) {
-  const { inline, boxed: notices } = splitNotices(all, lockedNoteOf);
+// Where a notice is said, if that place is shown: a locked key's refusal in its locked note
+// (www/controls.js lock); one of the value typed into `field` under that field.
+// (The field's note is empty, so not rendered, until it says something: the field tells.)
+const noteAt = field => n => (REFUSED_CODES.includes(n.code)
+  ? rendered(document.getElementById(`param-${n.key}-locked`))
+  : n.key === field && rendered(document.getElementById(`param-${n.key}-field`)) ? document.getElementById(`param-${n.key}-understood`) : null);
+
+// The notes under the fields that said the last change's notices: the next change's replace them.
+let fieldNotes = [];
+
+/** Lists `notices` ([{ key, message, code, args }] from Rust or the shell), in the page's
+ * language, or hides the box when there are none; `field`: the key whose typed field the change
+ * came from (its notices are said under it). */
+export function showNotices(all, field = null) {
+  const noteOf = noteAt(field);
+  const { inline, boxed: notices } = splitNotices(all, noteOf);
+  for (const note of fieldNotes) { note.textContent = ''; note.classList.remove('refused'); }
+  fieldNotes = [];
   for (const n of inline) {
-    const note = lockedNoteOf(n.key);
+    const note = noteOf(n);
     note.textContent = noticeText(n);
-    // Again for each refusal: the highlight restarts (teach.css .locked-note.refused).
+    if (note.classList.contains('understood')) fieldNotes.push(note);
+    // Again for each refusal: the highlight restarts (teach.css .refused).
     note.classList.remove('refused');
     void note.offsetWidth;
     note.classList.add('refused');

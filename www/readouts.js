@@ -2,7 +2,7 @@
 // warnings. The rows are the Rust output table's (lab.schema().outputs, sections `readouts` and
 // `coefficients`: unit, digits, embed flag); each state brings its readouts (state.readouts: the
 // label for its shape, the value), so nothing about an output is restated here.
-import { $, setText } from './dom.js';
+import { $, setText, setProp } from './dom.js';
 import { formatNumber } from './format.js';
 import { textOf, t } from './i18n.js';
 
@@ -48,8 +48,8 @@ function showValue(cell, r) {
 
 function showWarnings(list, warnings) {
   const key = JSON.stringify(warnings);
-  if (list.dataset.key === key) return;
-  list.dataset.key = key;
+  if (list.shownKey === key) return;
+  list.shownKey = key;
   list.replaceChildren();
   for (const w of warnings) {
     const li = document.createElement('li');
@@ -89,6 +89,11 @@ export function createReadouts(schema) {
     const o = state.outputs;
     // The line under the readouts: which law gives these numbers (the state's ui.model_line).
     setText($('convention'), textOf(state.ui.model_line));
+    // Which tablet of a batch is under the platens, and its strength: a break is at that tablet's
+    // strength, not the slider's (issue 31: no input a result depends on out of sight).
+    const tablet = $('batch-tablet-line');
+    setText(tablet, textOf(state.ui.batch_tablet));
+    setProp(tablet, 'hidden', !state.ui.batch_tablet);
     showWarnings($('warnings'), o.warnings);
     if ($('app').dataset.regime !== o.regime) $('app').dataset.regime = o.regime;
   };

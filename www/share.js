@@ -1,9 +1,20 @@
 // Share and embed: copy the page's link; the Embed dialog builds an embed link (www/builder.js).
 import { $ } from './dom.js';
-import { t, errorText } from './i18n.js';
+import { t, errorText, fill } from './i18n.js';
 
 /** `getQuery()`: the state's query; `flushUrl()` writes a pending link now; `app` (www/app.js). */
 export function attachShare({ getQuery, flushUrl, app }) {
+  // A page that hides values offers no link of its state: it would carry them (the core says why).
+  const off = app.guard.links_off;
+  if (off) {
+    for (const id of ['copy-link', 'embed-button']) {
+      const b = $(id);
+      b.disabled = true;
+      b.setAttribute('aria-describedby', 'copy-status');
+    }
+    $('copy-status').textContent = fill(off.template, off.args);
+    return;
+  }
   $('copy-link').addEventListener('click', async () => {
     flushUrl();
     const url = location.href;

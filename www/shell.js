@@ -32,7 +32,15 @@ function attachLanguageMenu(app, url) {
   select.addEventListener('change', () => {
     app.keys.set('lang', select.value);
     url.flush();
-    location.replace(`${location.pathname}?${app.getState().query}${app.keys.query()}${location.hash}`);
+    // A page that hides values has no link of its own (app.guard.links_off): the author's link,
+    // then the state's visible values, which win in the link (the hidden ones are locked).
+    const off = app.guard.links_off;
+    const state = app.getState().query;
+    // The author's link's parameters (its shell keys are the page's, below).
+    const authored = new URLSearchParams(app.keys.initialQuery);
+    for (const { key } of app.schema.shell_keys) authored.delete(key);
+    const query = off ? `${authored}&${state}` : state;
+    location.replace(`${location.pathname}?${query}${app.keys.query(off ? ['pin', 'keep'] : [])}${location.hash}`);
   });
 }
 
@@ -51,7 +59,9 @@ export function startShell({ app, surface, Charts, markFirstFrame }) {
 
   // The state applied (not getState: a drag's value held for the next frame writes the link
   // when it is applied, url.sync).
-  const url = createUrlWriter(() => app.state.query + app.keys.query());
+  // A page that hides values writes no link of its state (it would carry them): its address
+  // stays the author's link (app.guard.links_off).
+  const url = app.guard.links_off ? { sync() {}, flush() {} } : createUrlWriter(() => app.state.query + app.keys.query());
   app.keys.onChange(() => url.sync());
   const requestFrame = createFrameLoop({ lab, canvas, surface, markFirstFrame });
   const meshKey = () => {

@@ -11,7 +11,7 @@
 //   show=a,b    the panels shown in embed mode (fixed, kept in links)
 //   lock=F,E    the parameter keys the student cannot change (fixed, kept in links)
 //   hide=E,yield_force_n  the parameters and outputs the student does not see (fixed, kept in
-//               links; the core resolves the names: lab.hidden())
+//               links; the core resolves the names: lab.guard().hidden)
 //   screen=lab  the task screen (www/screens.js); kept in links where it is not the state's own
 //   adv=1       the Advanced settings open
 //   lang=de     the page's language (www/i18n.js); kept in links only when the link or the
@@ -75,14 +75,16 @@ export class ShellKeys {
     this.listeners.push(f);
   }
 
-  /** The shell keys' part of the page's link: '&embed=1&explain=1…' ('' for none). */
-  query() {
+  /** The shell keys' part of the page's link: '&embed=1&explain=1…' ('' for none), without
+   * the keys `without` names (a page that hides values puts no pin= nor keep= in a link: they
+   * are the queries of states, which hold them). */
+  query(without = []) {
     let q = this.embed ? '&embed=1' : '';
     for (const k of AUTHOR_KEYS) {
       const list = this.initial[k];
       if (list) q += `&${k}=${list.map(encodeURIComponent).join(',')}`;
     }
-    for (const [k, v] of this.values) q += `&${encodeURIComponent(k)}=${encodeURIComponent(v)}`;
+    for (const [k, v] of this.values) if (!without.includes(k)) q += `&${encodeURIComponent(k)}=${encodeURIComponent(v)}`;
     return q;
   }
 }

@@ -1,7 +1,7 @@
 // The teaching layer: play a crush (load → F_max → unload), the breaking-force test of a batch,
 // explanations, validity marks, compare (pin), exports, keyboard help, a spoken state, chart data
 // tables, high contrast, reset.
-// It drives the simulation only through the app's own paths (www/app.js: apply / setQuery):
+// It drives the simulation only through the app's own paths (www/app.js: apply, crush, reset):
 // input → Rust params → state → views. Nothing from the URL or the state is inserted as HTML.
 
 import { $, setProp } from './dom.js';
@@ -75,14 +75,14 @@ function attachExports(app) {
 
 /** Reset: back to the link as opened (state, pin, contrast, explanation; the crush rewound). */
 function attachReset(app, { play, batch, pin, contrast, explain }) {
-  const { initial, initialQuery } = app.keys;
+  const { initial } = app.keys;
   $('reset-button').addEventListener('click', () => {
     play.rewind();
     batch.reset();
     if (initial.pin) pin.pin(initial.pin); else pin.unpin(false);
     contrast.set(initial.contrast === true);
     explain.reset();
-    app.setQuery(initialQuery);
+    app.reset();
     app.screens?.reset();
     $('play-status').textContent = t('ui.reset_done');
   });

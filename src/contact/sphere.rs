@@ -289,12 +289,18 @@ impl SphereLaw {
     /// Eq. (6). About `samples` points (at least 2; up to 3 more for the yield
     /// points and F_max). Invalid `max_force_n` gives an empty series.
     pub fn loading_curve(&self, max_force_n: f64, samples: usize) -> Series {
+        self.loading_curve_sampled(max_force_n, samples, true)
+    }
+
+    /// The loading curve with `marks` false: uniform in ω only, no points at the yield and no
+    /// cluster around it, for a page that hides the yield point (its samples would say it).
+    pub fn loading_curve_sampled(&self, max_force_n: f64, samples: usize, marks: bool) -> Series {
         let Ok(w_max) = self.displacement_mm(max_force_n) else {
             return Series::default();
         };
         let n = samples.max(MIN_SAMPLES);
         // A quarter of the points (at most 24) go into the cluster around ω', the rest uniform.
-        let levels = (n / 8).min(12);
+        let levels = if marks { (n / 8).min(12) } else { 0 };
         let n_uniform = n - 2 * levels;
         let w_y = self.yield_displacement_mm;
         let mut pts: Vec<(f64, f64)> = Vec::with_capacity(n + 4);
@@ -315,10 +321,10 @@ impl SphereLaw {
             add(w_y - dw);
             add(w_y + dw);
         }
-        if self.yield_force_n <= max_force_n {
+        if marks && self.yield_force_n <= max_force_n {
             pts.push((self.yield_force_n, w_y));
         }
-        if self.plastic_onset_force_n <= max_force_n {
+        if marks && self.plastic_onset_force_n <= max_force_n {
             pts.push((self.plastic_onset_force_n, w_y));
         }
         pts.push((max_force_n, w_max));
@@ -327,7 +333,16 @@ impl SphereLaw {
 
     /// (F, ω) points sorted by force, one per force, with the Eq. (6) contact radius.
     fn series_by_force(&self, mut pts: Vec<(f64, f64)>) -> Series {
-        pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        // An insertion sort: the points come nearly in order (uniform in ω, then a few dozen
+        // around the yield), and std's sort was 6 KB of the page's wasm for this one call.
+        let order = |a: &(f64, f64), b: &(f64, f64)| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1));
+        for i in 1..pts.len() {
+            let mut j = i;
+            while j > 0 && order(&pts[j - 1], &pts[j]).is_gt() {
+                pts.swap(j - 1, j);
+                j -= 1;
+            }
+        }
         pts.dedup_by(|a, b| a.0 == b.0);
         let r = self.material.radius_mm;
         let mut s = Series::default();

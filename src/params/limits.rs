@@ -33,11 +33,14 @@ const RANGE_OVER_ONSET: f64 = 4.0;
 fn force_bounds_n(params: &Params) -> (f64, f64) {
     let fallback = 100.0;
     if params.is_diametral() {
-        // Diametral: past the breaking force of the tablet under the platens, so it can break.
+        // Diametral: past the breaking force of the tablet under the platens, so it can break;
+        // the limit twice it, rounded up as the range is, so that neither says F_b to more
+        // than two digits (a page may hide it: issue 31).
         return match params.breaking_force_n() {
-            Some(f_b) if f_b.is_finite() && f_b > 0.0 => {
-                (nice_ceiling(RANGE_OVER_BREAKING * f_b), 2.0 * f_b)
-            }
+            Some(f_b) if f_b.is_finite() && f_b > 0.0 => (
+                nice_ceiling(RANGE_OVER_BREAKING * f_b),
+                nice_ceiling(2.0 * f_b),
+            ),
             _ => (fallback, fallback),
         };
     }

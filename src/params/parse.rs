@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
 use crate::contact::{preset, Shape, PRESETS};
-use crate::text::{parse_number, Arg, NoticeCode};
+use crate::text::{read_typed_number, Arg, NoticeCode, Typed};
 
 use super::constraints::{keep_band_inside, keep_elongated, keep_tablet_in_batch};
 use super::limits::{default_force_n, force_limit_n};
@@ -26,15 +26,19 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
                 match values.get(s.key) {
                     // A malformed value falls back to the key's earlier one (in an update: the
                     // current state), so nothing already entered is lost.
-                    Some(previous) if !well_formed(s, v) => notices.push(Notice::new(
-                        s.key,
-                        NoticeCode::MalformedKept,
-                        vec![
-                            ("key", Arg::text(s.key)),
-                            ("given", Arg::text(shorten(v))),
-                            ("kept", Arg::echo(previous)),
-                        ],
-                    )),
+                    Some(previous) if !well_formed(s, v) => notices.push(
+                        ambiguous_notice(s, v, Arg::echo(previous)).unwrap_or_else(|| {
+                            Notice::new(
+                                s.key,
+                                NoticeCode::MalformedKept,
+                                vec![
+                                    ("key", Arg::text(s.key)),
+                                    ("given", Arg::text(shorten(v))),
+                                    ("kept", Arg::echo(previous)),
+                                ],
+                            )
+                        }),
+                    ),
                     _ => {
                         // A malformed value a later one replaces is named too (found by
                         // tests/e2e/fuzz.test.mjs, seed 13 in WebKit: `h=--1&h=0.35` said nothing).
@@ -209,7 +213,7 @@ fn parse_toggle(text: &str) -> Option<bool> {
 /// Whether `text` is a value of the right kind for `spec` (in range or not).
 fn well_formed(spec: &Spec, text: &str) -> bool {
     match spec.kind {
-        Kind::Number { .. } => parse_number(text).is_some_and(f64::is_finite),
+        Kind::Number { .. } => matches!(read_typed_number(text), Typed::Number(v) if v.is_finite()),
         Kind::Choice(choices) => choices.iter().any(|(id, _)| *id == text),
         Kind::Toggle => parse_toggle(text).is_some(),
     }
@@ -246,8 +250,34 @@ fn parse_number_in(
         number,
         unit: s.unit,
     };
-    match parse_number(text) {
-        Some(v) if v.is_finite() => {
+    match read_typed_number(text) {
+        Typed::Ambiguous { decimal, grouped } => {
+            notices.push(Notice::new(
+                key,
+                NoticeCode::AmbiguousComma,
+                vec![
+                    ("key", Arg::text(key)),
+                    ("given", Arg::text(shorten(text))),
+                    (
+                        "decimal",
+                        Arg::Typed {
+                            typed: decimal,
+                            unit: "",
+                        },
+                    ),
+                    (
+                        "grouped",
+                        Arg::Typed {
+                            typed: grouped,
+                            unit: "",
+                        },
+                    ),
+                    ("used", with_unit(fallback)),
+                ],
+            ));
+            fallback
+        }
+        Typed::Number(v) if v.is_finite() => {
             if v < min || v > max {
                 let c = v.clamp(min, max);
                 notices.push(Notice::new(
@@ -285,6 +315,26 @@ fn parse_number_in(
             fallback
         }
     }
+}
+
+/// The notice of a number typed with a comma that could be a decimal mark or a thousands
+/// separator (`1,500`), `used` what is kept instead; `None` for any other text.
+fn ambiguous_notice(s: &Spec, text: &str, used: Arg) -> Option<Notice> {
+    let Typed::Ambiguous { decimal, grouped } = read_typed_number(text) else {
+        return None;
+    };
+    let typed = |v: f64| Arg::Typed { typed: v, unit: "" };
+    Some(Notice::new(
+        s.key,
+        NoticeCode::AmbiguousComma,
+        vec![
+            ("key", Arg::text(s.key)),
+            ("given", Arg::text(shorten(text))),
+            ("decimal", typed(decimal)),
+            ("grouped", typed(grouped)),
+            ("used", used),
+        ],
+    ))
 }
 
 /// Keeps echoed input short in messages (it is shown as text, never as HTML).

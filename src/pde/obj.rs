@@ -39,6 +39,11 @@ pub enum ObjProblem {
     HugeCoordinate { given: String },
     /// More vertices than [`ObjLimits::max_vertices`].
     TooManyVertices,
+    /// More polylines than [`ObjLimits::max_curves`] (`found` so far).
+    TooManyCurves,
+    /// A polyline of more points than [`ObjLimits::max_curve_points`], or more points in all
+    /// polylines than [`ObjLimits::max_vertices`] (indices may repeat vertices).
+    TooManyPoints,
     /// No `l` element at all.
     NoCurves,
     /// Anything else (bad index, too few points, …): `reason` says what.
@@ -48,14 +53,21 @@ pub enum ObjProblem {
 /// Limits on an untrusted file (the page's import); [`ObjLimits::NONE`] for trusted text.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ObjLimits {
+    /// Vertices (`v`), and points of all polylines together (an `l` may reuse vertices).
     pub max_vertices: usize,
     pub max_abs_coordinate_mm: f64,
+    /// Polylines (`l`).
+    pub max_curves: usize,
+    /// Points of one polyline.
+    pub max_curve_points: usize,
 }
 
 impl ObjLimits {
     pub const NONE: ObjLimits = ObjLimits {
         max_vertices: usize::MAX,
         max_abs_coordinate_mm: f64::INFINITY,
+        max_curves: usize::MAX,
+        max_curve_points: usize::MAX,
     };
 }
 
@@ -132,6 +144,7 @@ pub fn read_polylines(
 ) -> Result<(Vec<ReadPolyline>, usize), ObjError> {
     let mut vertices = Vec::new();
     let mut polylines = Vec::new();
+    let mut points_read = 0usize;
     let mut lines = text.lines().enumerate();
     let mut last_line = 0;
     while let Some((i, raw)) = lines.next() {
@@ -206,6 +219,26 @@ pub fn read_polylines(
                         format!(
                             "missing vertex index: a polyline needs at least 2, found {}",
                             args.len()
+                        ),
+                    );
+                }
+                // Bounded before the points are read: a file of many short polylines over a few
+                // vertices made 49 453 patches (issue 31).
+                if polylines.len() >= limits.max_curves {
+                    return err_of(
+                        line,
+                        ObjProblem::TooManyCurves,
+                        format!("more than {} polylines", limits.max_curves),
+                    );
+                }
+                points_read += args.len();
+                if args.len() > limits.max_curve_points || points_read > limits.max_vertices {
+                    return err_of(
+                        line,
+                        ObjProblem::TooManyPoints,
+                        format!(
+                            "more than {} points in a polyline, or {} in all",
+                            limits.max_curve_points, limits.max_vertices
                         ),
                     );
                 }

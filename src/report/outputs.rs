@@ -49,7 +49,7 @@ fn with_contact(s: &State, v: f64) -> Out {
 }
 
 impl Out {
-    fn maybe(v: Option<f64>) -> Out {
+    pub fn maybe(v: Option<f64>) -> Out {
         v.map_or(Out::Missing, Out::Number)
     }
 

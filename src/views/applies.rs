@@ -71,16 +71,19 @@ pub struct Play {
     /// (so it does break), else the current force, else half the slider's range; within the
     /// force limit, to 4 significant digits.
     pub default_max_force_n: f64,
-    /// What the default is derived from: the material (its values) and the test, as one key.
-    /// The shell writes the default again when it changes (a new material or test), and keeps
-    /// a typed maximum while it does not.
+    /// What the default is derived from (the material's values and the test), as an opaque
+    /// key: a hash, so that a hidden material value is not in it. The shell writes the default
+    /// again when it changes (a new material or test), and keeps a typed maximum while it does not.
     pub basis: String,
     /// The maximum of a crush when the link locks the force (`lock=F` or `unload`, the rows a
     /// crush sets): the author's force, the unloading's maximum when the state is unloaded,
     /// within the force limit. A locked crush goes from 0 to it and back and ends at the
     /// author's state again, so the locked values stay what the author set (README, "Prepared
-    /// exercises"). `None` when that force is 0: there is no crush to play, and Play is off.
+    /// exercises"). `None` when that force is 0 (then `locked_off`), or where the link hides
+    /// the force (the session runs the crush by positions: `Session::crush`).
     pub locked_max_force_n: Option<f64>,
+    /// A locked crush's force is 0: there is no crush to play, and Play is off.
+    pub locked_off: bool,
     /// What the status says before a crush.
     pub ready: Text,
     /// What it says at the end of a crush, in this (the end) state.
@@ -110,6 +113,9 @@ pub struct Applies {
     pub model_line: Text,
     /// The energy of the hysteresis loop, where the unloading law applies.
     pub energy_line: Option<Text>,
+    /// Which tablet of the batch is under the platens and its strength, where one is (`tablet`
+    /// > 0): a break then happens at that tablet's strength, not the slider's σ₀.
+    pub batch_tablet: Option<Text>,
     /// The explanation's sections (`data-topic`) that this state shows, in the page's order.
     pub topics: Vec<&'static str>,
     /// The controls that do not apply, by key, and why.
@@ -155,6 +161,7 @@ impl Serialize for AppliesSince<'_> {
             convention,
             model_line,
             energy_line,
+            batch_tablet,
             topics,
             not_used,
             screens
@@ -202,10 +209,11 @@ fn play_basis(params: &Params) -> String {
         .iter()
         .filter(|s| s.is_material())
         .map(|s| s.text(params));
-    material
+    let text = material
         .chain(std::iter::once(params.effective_test().id().to_string()))
         .collect::<Vec<_>>()
-        .join("|")
+        .join("|");
+    crate::text::opaque_key(&text)
 }
 
 /// [`Play::locked_max_force_n`]: the author's crush maximum, the larger of `F` and `unload`
@@ -229,6 +237,7 @@ pub fn says(id: &str) -> &'static [&'static str] {
         "ui.energy_loop" | "ui.energy_would" => {
             &["energy_absorbed_nmm", "residual_displacement_mm"]
         }
+        "ui.batch_tablet_line" => &["tablet_strength_mpa"],
         _ => &[],
     }
 }
@@ -282,6 +291,7 @@ fn play(params: &Params, state: &State, c: &Catalogue) -> Play {
         default_max_force_n: decimal_digits(fmax.min(state.force_limit_n), 4),
         basis: play_basis(params),
         locked_max_force_n: locked_max_force_n(params, state),
+        locked_off: locked_max_force_n(params, state).is_none(),
         ready: Text::new(c, ready, vec![]),
         end,
     }
@@ -395,6 +405,19 @@ fn energy_line(params: &Params, state: &State, c: &Catalogue) -> Option<Text> {
     ))
 }
 
+fn batch_tablet(params: &Params, state: &State, c: &Catalogue) -> Option<Text> {
+    let strength = state.tablet_strength_mpa.filter(|_| params.tablet > 0)?;
+    Some(Text::new(
+        c,
+        "ui.batch_tablet_line",
+        vec![
+            ("i", Arg::text(params.tablet.to_string())),
+            ("strength", quantity(strength, Unit::Mpa)),
+            ("ts", quantity(params.tensile_strength_mpa, Unit::Mpa)),
+        ],
+    ))
+}
+
 /// The explanation's sections for this state: a sphere law's (a sphere, a biconvex crown), the
 /// cylinder's, the breaking-force test's, Pitt's fit (biconvex), the PDE's contact radius (axial).
 fn topics(state: &State) -> Vec<&'static str> {
@@ -443,6 +466,7 @@ pub fn applies(params: &Params, state: &State, catalogue: &Catalogue) -> Applies
         convention: convention(state, catalogue),
         model_line: model_line(state, catalogue),
         energy_line: energy_line(params, state, catalogue),
+        batch_tablet: batch_tablet(params, state, catalogue),
         topics: topics(state),
         not_used: not_used_rows(params),
         screens: super::screens::screens_view(params),

@@ -15,7 +15,8 @@ use crate::params::{force_max_n, Params};
 pub struct CurvesView<'a> {
     #[serde(skip)]
     pub columns: Vec<(&'static str, &'a [f64])>,
-    pub key: &'a str,
+    /// The curves' cache key, opaque ([`crate::text::opaque_key`]): `state.curves_key` names them.
+    pub key: String,
     /// The charts' force axis spans 0 to this (N): the slider's range ([`force_max_n`]), so the
     /// charts and the slider agree; a diametral test's curves end before it, at F_b.
     pub force_range_n: f64,
@@ -36,7 +37,7 @@ impl<'a> CurvesView<'a> {
     ) -> CurvesView<'a> {
         CurvesView {
             columns: curves.columns().to_vec(),
-            key: &curves.key,
+            key: crate::text::opaque_key(&curves.key),
             force_range_n: force_max_n(params),
             validity_limit_force_n: crate::model::validity_limit_force_n(params, curves),
             charts: charts_in(
@@ -70,7 +71,8 @@ impl CurvesView<'_> {
 /// The sphere's unloading branch (`Lab.unloadingCurves()`): its columns and key.
 pub struct UnloadingView<'a> {
     pub columns: Vec<(&'static str, &'a [f64])>,
-    pub key: &'a str,
+    /// Opaque, as [`CurvesView::key`]: `state.unloading_key` names it.
+    pub key: String,
 }
 
 impl<'a> UnloadingView<'a> {
@@ -81,7 +83,7 @@ impl<'a> UnloadingView<'a> {
         columns.retain(|(name, _)| hide.shows_column(name));
         UnloadingView {
             columns,
-            key: &curves.key,
+            key: crate::text::opaque_key(&curves.key),
         }
     }
 }

@@ -19,6 +19,8 @@ pub struct Hide {
     pub params: Vec<&'static str>,
     /// The names neither table knows (each said in a notice).
     pub unknown: Vec<String>,
+    /// The list was cut to its limits (said in a notice).
+    pub cut: bool,
 }
 
 /// Nothing hidden.
@@ -26,16 +28,30 @@ pub static NOTHING_HIDDEN: Hide = Hide {
     outputs: Vec::new(),
     params: Vec::new(),
     unknown: Vec::new(),
+    cut: false,
 };
 
-/// A parameter that is an output's value too (the force set is the force applied, `unload` the
-/// force unloaded from): hiding either hides both, or the other would say it.
-const SAME_QUANTITY: [(&str, &str); 2] = [("F", "force_n"), ("unload", "unload_from_n")];
-
-/// Two outputs that are always the same number: a broken tablet's `broken_at_n` is its breaking
-/// force. Hiding either hides both. (The yield force and `plastic_onset_force_n` agree only in
-/// the continuous convention: not paired, the README says so.)
-const SAME_OUTPUT: [(&str, &str); 1] = [("breaking_force_n", "broken_at_n")];
+/// Quantities that are one number (issue 31): hiding one hides the others, or they would say it.
+/// A parameter and the output of its value (the force set is the force applied, `unload` the
+/// force unloaded from); the strength σ₀ set is the nominal tablet's strength, and a broken
+/// tablet's centre stress stays the one at F_b, its strength; a broken tablet's `broken_at_n`
+/// is its breaking force; the plastic onset is the yield force in the continuous convention; a
+/// cylinder's contact radii are one value, and the PDE's contact radius (Eq. 26) is the first
+/// mode's coefficients A₁x(1), B₁y(1) of a round tablet.
+pub const SAME_NUMBER: [&[&str]; 6] = [
+    &["F", "force_n"],
+    &["unload", "unload_from_n"],
+    &["ts", "tablet_strength_mpa", "tensile_stress_mpa"],
+    &["breaking_force_n", "broken_at_n"],
+    &["yield_force_n", "plastic_onset_force_n"],
+    &[
+        "contact_radius_mm",
+        "pde_contact_radius_mm",
+        "mechanical_contact_radius_mm",
+        "a_1x_at_1_mm",
+        "b_1y_at_1_mm",
+    ],
+];
 
 /// Said in place of a hidden value's number in a sentence (a warning): the same in every language.
 pub const HIDDEN_NUMBER: &str = "?";
@@ -50,42 +66,50 @@ impl Hide {
 
     /// The `hide=` of a URL query (`?preset=custom&hide=E,sy`); several are one list.
     pub fn from_query(query: &str) -> Hide {
-        let q = query.strip_prefix('?').unwrap_or(query);
         let mut hide = Hide::default();
-        for (_, list) in form_urlencoded::parse(q.as_bytes()).filter(|(k, _)| k == "hide") {
+        for list in super::lists::query_lists(query, "hide") {
             hide.add(&list);
         }
         hide
     }
 
-    /// Adds the names of a comma list, and the other of each [`SAME_QUANTITY`] and
-    /// [`SAME_OUTPUT`] pair.
+    /// Adds the names of a comma list (at most [`super::lists::MAX_LIST_NAMES`], each cut to
+    /// [`super::lists::MAX_NAME_CHARS`]), and what hides with each (the groups of [`SAME_NUMBER`]).
     fn add(&mut self, list: &str) {
-        for name in list.split(',').map(str::trim).filter(|n| !n.is_empty()) {
-            if OUTPUTS.iter().any(|o| o.has_key(name)) {
-                if !self.output(name) {
-                    self.outputs.push(name.to_string());
-                }
-            } else if let Some(p) = PARAMS.iter().find(|p| p.key == name) {
-                if !self.param(p.key) {
-                    self.params.push(p.key);
-                }
-            } else if !self.unknown.iter().any(|u| u == name) {
-                self.unknown.push(name.to_string());
+        let (names, cut) = super::lists::list_names(list);
+        self.cut |= cut;
+        for name in names {
+            let known =
+                OUTPUTS.iter().any(|o| o.has_key(&name)) || PARAMS.iter().any(|p| p.key == name);
+            if known {
+                self.push(&name);
+            } else if !self.unknown.contains(&name) {
+                self.unknown.push(name);
             }
         }
-        for (param, output) in SAME_QUANTITY {
-            if self.param(param) && !self.output(output) {
-                self.outputs.push(output.to_string());
-            } else if self.output(output) && !self.param(param) {
-                self.params.push(param);
+        for group in SAME_NUMBER {
+            if group.iter().any(|n| self.names(n)) {
+                for n in group {
+                    self.push(n);
+                }
             }
         }
-        for (a, b) in SAME_OUTPUT {
-            if self.output(a) != self.output(b) {
-                let other = if self.output(a) { b } else { a };
-                self.outputs.push(other.to_string());
-            }
+    }
+
+    /// Whether `name` (an output's API key or a parameter's key) is hidden.
+    fn names(&self, name: &str) -> bool {
+        self.output(name) || self.param(name)
+    }
+
+    /// Hides `name`, an output's API key or a parameter's key of the tables.
+    fn push(&mut self, name: &str) {
+        if self.names(name) {
+            return;
+        }
+        if let Some(o) = OUTPUTS.iter().find(|o| o.has_key(name)) {
+            self.outputs.push(o.key().to_string());
+        } else if let Some(p) = PARAMS.iter().find(|p| p.key == name) {
+            self.params.push(p.key);
         }
     }
 
@@ -137,6 +161,12 @@ impl Hide {
         }
     }
 
+    /// Whether a notice of link or input key `key` could say a hidden value: a hidden
+    /// parameter's (a host's value of it, clamped, is said to the page too).
+    pub fn masks_notice(&self, key: &str) -> bool {
+        self.param(key)
+    }
+
     /// `args` with every number said as [`HIDDEN_NUMBER`] (texts stay: ids and keys).
     pub fn mask_args(args: &Args) -> Args {
         Args(
@@ -164,17 +194,8 @@ impl Hide {
         out
     }
 
-    /// The notices of the names neither table knows.
+    /// The notices of the names neither table knows, and of a list cut to its limits.
     pub fn notices(&self) -> Vec<Notice> {
-        self.unknown
-            .iter()
-            .map(|name| {
-                Notice::new(
-                    "hide",
-                    NoticeCode::HideUnknown,
-                    vec![("name", Arg::text(name.as_str()))],
-                )
-            })
-            .collect()
+        super::lists::list_notices("hide", NoticeCode::HideUnknown, &self.unknown, self.cut)
     }
 }

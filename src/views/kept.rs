@@ -6,26 +6,27 @@
 use serde::Serialize;
 
 use super::applies::{material, Text};
-use super::state::NoticeView;
-use crate::contact::Batch;
+use super::hide::Hide;
+use super::state::{BatchView, NoticeView};
 use crate::i18n::Catalogue;
 use crate::model::batch_of;
 use crate::params::{kept_query, no_batch_notice, parse_keep};
 
 /// `{ query, material, seed, batch, notices }`: `query` is the canonical text of `keep=`;
-/// everything but `notices` is `null` when no batch is kept.
+/// everything but `notices` is `null` when no batch is kept. As a page that hides `hide` reads
+/// it: the batch's hidden columns `null`, a custom material's E `?` where a parameter is hidden.
 #[derive(Serialize)]
-pub struct KeptView {
+pub struct KeptView<'h> {
     pub query: Option<String>,
     pub material: Option<Text>,
     pub seed: Option<u64>,
-    pub batch: Option<Batch>,
+    pub batch: Option<BatchView<'h>>,
     pub notices: Vec<NoticeView>,
 }
 
-impl KeptView {
-    /// The kept batch of the text of `keep=`.
-    pub fn new(text: &str, catalogue: &Catalogue) -> KeptView {
+impl<'h> KeptView<'h> {
+    /// The kept batch of the text of `keep=`, as a page that hides `hide` reads it.
+    pub fn new(text: &str, catalogue: &Catalogue, hide: &'h Hide) -> KeptView<'h> {
         let none = |notices| KeptView {
             query: None,
             material: None,
@@ -38,13 +39,19 @@ impl KeptView {
             Err(notice) => return none(vec![NoticeView::from(&notice)]),
         };
         match batch_of(&params) {
-            Some(batch) => KeptView {
-                query: Some(kept_query(&params)),
-                material: Some(material(&params, catalogue)),
-                seed: Some(params.seed),
-                batch: Some(batch),
-                notices: Vec::new(),
-            },
+            Some(batch) => {
+                let mut material = material(&params, catalogue);
+                if !hide.params.is_empty() {
+                    material.args = Hide::mask_args(&material.args);
+                }
+                KeptView {
+                    query: Some(kept_query(&params)),
+                    material: Some(material),
+                    seed: Some(params.seed),
+                    batch: Some(BatchView(batch, hide)),
+                    notices: Vec::new(),
+                }
+            }
             // Parameters the strength formulas refuse: no batch, as for the state's own.
             None => none(vec![NoticeView::from(&no_batch_notice(text))]),
         }

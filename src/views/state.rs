@@ -64,7 +64,7 @@ pub struct ImportedChoice {
 }
 
 /// The read-outs of an imported shape, which no contact law covers: its solid's own.
-const IMPORTED_READOUTS: [&str; 4] = ["height", "volume", "cells", "triangles"];
+pub const IMPORTED_READOUTS: [&str; 4] = ["height", "volume", "cells", "triangles"];
 
 /// The controls that still apply to an imported shape besides the camera's: the shape menu (to
 /// leave the file's shape) and the mesh's own settings. The others are the contact law's, the
@@ -83,14 +83,15 @@ impl<'a> StateView<'a> {
         catalogue: &'a Catalogue,
     ) -> StateView<'a> {
         StateView {
-            params: ParamsView(params, None),
+            params: ParamsView(params, None, &NOTHING_HIDDEN),
             outputs: OutputsView(state, catalogue, &NOTHING_HIDDEN),
             readouts: readouts(state, catalogue),
             spoken: spoken_in(state, catalogue),
             query: params.to_query(),
             notices: notices.iter().map(NoticeView::from).collect(),
-            curves_key,
-            unloading_key,
+            // Opaque: the keys are made of the params' values.
+            curves_key: crate::text::opaque_key(&curves_key),
+            unloading_key: unloading_key.as_deref().map(crate::text::opaque_key),
             webgl: false,
             webgl_error: None,
             ui: super::applies::AppliesSince {
@@ -101,13 +102,25 @@ impl<'a> StateView<'a> {
         }
     }
 
-    /// This view as a page that hides `hide` (the link's `hide=`) shows it: the hidden readouts
-    /// without their values (`hidden: true`), the spoken sentence without them, the warnings'
-    /// numbers `?` where they could say a hidden value. `params` and `outputs` keep the values
-    /// (the scripting API's; hidden from view, not secret).
+    /// This view as a page that hides `hide` (the link's `hide=`) shows it: nothing of a hidden
+    /// value reaches the page. Its `params` and `outputs` are `null` (the host page gets them
+    /// by the message API, `Lab.values`), the readouts say "hidden" (`hidden: true`), the
+    /// spoken sentence and the share-link query leave them out, the warnings' and Play's
+    /// numbers are `?` where they could say one, and Play's default maximum is not derived from
+    /// a hidden breaking force.
     pub fn hiding(mut self, hide: &'a Hide) -> StateView<'a> {
         if hide.is_empty() {
             return self;
+        }
+        self.params.2 = hide;
+        self.query = hide.strip_query(&self.query);
+        for n in self
+            .notices
+            .iter_mut()
+            .filter(|n| hide.masks_notice(&n.key))
+        {
+            n.args = Hide::mask_args(&n.args);
+            n.message = crate::text::render(crate::text::notice_template(n.code), &n.args);
         }
         for r in &mut self.readouts {
             if hide.output(r.key) {
@@ -124,13 +137,25 @@ impl<'a> StateView<'a> {
             self.ui.now.pin.args = Hide::mask_args(&self.ui.now.pin.args);
         }
         hide.mask_text(&mut self.ui.now.play.end);
-        if let Some(line) = self.ui.now.energy_line.as_mut() {
+        for line in [&mut self.ui.now.energy_line, &mut self.ui.now.batch_tablet]
+            .into_iter()
+            .flatten()
+        {
             hide.mask_text(line);
         }
         if hide.output("breaking_force_n") && self.ui.now.play.loads_only {
-            // The default maximum is the breaking force rounded up: the force limit instead
-            // (it breaks there too).
-            self.ui.now.play.default_max_force_n = self.outputs.0.force_limit_n;
+            // The default maximum is the breaking force rounded up: the slider's end instead,
+            // a rounded number past it (it breaks there too).
+            self.ui.now.play.default_max_force_n = self.outputs.0.force_max_n;
+        }
+        if hide.param("F") {
+            // The locked crush's maximum is the author's force: the session knows it, the
+            // page runs the crush by positions (Session::crush). The default maximum is the
+            // force itself where there is no breaking force: the slider's end instead.
+            self.ui.now.play.locked_max_force_n = None;
+            if !self.ui.now.play.loads_only {
+                self.ui.now.play.default_max_force_n = self.outputs.0.force_max_n;
+            }
         }
         self
     }
@@ -164,6 +189,7 @@ impl<'a> StateView<'a> {
         self.ui.now.charts = false;
         // The unloading sentence is the params' tablet's (no law unloads the file's shape).
         self.ui.now.energy_line = None;
+        self.ui.now.batch_tablet = None;
         // The law's line would name the params' tablet, which is not the one shown.
         self.ui.now.model_line =
             super::applies::Text::new(catalogue, "ui.import_model_line", vec![]);
@@ -192,7 +218,8 @@ impl<'a> StateView<'a> {
 /// The second: the params the page has (the last state it was given); then only the keys whose
 /// value differs are written, and the page merges them into its own (issue 20: a change of the
 /// force sends one param, not all of them).
-pub struct ParamsView<'a>(pub &'a Params, pub Option<&'a Params>);
+/// The third: what the page hides (a hidden parameter is `null`).
+pub struct ParamsView<'a>(pub &'a Params, pub Option<&'a Params>, pub &'a Hide);
 
 impl Serialize for ParamsView<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
@@ -205,6 +232,10 @@ impl Serialize for ParamsView<'_> {
                 (a, b) => a == b,
             };
             if self.1.is_some_and(same) {
+                continue;
+            }
+            if self.2.param(s.key) {
+                map.serialize_field(s.key, &None::<f64>)?;
                 continue;
             }
             match value {
@@ -222,7 +253,7 @@ impl Serialize for ParamsView<'_> {
 /// The third: what the page hides (the warnings' numbers it could say are `?`).
 pub struct OutputsView<'a>(pub &'a State, pub &'a Catalogue, pub &'a Hide);
 
-struct Coefficients<'a>(&'a State);
+struct Coefficients<'a>(&'a State, &'a Hide);
 
 impl Serialize for Coefficients<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
@@ -231,7 +262,11 @@ impl Serialize for Coefficients<'_> {
             .iter()
             .filter(|o| o.section == Section::Coefficients)
         {
-            map.serialize_field(o.key(), &(o.value)(self.0))?;
+            if self.1.output(o.key()) {
+                map.serialize_field(o.key(), &Out::Missing)?;
+            } else {
+                map.serialize_field(o.key(), &(o.value)(self.0))?;
+            }
         }
         map.end()
     }
@@ -246,17 +281,52 @@ impl Serialize for OutputsView<'_> {
             .iter()
             .filter(|o| o.section != Section::Coefficients)
         {
-            map.serialize_field(o.key(), &(o.value)(s))?;
+            if hide.output(o.key()) {
+                map.serialize_field(o.key(), &Out::Missing)?;
+            } else {
+                map.serialize_field(o.key(), &(o.value)(s))?;
+            }
         }
-        map.serialize_field("coefficients", &Coefficients(s))?;
-        // The batch's breaking forces and summary (issue 14), `null` without a batch.
-        map.serialize_field("batch", &s.batch)?;
+        map.serialize_field("coefficients", &Coefficients(s, hide))?;
+        // The batch's breaking forces and summary (issue 14), `null` without a batch; a hidden
+        // quantity's column and summary `null`.
+        map.serialize_field("batch", &s.batch.clone().map(|b| BatchView(b, hide)))?;
         let warnings: Vec<WarningView> = s
             .warnings
             .iter()
             .map(|w| WarningView::new(w, catalogue, hide))
             .collect();
         map.serialize_field("warnings", &warnings)?;
+        map.end()
+    }
+}
+
+/// A batch as the page reads it: the forces (an empty list, and their summary `null`) where the
+/// breaking force is hidden, the strengths where the tensile stress is; `count` its tablets.
+pub struct BatchView<'a>(pub crate::contact::Batch, pub &'a Hide);
+
+impl Serialize for BatchView<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let (b, hide) = (&self.0, self.1);
+        let forces = !hide.output("breaking_force_n");
+        let tensile = !hide.output("tensile_stress_mpa");
+        fn column(shown: bool, v: &[f64]) -> &[f64] {
+            if shown {
+                v
+            } else {
+                &[]
+            }
+        }
+        let number = |shown: bool, v: f64| Out::maybe(Some(v).filter(|_| shown));
+        let mut map = serializer.serialize_struct("batch", 8)?;
+        map.serialize_field("forces_n", column(forces, &b.forces_n))?;
+        map.serialize_field("tensile_mpa", column(tensile, &b.tensile_mpa))?;
+        map.serialize_field("mean_n", &number(forces, b.mean_n))?;
+        map.serialize_field("min_n", &number(forces, b.min_n))?;
+        map.serialize_field("max_n", &number(forces, b.max_n))?;
+        map.serialize_field("tensile_mean_mpa", &number(tensile, b.tensile_mean_mpa))?;
+        map.serialize_field("tensile_sd_mpa", &number(tensile, b.tensile_sd_mpa))?;
+        map.serialize_field("count", &Out::Number(b.forces_n.len() as f64))?;
         map.end()
     }
 }

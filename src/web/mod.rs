@@ -16,9 +16,12 @@ use web_sys::HtmlCanvasElement;
 use crate::i18n::Catalogue;
 use crate::params::Notice;
 use crate::session::Session;
+use crate::session::Source;
 use crate::text::{Arg, NoticeCode};
 use crate::views::applies::{Applies, AppliesSince};
-use crate::views::{CurvesView, NoticeView, StateView, UnloadingView};
+use crate::views::lock::GuardView;
+use crate::views::state::{OutputsView, ParamsView};
+use crate::views::{CurvesView, NoticeView, StateView, UnloadingView, NOTHING_HIDDEN};
 use renderer::Renderer;
 
 /// A value as JS sees it; a failure is an exception in JS, never a silent `null`.
@@ -181,48 +184,135 @@ impl Lab {
         to_js(&crate::views::schema(&self.catalogue))
     }
 
-    /// What the opening link hides (`hide=`): `{ outputs, params, notices }`, the outputs by API
-    /// key, the parameters by URL key, the notices of the names neither table knows. Fixed for
-    /// the handle's life (Reset keeps it).
-    pub fn hidden(&self) -> Result<JsValue, JsError> {
-        #[derive(serde::Serialize)]
-        struct HiddenView<'a> {
-            // Both lists of one type: one serializer in the wasm.
-            outputs: Vec<&'a str>,
-            params: &'a [&'static str],
-            notices: Vec<NoticeView>,
-        }
-        let hide = self.session.hide();
-        to_js(&HiddenView {
-            outputs: hide.outputs.iter().map(String::as_str).collect(),
-            params: &hide.params,
-            notices: hide.notices().iter().map(NoticeView::from).collect(),
-        })
-    }
-
     /// Why there is no 3D view, if there is none.
     #[wasm_bindgen(getter, js_name = webglError)]
     pub fn webgl_error(&self) -> Option<String> {
         self.webgl_error.clone()
     }
 
-    /// Replaces the whole state from a URL query. Returns what changed, as [`Lab::update`].
-    #[wasm_bindgen(js_name = setQuery)]
-    pub fn set_query(&mut self, query: &str) -> Result<JsValue, JsError> {
-        self.session.set_query(query);
+    /// Back to the state the page opened on (Reset), the locked keys at the values they hold.
+    /// Returns what changed, as [`Lab::update`].
+    pub fn reset(&mut self) -> Result<JsValue, JsError> {
+        self.session.reset();
         self.changed()
     }
 
-    /// Applies a partial update `{ key: value }` (URL keys; numbers, strings or booleans) over the
-    /// current state, through the same validation as a URL. Returns the state, with the notices
-    /// of this update, but of `ui` and `params` only the fields that differ from the last state
-    /// this handle gave: the page merges them into the state it has.
-    /// The mesh goes to the GPU with the next frame ([`Lab::render`]), once however many
-    /// updates came before it.
-    pub fn update(&mut self, partial: JsValue) -> Result<JsValue, JsError> {
-        let (pairs, notices) = pairs_of(&partial);
-        self.session.update(&pairs, notices);
+    /// Applies a partial update over the current state, through the same validation as a URL:
+    /// `keys[i]` set to `values[i]` (URL keys, values as text), by `source` (`page`, `crush` or
+    /// `host`: the guard of `lock=` lets only the host change a locked key). `bad_types`: the keys
+    /// whose values were neither a number, a string nor a boolean; `problem`: `not_object` when
+    /// the page's argument was no plain object, or why it could not be read. The shell reads the
+    /// argument into these lists before the call, so no script of the page's runs while the
+    /// session is borrowed (a getter that throws would leave it borrowed for good).
+    /// Returns the state, with the notices of this update, but of `ui` and `params` only the
+    /// fields that differ from the last state this handle gave: the page merges them into the
+    /// state it has. The mesh goes to the GPU with the next frame ([`Lab::render`]), once however
+    /// many updates came before it.
+    pub fn update(
+        &mut self,
+        keys: Vec<String>,
+        values: Vec<String>,
+        bad_types: Vec<String>,
+        problem: Option<String>,
+        source: &str,
+    ) -> Result<JsValue, JsError> {
+        let mut notices: Vec<Notice> = bad_types
+            .into_iter()
+            .map(|key| {
+                let args = vec![("key", Arg::text(key.clone()))];
+                Notice::new(key, NoticeCode::ValueType, args)
+            })
+            .collect();
+        match problem.as_deref() {
+            None => {}
+            Some("not_object") => {
+                notices.push(Notice::new("update", NoticeCode::UpdateNotObject, vec![]))
+            }
+            Some(error) => notices.push(Notice::new(
+                "update",
+                NoticeCode::UpdateUnreadable,
+                vec![("error", Arg::text(error))],
+            )),
+        }
+        let pairs: Vec<(String, String)> = keys.into_iter().zip(values).collect();
+        self.session
+            .update_from(Source::from_id(source), &pairs, notices);
         self.changed()
+    }
+
+    /// The locked keys back at their values (the end of a played crush of a locked force).
+    #[wasm_bindgen(js_name = restoreLocked)]
+    pub fn restore_locked(&mut self) -> Result<JsValue, JsError> {
+        self.session.restore_locked();
+        self.changed()
+    }
+
+    /// A played crush at `position` of `steps` to `max_force_n` (a locked force: the author's
+    /// maximum, whatever is given), as [`Session::crush`]; returns the state, or `null` when
+    /// there is no crush to play.
+    pub fn crush(
+        &mut self,
+        position: f64,
+        steps: f64,
+        max_force_n: f64,
+    ) -> Result<JsValue, JsError> {
+        if !self.session.crush(position, steps, max_force_n) {
+            return Ok(JsValue::NULL);
+        }
+        self.changed()
+    }
+
+    /// Play's maximum force as typed (`text`: a canonical number, or with a decimal comma),
+    /// validated as a parameter's field is: `{ value, notice }`, the force to use and the notice
+    /// of a value not used as typed (`null` for none). `default`: the state's
+    /// (`ui.play.default_max_force_n`).
+    #[wasm_bindgen(js_name = playMax)]
+    pub fn play_max(&self, text: &str, default: f64) -> Result<JsValue, JsError> {
+        #[derive(serde::Serialize)]
+        struct PlayMax {
+            value: f64,
+            notice: Option<NoticeView>,
+        }
+        let (value, notice) = self.session.play_max(text, default);
+        let mut notice = notice.as_ref().map(NoticeView::from);
+        if let Some(n) = notice
+            .as_mut()
+            .filter(|_| self.session.hide().output("force_n"))
+        {
+            n.args = crate::views::Hide::mask_args(&n.args);
+        }
+        to_js(&PlayMax { value, notice })
+    }
+
+    /// Tablet `tablet` of a batch of `batch` at fraction `t` of its ramp to its breaking force,
+    /// as [`Session::test_tablet`]; returns the state, or `null` where it has no breaking force.
+    #[wasm_bindgen(js_name = testTablet)]
+    pub fn test_tablet(&mut self, batch: u32, tablet: u32, t: f64) -> Result<JsValue, JsError> {
+        if !self.session.test_tablet(batch as usize, tablet as usize, t) {
+            return Ok(JsValue::NULL);
+        }
+        self.changed()
+    }
+
+    /// What the link's `lock=` and `hide=` keep the page from doing ([`GuardView`]).
+    pub fn guard(&self) -> Result<JsValue, JsError> {
+        let s = &self.session;
+        to_js(&GuardView::new(s.lock(), s.hide(), &self.catalogue))
+    }
+
+    /// The values of the state, hidden ones included: `{ params, outputs }`, for the host page
+    /// (the message API) only, which grades with them; the page's own state has them `null`.
+    pub fn values(&self) -> Result<JsValue, JsError> {
+        #[derive(serde::Serialize)]
+        struct Values<'a> {
+            params: ParamsView<'a>,
+            outputs: OutputsView<'a>,
+        }
+        let s = &self.session;
+        to_js(&Values {
+            params: ParamsView(s.params(), None, &NOTHING_HIDDEN),
+            outputs: OutputsView(s.state(), &self.catalogue, &NOTHING_HIDDEN),
+        })
     }
 
     /// `{ params, outputs, readouts, spoken, query, notices, curves_key, unloading_key, webgl,
@@ -256,9 +346,11 @@ impl Lab {
 
 #[wasm_bindgen]
 impl Lab {
-    /// The canonical share-link query of the current state.
+    /// The canonical share-link query of the current state, without what the link hides.
     pub fn query(&self) -> String {
-        self.session.params().to_query()
+        self.session
+            .hide()
+            .strip_query(&self.session.params().to_query())
     }
 
     /// The theory curves as Float64Arrays, sampled at common forces, with the charts that draw
@@ -271,7 +363,7 @@ impl Lab {
         let (params, curves, hide) = self.session.curves_with_hide();
         let view = CurvesView::new(params, curves, notice, &self.catalogue).hiding(hide);
         // The columns first, as typed arrays, then the view's other fields.
-        let out = float_arrays(&view.columns, view.key);
+        let out = float_arrays(&view.columns, &view.key);
         Object::assign(&out, &to_js(&view)?.unchecked_into());
         Ok(out.into())
     }
@@ -285,7 +377,7 @@ impl Lab {
         match self.session.unloading_with_hide() {
             (Some(curves), hide) => {
                 let view = UnloadingView::new(curves, hide);
-                float_arrays(&view.columns, view.key).into()
+                float_arrays(&view.columns, &view.key).into()
             }
             (None, _) => JsValue::NULL,
         }
@@ -338,6 +430,20 @@ impl Lab {
         self.session.export_csv_styled(style)
     }
 
+    /// The file name stem of an export ([`crate::export::file_stem`]): `kind` `batch` (the
+    /// state's batch), `kept` (the kept batch of `keep`, the text of `keep=`), or the state's.
+    #[wasm_bindgen(js_name = fileStem)]
+    pub fn file_stem(&self, kind: &str, keep: Option<String>) -> String {
+        let hide = self.session.hide();
+        match kind {
+            "kept" => match crate::params::parse_keep(keep.as_deref().unwrap_or("")) {
+                Ok(p) => format!("{}-kept", crate::export::file_stem(&p, hide, "batch")),
+                Err(_) => "tablet-kept-batch".to_string(),
+            },
+            _ => crate::export::file_stem(self.session.params(), hide, kind),
+        }
+    }
+
     /// The batch of the breaking-force test as CSV (one row per tablet, the summary in the
     /// header); `null` without a batch. `decimal_comma`: as [`Lab::export_csv`].
     #[wasm_bindgen(js_name = exportBatchCsv)]
@@ -351,15 +457,18 @@ impl Lab {
     /// handle's language; `batch` is `null` and `notices` says why when the text holds none.
     /// A custom material is named by its E: `?` where the link hides a parameter (`hide=`).
     pub fn kept(&self, text: &str) -> Result<JsValue, JsError> {
-        let mut view = crate::views::KeptView::new(text, &self.catalogue);
-        if let Some(material) = view
-            .material
-            .as_mut()
-            .filter(|_| !self.session.hide().params.is_empty())
-        {
-            material.args = crate::views::Hide::mask_args(&material.args);
-        }
-        to_js(&view)
+        to_js(&crate::views::KeptView::new(
+            text,
+            &self.catalogue,
+            self.session.hide(),
+        ))
+    }
+
+    /// The current batch kept (Keep this batch), as [`Lab::kept`] of its parameters: the
+    /// session's own, hidden ones included, which the page does not have.
+    #[wasm_bindgen(js_name = keepCurrent)]
+    pub fn keep_current(&self) -> Result<JsValue, JsError> {
+        self.kept(&crate::params::kept_query(self.session.params()))
     }
 
     /// A kept batch (the text of `keep=`) as CSV, as [`Lab::export_batch_csv`]; `null` when the
@@ -466,55 +575,4 @@ impl Lab {
 #[wasm_bindgen(js_name = maxCurvesFileBytes)]
 pub fn max_curves_file_bytes() -> usize {
     crate::import::MAX_FILE_BYTES
-}
-
-/// `{ … }` or `Object.create(null)`, from this realm or another (a course page's frame).
-fn is_plain(obj: &Object) -> bool {
-    let proto = Object::get_prototype_of(obj);
-    proto.is_null() || Object::get_prototype_of(&proto).is_null()
-}
-
-/// A JS object `{ key: value }` as key/value text for [`params::update`]; values of another
-/// type, or anything but an object, give a notice instead.
-fn pairs_of(partial: &JsValue) -> (Vec<(String, String)>, Vec<Notice>) {
-    let mut pairs = Vec::new();
-    let mut notices = Vec::new();
-    // A plain object only (its prototype is some realm's Object.prototype, or null): a Map, an
-    // array or a function has no entries of its own, or the wrong ones, and changed nothing
-    // silently (found by tests/e2e/fuzz.test.mjs, seed 1).
-    // (Not `dyn_ref::<Object>`: `instanceof Object` is false for another realm's objects and for
-    // `Object.create(null)`.)
-    let Some(obj) = Some(partial)
-        .filter(|v| v.is_object())
-        .map(|v| v.unchecked_ref::<Object>())
-        .filter(|o| is_plain(o))
-    else {
-        notices.push(Notice::new(
-            "update",
-            NoticeCode::UpdateNotObject,
-            Vec::new(),
-        ));
-        return (pairs, notices);
-    };
-    for entry in Object::entries(obj).iter() {
-        let entry: js_sys::Array = entry.unchecked_into();
-        let key = entry.get(0).as_string().unwrap_or_default();
-        let value = entry.get(1);
-        let text = if let Some(s) = value.as_string() {
-            s
-        } else if let Some(n) = value.as_f64() {
-            n.to_string()
-        } else if let Some(b) = value.as_bool() {
-            if b { "1" } else { "0" }.to_string()
-        } else {
-            notices.push(Notice::new(
-                key.clone(),
-                NoticeCode::ValueType,
-                vec![("key", Arg::text(key.clone()))],
-            ));
-            continue;
-        };
-        pairs.push((key, text));
-    }
-    (pairs, notices)
 }

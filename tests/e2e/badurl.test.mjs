@@ -62,12 +62,13 @@ test('bad values and unknown keys are listed in a notice and replaced by safe va
 });
 
 test('a notice shows its numbers to 4 significant digits in the page\'s language; the state keeps them exact', async () => {
-  for (const [lang, limit] of [['en', '113.1'], ['de', '113,1']]) {
-    const { page, errors, context } = await open(env, `?shape=cylinder&test=diametral&F=150&lang=${lang}`);
+  // The Kostrolith sphere's largest force, where it is flattened by its radius: 48.904… N.
+  for (const [lang, limit] of [['en', '48.9'], ['de', '48,9']]) {
+    const { page, errors, context } = await open(env, `?preset=kostrolith-sphere&F=150&lang=${lang}`);
     const byKey = Object.fromEntries((await notices(page)).map(n => [n.key, n.text]));
     assert.ok(byKey.F.startsWith('F = 150 N') && byKey.F.includes(`${limit} N`) && byKey.F.endsWith(`${limit} N`), `${lang}: ${byKey.F}`);
     const { params } = await getState(page);
-    assert.ok(Math.abs(params.F - 113.09733552923255) < 1e-9, `the state keeps the exact limit: ${params.F}`);
+    assert.ok(Math.abs(params.F - 48.90421562502642) < 1e-9, `the state keeps the exact limit: ${params.F}`);
     assert.deepEqual(errors, []);
     await context.close();
   }
@@ -117,19 +118,34 @@ test('markup in URL values and keys is shown as text, never inserted as HTML', a
   await context.close();
 });
 
-test('a malformed typed value keeps what was there and says so', async () => {
+test('a malformed typed value keeps what was there and says so, at its field and looking refused', async () => {
   // E is under Advanced (issue 23): the link opens it, as a student would.
   const { page, errors, context } = await open(env, '?E=900&adv=1');
-  for (const text of ['abc', '', '1e400', '12,5']) {
+  const note = () => page.$eval('#param-E-understood', e => ({ text: e.textContent, refused: e.classList.contains('refused') }));
+  const top = await page.evaluate(() => document.getElementById('app').getBoundingClientRect().top);
+  for (const text of ['abc', '', '1e400']) {
     await page.fill('#param-E-field', text);
     await page.press('#param-E-field', 'Enter');
     const list = await notices(page);
     assert.equal(list.length, 1, `${JSON.stringify(text)}: ${JSON.stringify(list)}`);
-    assert.equal(list[0].key, 'E');
+    assert.deepEqual([list[0].key, list[0].at], ['E', 'field'], 'said at the field, not in the box');
     assert.match(list[0].text, /kept 900$/);
+    assert.equal((await note()).refused, true, 'it looks refused');
     assert.equal((await getState(page)).params.E, 900);
     assert.equal(await page.$eval('#param-E-field', e => e.value), '900', 'the field shows the kept value');
   }
+  // A decimal comma that can mean nothing else is read in English too; one that could be a
+  // thousands separator is said, and the value kept.
+  await page.fill('#param-E-field', '12,5');
+  await page.press('#param-E-field', 'Enter');
+  assert.equal((await getState(page)).params.E, 12.5);
+  assert.deepEqual(await note(), { text: '12,5 → 12.5 MPa', refused: false }, 'an accepted value looks accepted');
+  await page.fill('#param-E-field', '1,500');
+  await page.press('#param-E-field', 'Enter');
+  assert.equal((await getState(page)).params.E, 12.5);
+  assert.match((await note()).text, /could be 1\.5 or 1500.*kept 12\.5$/);
+  // The notices move nothing: the lab stays where it was.
+  assert.equal(await page.evaluate(() => document.getElementById('app').getBoundingClientRect().top), top);
   assert.deepEqual(errors, []);
   await context.close();
 });

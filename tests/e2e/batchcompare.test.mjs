@@ -117,9 +117,11 @@ for (const engine of engines()) {
       assert.equal(await shown(page, '[data-export="kept-batch-csv"]'), true);
       await click(page, '[data-export="kept-batch-csv"]');
       const file = await download(page, 0);
-      assert.equal(file.name, 'tablet-mcc-typical-batch10-seed7-kept.csv');
+      // Its name and header say the tablets: shape, size, material, seed (issue 31).
+      assert.equal(file.name, 'tablet-batch10-cylinder-D10mm-t3.5mm-mcc-typical-seed7-kept.csv');
       const lines = file.bytes.toString('utf8').split('\n');
       assert.ok(lines.includes('# material,MCC tablet (typical)'), lines.slice(0, 4).join(' | '));
+      assert.ok(lines.includes('# tablet,cylinder,D (mm),10,t (mm),3.5') && lines.includes('# seed,7'), lines.slice(0, 6).join(' | '));
       assert.equal(lines.filter(l => /^\d+,/.test(l)).map(l => Number(l.split(',')[1])).join(), mcc.forces_n.join());
       if (engine.name === 'chromium') {
         await page.evaluate(() => document.getElementById('batch').scrollIntoView());

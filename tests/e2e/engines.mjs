@@ -341,7 +341,12 @@ export function box(page, selector) {
 
 export const getState = page => page.evaluate(() => window.tabletSim.getState());
 export const readouts = page => page.evaluate(() => Object.fromEntries([...document.querySelectorAll('#readouts dd[data-key]')].map(d => [d.dataset.key, d.dataset.value])));
-export const notices = page => page.evaluate(() => [...document.querySelectorAll('#notices li[data-key]')].map(l => ({ key: l.dataset.key, text: l.textContent })));
+export const notices = page => page.evaluate(() => [
+  ...[...document.querySelectorAll('#notices li[data-key]')].map(l => ({ key: l.dataset.key, text: l.textContent })),
+  // Those said under a typed field (www/notices.js).
+  ...[...document.querySelectorAll('.understood.refused')].filter(e => e.getClientRects().length)
+    .map(e => ({ key: e.id.replace(/^param-/, '').replace(/-understood$/, ''), text: e.textContent, at: 'field' })),
+]);
 
 /** The page's URL once its throttled URL write has happened. */
 export async function href(page) {

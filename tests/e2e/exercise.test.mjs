@@ -48,11 +48,13 @@ test('a student answers right and wrong: feedback and a running score; the yield
   // The answer field is labelled by its prompt.
   const field = page.getByLabel('At what force does it start to yield (N)?');
   assert.equal(await field.count(), 1);
-  // The lab hides the yield force; the API still has it (the player grades with it).
+  // The lab hides the yield force: not even its own state has it (issue 31); the host does, by
+  // the message API (the player grades with it).
   const frame = lab(page);
   await frame.waitForFunction(() => document.body.dataset.ready === '1');
   assert.match(await frame.textContent('#out-yield_force_n'), /^hidden/);
-  const fy = await frame.evaluate(() => window.tabletSim.getState().outputs.yield_force_n);
+  assert.equal(await frame.evaluate(() => window.tabletSim.getState().outputs.yield_force_n), null);
+  const fy = await frame.evaluate(() => window.__tabletSimApp.hostValues().outputs.yield_force_n);
   // Wrong: twice the yield force.
   await field.fill(String(fy * 2));
   await page.click('#task-0-check');

@@ -177,10 +177,15 @@ export async function readouts(page) {
   return page.$$eval('#readouts dd[data-key]', dds => Object.fromEntries(dds.map(d => [d.dataset.key, d.dataset.value])));
 }
 
-/** The notices shown, as [{ key, text }]. */
+/** The notices shown, as [{ key, text }]: the box's, and those said under a typed field
+ * (`at: 'field'`, www/notices.js). */
 export async function notices(page) {
   await shown(page);
-  return page.$$eval('#notices li[data-key]', lis => lis.map(l => ({ key: l.dataset.key, text: l.textContent })));
+  return page.evaluate(() => [
+    ...[...document.querySelectorAll('#notices li[data-key]')].map(l => ({ key: l.dataset.key, text: l.textContent })),
+    ...[...document.querySelectorAll('.understood.refused')].filter(e => e.getClientRects().length)
+      .map(e => ({ key: e.id.replace(/^param-/, '').replace(/-understood$/, ''), text: e.textContent, at: 'field' })),
+  ]);
 }
 
 /** The current point of the three charts (data-point-x / data-point-y). */

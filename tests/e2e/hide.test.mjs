@@ -1,10 +1,11 @@
-// hide= (issue 21): outputs and parameter values the student does not see, in each engine
-// (E2E_ENGINES; Chromium by default). A mystery tablet (preset=custom&E=…&sy=…&hide=E,sy&lock=…)
+// hide= (issue 21, issue 31): outputs and parameter values the student does not see, in each
+// engine (E2E_ENGINES; Chromium by default). A mystery tablet (preset=custom&E=…&sy=…&hide=E,sy&lock=…)
 // leaves no hidden value in the page's visible text (every <details> opened first, so the data
 // tables and Advanced count), in a slider's aria-valuetext, in the readouts, the chart tables or
-// the CSV/OBJ exports, while the crush runs on them (the API still has them: hidden from view, not
-// secret); hidden outputs read "hidden" and their chart series go; a hidden parameter is locked; an
-// unknown name is said in a notice; the page's link keeps hide=.
+// the CSV/OBJ exports, nor in the page's own state (the in-page API's), while the crush runs on
+// them; only the host page has them (the message API: app.hostValues); hidden outputs read
+// "hidden" and their chart series go; a hidden parameter is locked; an unknown name is said in a
+// notice; the page's address stays the author's link and no other link is offered.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { engines, launch, openPage, getState, notices, href, download } from './engines.mjs';
@@ -56,6 +57,9 @@ async function spoken(page, act) {
   await page.waitForFunction(() => document.getElementById('live').textContent !== '', null, 10000);
 }
 
+/** The state's values, hidden ones included: what the host page gets (the message API). */
+const hostValues = page => page.evaluate(() => window.__tabletSimApp.hostValues());
+
 /** Clicks an export button (in its panel, opened) and returns the downloaded file's text. */
 async function exported(page, kind, n) {
   await page.evaluate(k => {
@@ -75,16 +79,18 @@ for (const engine of engines()) {
     test('a mystery tablet: E and s_y are nowhere on the page or in its exports, the crush runs on them', async () => {
       const page = await openPage(browser, MYSTERY);
       const s = await getState(page);
-      // The API keeps them (hidden from view, not secret) and the model uses them.
-      assert.equal(s.params.E, E);
-      assert.equal(s.params.sy, SY);
+      // The page's own state has them null; the host's has them, and the model uses them.
+      assert.equal(s.params.E, null);
+      assert.equal(s.params.sy, null);
+      assert.equal((await hostValues(page)).params.E, E);
+      assert.equal((await hostValues(page)).params.sy, SY);
       for (const key of ['E', 'sy']) {
         assert.equal(await page.evaluate(k => document.getElementById(`param-${k}-hidden`)?.textContent, key), 'hidden');
         assert.equal(await page.evaluate(k => [document.getElementById(`param-${k}`).hidden, document.getElementById(`param-${k}-field`).hidden, document.getElementById(`param-${k}`).disabled].join(), key), 'true,true,true');
       }
       // A typed change from the page's own script is refused (a hidden key is locked).
       await page.evaluate(() => window.tabletSim.setParams({ E: 100, F: 1 }));
-      assert.equal((await getState(page)).params.E, E);
+      assert.equal((await hostValues(page)).params.E, E);
       const text = await visibleText(page);
       assert.ok(text.includes('hidden'), 'the controls say "hidden"');
       assert.doesNotMatch(text, LEAK, 'no hidden value in the visible text');
@@ -97,8 +103,12 @@ for (const engine of engines()) {
       assert.doesNotMatch(csv, LEAK, 'no hidden value in the CSV');
       assert.doesNotMatch(await exported(page, 'curves-obj', 1), LEAK);
       assert.doesNotMatch((await exported(page, 'obj', 2)).split('\n').filter(l => l.startsWith('#')).join('\n'), LEAK);
-      // The page's own link keeps hide= (and the values: the link is the author's).
+      // The page's address stays the author's link (it writes no link of its state, which would
+      // carry the values), and Copy link and Embed are off, saying why.
       assert.match(await href(page), /[?&]hide=E,sy(&|$)/);
+      assert.doesNotMatch(await href(page), /[?&]F=1(&|$)/, 'not the state after the change of F');
+      assert.deepEqual(await page.evaluate(() => ['copy-link', 'embed-button'].map(id => document.getElementById(id).disabled)), [true, true]);
+      assert.match(await page.evaluate(() => document.getElementById('copy-status').textContent), /hides some values/);
       await page.close();
     });
 
@@ -109,7 +119,8 @@ for (const engine of engines()) {
       assert.match(shown, /\d/);
       const page = await openPage(browser, '?preset=kostrolith-sphere&F=12&hide=yield_force_n,plastic_onset_force_n,displacement_mm,nonsense');
       const s = await getState(page);
-      assert.equal(typeof s.outputs.yield_force_n, 'number', 'the API keeps the value');
+      assert.equal(s.outputs.yield_force_n, null, 'not even in the page\'s state');
+      assert.equal(typeof (await hostValues(page)).outputs.yield_force_n, 'number', 'the host has it');
       assert.match(await page.evaluate(() => document.getElementById('out-yield_force_n').textContent), /^hidden/);
       assert.match(await page.evaluate(() => document.getElementById('out-displacement_mm').textContent), /^hidden/);
       assert.ok(!(await visibleText(page)).includes(shown), `the yield force ${shown} is not shown`);
@@ -127,26 +138,25 @@ for (const engine of engines()) {
 
     test('no hidden value in any text or aria text: Play, the unloading, the explanation, the live region', async () => {
       const query = '?preset=kostrolith-sphere&F=7.345&unload=7.345&explain=1&hide=F,unload,displacement_mm,energy_absorbed_nmm,residual_displacement_mm';
-      // The values this state hides, read from the API (hidden from view, not secret).
+      // The values this state hides, as the host has them.
       const hidden = s => [s.params.F, s.outputs.displacement_mm, s.outputs.energy_absorbed_nmm, s.outputs.residual_displacement_mm].filter(Number.isFinite);
       // The same state without hide= says them: the test can fail. (First, and closed before the
       // hidden page opens: WebKit's adapter drives one page at a time.)
       const plain = await openPage(browser, query.replace(/&hide=.*/, ''));
       await spoken(plain, () => plain.evaluate(() => window.tabletSim.setParams({ nu: 0.31 })));
-      assert.ok((await leaks(plain, hidden(await getState(plain)))).length > 0, 'the plain page says them');
+      assert.ok((await leaks(plain, hidden(await hostValues(plain)))).length > 0, 'the plain page says them');
       await plain.close();
       const page = await openPage(browser, query);
       // The explanation's prose (with its live numbers) is there before the page is read.
       await page.waitForFunction(() => document.getElementById('explain-body').dataset.loaded === '1', null, 10000);
       await spoken(page, () => page.evaluate(() => window.tabletSim.setParams({ nu: 0.31 })));
       assert.equal(await page.evaluate(() => document.querySelector('#explain-body [data-x="force"]').textContent), '–');
-      assert.deepEqual(await leaks(page, hidden(await getState(page))), [], 'opened');
+      assert.deepEqual(await leaks(page, hidden(await hostValues(page))), [], 'opened');
       // Play at its maximum (its slider's aria-valuetext and status say the force and the
       // displacement there), then at its end (the unloaded state's sentence).
       for (const steps of [40, 40]) {
         await spoken(page, () => page.evaluate(n => window.tabletSim.crush.step(n), steps));
-        const s = await getState(page);
-        assert.deepEqual(await leaks(page, hidden(s)), [], `after ${steps} steps`);
+        assert.deepEqual(await leaks(page, hidden(await hostValues(page))), [], `after ${steps} steps`);
       }
       await page.close();
     });
@@ -155,9 +165,10 @@ for (const engine of engines()) {
       const page = await openPage(browser, '?preset=mcc-typical&test=diametral&seed=7&batch=10&hide=tensile_stress_mpa');
       await page.evaluate(() => window.tabletSim.batch.testAll());
       await page.evaluate(() => window.tabletSim.batch.keep());
-      const s = await getState(page);
+      const s = await hostValues(page);
       const b = s.outputs.batch;
       const values = [...b.tensile_mpa, b.tensile_mean_mpa, b.tensile_sd_mpa, s.outputs.tensile_stress_mpa];
+      assert.deepEqual((await getState(page)).outputs.batch.tensile_mpa, [], 'the page\'s state has none');
       assert.deepEqual(await leaks(page, values), []);
       assert.match(await page.evaluate(() => document.querySelector('#batch-table tbody tr td:last-child').textContent), /^hidden$/);
       assert.match(await page.evaluate(() => document.getElementById('batch-summary').textContent), /^Breaking force/);

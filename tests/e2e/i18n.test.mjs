@@ -240,7 +240,7 @@ test('no language lacks an id of the shell English has (its sentences, the stati
   const english = await page.evaluate(async () => (await import('./www/i18n.js')).shellEnglish());
   const ids = Object.keys(english);
   assert.ok(ids.length > 120, `${ids.length} ids`);
-  for (const id of ['ui.copy_link', 'explain.hertz.p1', 'notice.locked', 'ui.help_tab', 'ui.canvas_label', 'ui.reset_title']) {
+  for (const id of ['ui.copy_link', 'explain.hertz.p1', 'notice.screen_unknown', 'ui.help_tab', 'ui.canvas_label', 'ui.reset_title']) {
     assert.ok(ids.includes(id), id);
   }
   for (const lang of LANGS) {

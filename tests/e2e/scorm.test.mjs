@@ -72,7 +72,8 @@ for (const version of ['1.2', '2004']) {
     assert.equal(await p.$eval('#x-lms', e => e.dataset.lms), version);
     const lab = labFrame(page);
     await lab.waitForFunction(() => document.body.dataset.ready === '1');
-    const fy = await lab.evaluate(() => window.tabletSim.getState().outputs.yield_force_n);
+    // Hidden from the page (its own state has it null); the host has it by the message API.
+    const fy = await lab.evaluate(() => window.__tabletSimApp.hostValues().outputs.yield_force_n);
     // Wrong, then right on the answer; wrong on the choice; the reach task left unchecked.
     await p.fill('#task-0-input', String(fy * 2));
     await p.click('#task-0-check');

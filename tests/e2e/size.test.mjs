@@ -1,5 +1,8 @@
-// The page's total transfer, gzipped (level 9), stays under 300 KB (issue 6's budget; issue 4 asks for 500 KB),
-// in English and in German (the browser's language: its catalogue is the one more file). Prints the per-file table.
+// The page's total transfer, gzipped (level 9), stays within the session budget, in English and in
+// German (the browser's language: its catalogue is the one more file), and the page's wasm within its
+// raw budget. Prints the per-file table. The budgets are those issue 35 restates for issue 20's
+// question (a whole session ≤ 360 KB gzipped with the math font, the page's wasm ≤ 540 KB raw; issue
+// 6's was 300 KB, issue 4's 500 KB); the bench prints the first frame's share beside its own (≤ 250 KB).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { gzipSync, constants } from 'node:zlib';
@@ -12,9 +15,10 @@ after(async () => { await env?.stop(); });
 // Another language's page carries its catalogue (de.json, 11.4 KB gzipped) beside the English texts
 // the wasm holds; it keeps the same budget. (It had a growth guard of 311 KB at 310.3 KB until the
 // shell was bundled and minified, tools/bundle.mjs: English 298.9 → 266.8 KB, German 310.3 → 278.1.)
-const LIMIT = 300 * 1024;
+const LIMIT = 360 * 1024;
+const WASM_RAW_LIMIT = 540 * 1024;
 
-for (const lang of ['en', 'de']) test(`every file the page loads in ${lang}, gzipped, totals under 300 KB; only its own language's texts are fetched`, async () => {
+for (const lang of ['en', 'de']) test(`every file the page loads in ${lang}, gzipped, totals under 360 KB, its wasm under 540 KB raw; only its own language's texts are fetched`, async () => {
   const context = await env.browser.newContext({ viewport: { width: 1280, height: 900 }, locale: lang === 'en' ? 'en-US' : 'de-DE' });
   const responses = [];
   context.on('response', r => responses.push(r));
@@ -56,6 +60,8 @@ for (const lang of ['en', 'de']) test(`every file the page loads in ${lang}, gzi
   assert.deepEqual(files.filter(f => f.endsWith('.json')), lang === 'en' ? [] : [`/www/i18n/${lang}.json`]);
   assert.equal(await page.$eval('html', e => e.lang), lang);
   assert.ok(total.gzip < LIMIT, `total ${(total.gzip / 1024).toFixed(1)} KB gzipped, limit ${LIMIT / 1024} KB`);
+  const wasm = rows.find(r => r.file.endsWith('_bg.wasm'));
+  assert.ok(wasm.bytes <= WASM_RAW_LIMIT, `the wasm is ${(wasm.bytes / 1024).toFixed(1)} KB raw, limit ${WASM_RAW_LIMIT / 1024} KB`);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -1,8 +1,8 @@
-// The batch panel's pure helpers: the ramp to a tablet's breaking force, the result rows and the
-// pharmacopoeia summary.
+// The batch panel's pure helpers: the result rows and the pharmacopoeia summary (the ramp to a
+// tablet's breaking force is the core's: src/session/drive.rs).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { rampForce, batchRows, summaryText, DEFAULT_BATCH } from '../../www/teach/batch.js';
+import { batchRows, batchSize, summaryText, DEFAULT_BATCH } from '../../www/teach/batch.js';
 import { loadCatalogue } from '../../www/i18n.js';
 
 // The English page's texts, as an English page loads them (www/i18n/en.js is loaded on demand).
@@ -13,17 +13,6 @@ const BATCH = {
   mean_n: 103.25, min_n: 98.25, max_n: 110, tensile_mean_mpa: 2.065, tensile_sd_mpa: 0.1216,
 };
 
-test('the ramp rises from 0 and ends exactly at the breaking force', () => {
-  const fb = 123.456789012;
-  assert.equal(rampForce(0, fb), 0);
-  assert.equal(rampForce(-1, fb), 0);
-  assert.ok(Math.abs(rampForce(0.5, fb) - fb / 2) < 1e-6);
-  assert.equal(rampForce(1, fb), fb);
-  assert.equal(rampForce(1.7, fb), fb);
-  const steps = [0.1, 0.3, 0.6, 0.9, 1].map(t => rampForce(t, fb));
-  assert.deepEqual([...steps].sort((a, b) => a - b), steps);
-});
-
 test('rows list tablet number, force and tensile strength, the first `count` only', () => {
   assert.deepEqual(batchRows(BATCH), [
     { tablet: 1, force_n: 101.5, tensile_mpa: 2.03 },
@@ -33,6 +22,13 @@ test('rows list tablet number, force and tensile strength, the first `count` onl
   assert.equal(batchRows(BATCH, 2).length, 2);
   assert.deepEqual(batchRows(null), []);
   assert.equal(DEFAULT_BATCH, 10);
+  // A column the link hides comes empty from the core: its cells are null, the rows still there.
+  const hidden = { ...BATCH, forces_n: [], mean_n: null, min_n: null, max_n: null, count: 3 };
+  assert.equal(batchSize(hidden), 3);
+  assert.deepEqual(batchRows(hidden, 2), [
+    { tablet: 1, force_n: null, tensile_mpa: 2.03 },
+    { tablet: 2, force_n: null, tensile_mpa: 1.965 },
+  ]);
 });
 
 test('the summary says breaking force (mean, minimum, maximum) and tensile strength mean ± SD', () => {
@@ -93,7 +89,8 @@ test('Play\'s maximum follows the material and the test, and keeps a maximum typ
   assert.equal(takesDefault(3.44, 'kostrolith|axial', mcc), true, 'written for another material: re-derived');
   assert.equal(takesDefault(3.44, 'mcc|axial', mcc), true, 'written for another test: re-derived');
   assert.equal(takesDefault(30, 'mcc|diametral', mcc), false, 'typed for this material and test: kept');
-  assert.equal(takesDefault(130, 'mcc|diametral', mcc), true, 'past the limit');
+  // A typed value the core took (lab.playMax validates it when typed) stays.
+  assert.equal(takesDefault(130, 'mcc|diametral', mcc), false);
   assert.equal(takesDefault(0, 'mcc|diametral', mcc), true);
 });
 

@@ -64,13 +64,13 @@ test('a typed decimal comma is read as a dot where the language writes one; anyt
 test('templates: {name}s filled from objects or pairs, unknown ones kept; the catalogue, then English', () => {
   assert.equal(fill('{a} and {b} {c}', { a: 1.5, b: 'x' }), '1.5 and x {c}');
   assert.equal(fill('{a}', [['a', { number: 2, unit: 'N' }]]), '2 N');
-  setLanguage('de', { 'ui.dismiss': 'Schließen', 'notice.locked': '{key} ist festgelegt' });
+  setLanguage('de', { 'ui.dismiss': 'Schließen', 'notice.show_unknown': 'show: „{name}“ unbekannt' });
   assert.equal(t('ui.dismiss'), 'Schließen');
   assert.equal(t('ui.link_copied'), EN['ui.link_copied'], 'a missing id reads in English');
   assert.equal(t('no.such', null, 'fallback'), 'fallback');
-  const n = shellNotice('F', 'locked', { key: 'F' });
-  assert.equal(n.message, 'F is set by the course author', 'the message stays English');
-  assert.equal(noticeText(n), 'F ist festgelegt');
+  const n = shellNotice('show', 'show_unknown', { name: 'x', panels: 'play' });
+  assert.equal(n.message, 'show: unknown panel "x" ignored (panels: play)', 'the message stays English');
+  assert.equal(noticeText(n), 'show: „x“ unbekannt');
   assert.equal(noticeText({ key: 'x', message: 'plain' }), 'plain');
   assert.equal(noticeText({ key: 'nu', code: 'out_of_range', message: 'EN', args: { key: 'nu', given: { number: 0.9, unit: '' } } }), 'EN',
     'a code the catalogue lacks: the English message');

@@ -1,8 +1,9 @@
-// lock= (www/lock.js) and show= (www/panels.js): which keys a link locks, what the page's own
-// inputs may still change, that the host page (source 'host') is not filtered; the panels shown.
+// lock= as the Embed builder resolves it (www/lock.js: which keys a lock of a key locks with it,
+// from the schema's rows) and show= (www/panels.js): the panels shown. What the page's inputs may
+// change under a lock is the core's guard (src/session/guard.rs, tests/guard.rs).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { resolveLock, filterLocked, lockedNotice, unknownLockNotices } from '../../www/lock.js';
+import { resolveLock } from '../../www/lock.js';
 import { embedPanels, panelNotices, showList, DEFAULT_PANELS } from '../../www/panels.js';
 
 // The parameter rows' keys and lock groups, as lab.schema().params has them (`locks`, from the
@@ -12,7 +13,6 @@ const ROWS = [
   ['shape', ['preset'], true], ['preset', ['shape', ...VALUES], true], ...VALUES.map(k => [k, ['preset', 'shape']]),
   ['band', []], ['F', ['unload']], ['yield'], ['modes'], ['res'], ['fric'], ['cut'], ['az'], ['el'], ['zoom'], ['unload', ['F']],
 ].map(([key, locks = [], reloads = false]) => ({ key, group: 'x', locks, reloads_material: reloads }));
-const PARAMS = { shape: 'sphere', preset: 'kostrolith-sphere', E: 820, F: 3.44, unload: 0, az: 35, yield: 'continuous' };
 const sorted = set => [...set].sort();
 
 test('lock=: known keys, the keys they imply, unknown names', () => {
@@ -27,39 +27,6 @@ test('lock=: known keys, the keys they imply, unknown names', () => {
   assert.deepEqual(sorted(resolveLock(null, ROWS).keys), []);
   const l = resolveLock(['F', 'bogus', 'f'], ROWS);
   assert.deepEqual(l.unknown, ['bogus', 'f'], 'keys are case-sensitive, as in the URL');
-  assert.deepEqual(unknownLockNotices(l).map(n => n.key), ['lock', 'lock']);
-  assert.equal(lockedNotice('F', l).message, 'F is set by the course author');
-  assert.equal(lockedNotice('unload', l).message, 'unload is set by the course author (it would change F)');
-});
-
-test('the page\'s own changes drop the locked keys, with a notice; the host\'s pass', () => {
-  const lock = resolveLock(['F'], ROWS);
-  const refused = filterLocked({ F: 1 }, lock, PARAMS);
-  assert.deepEqual(refused.partial, {});
-  assert.deepEqual(refused.notices.map(({ key, message, code }) => ({ key, message, code })), [{ key: 'F', message: 'F is set by the course author', code: 'locked' }]);
-  assert.deepEqual(filterLocked({ F: 1, az: 10 }, lock, PARAMS).partial, { az: 10 });
-  // A played crush: both keys refused.
-  assert.deepEqual(filterLocked({ F: 1, unload: 2 }, lock, PARAMS).notices.map(n => n.key), ['F', 'unload']);
-  // The host page (the message API) is not filtered.
-  assert.deepEqual(filterLocked({ F: 1 }, lock, PARAMS, 'host'), { partial: { F: 1 }, notices: [] });
-  // Nothing locked, or not an object: unchanged (Rust says what is wrong with a bad argument).
-  assert.deepEqual(filterLocked({ F: 1 }, resolveLock([], ROWS), PARAMS), { partial: { F: 1 }, notices: [] });
-  for (const bad of [null, 'F=1', [1], 3]) assert.equal(filterLocked(bad, lock, PARAMS).partial, bad);
-});
-
-test('a material choice keeps the locked keys; locked material values block it', () => {
-  // lock=F: a preset would reset the force, so the force stays as it is.
-  assert.deepEqual(filterLocked({ preset: 'lactose-sphere' }, resolveLock(['F'], ROWS), PARAMS).partial,
-    { preset: 'lactose-sphere', F: 3.44, unload: 0 });
-  assert.deepEqual(filterLocked({ shape: 'cylinder' }, resolveLock(['yield'], ROWS), PARAMS).partial,
-    { shape: 'cylinder', yield: 'continuous' });
-  // lock=E: a preset or a shape would change E: refused.
-  const e = filterLocked({ preset: 'lactose-sphere', shape: 'cylinder' }, resolveLock(['E'], ROWS), PARAMS);
-  assert.deepEqual(e.partial, {});
-  assert.deepEqual(e.notices.map(n => n.message), ['preset is set by the course author (it would change E)',
-    'shape is set by the course author (it would change E)']);
-  // Other keys pass without the pins.
-  assert.deepEqual(filterLocked({ az: 3 }, resolveLock(['F'], ROWS), PARAMS).partial, { az: 3 });
 });
 
 test('show=: the panels of embed mode', () => {
@@ -79,32 +46,15 @@ test('show=: the panels of embed mode', () => {
 // what the builder says.
 import { splitNotices } from '../../www/notices.js';
 import { playNote, neededHeight, frameResizeHeight } from '../../www/builder.js';
-import { authorCrush } from '../../www/teach/play.js';
 
 const FORCE_ROWS = ROWS.map(r => (['F', 'unload'].includes(r.key) ? { ...r, force: true } : r));
 
-test('a played crush (source "crush") may set the locked force rows, nothing else', () => {
-  const lock = resolveLock(['F'], FORCE_ROWS);
-  assert.equal(lock.forceLocked, true);
-  assert.equal(resolveLock(['unload'], FORCE_ROWS).forceLocked, true, 'unload locks F');
-  assert.equal(resolveLock(['E'], FORCE_ROWS).forceLocked, false);
-  assert.deepEqual(filterLocked({ F: 1, unload: 2 }, lock, PARAMS, 'crush'), { partial: { F: 1, unload: 2 }, notices: [] });
-  // The page's other inputs are still refused.
-  assert.deepEqual(filterLocked({ F: 1 }, lock, PARAMS).partial, {});
-  const e = filterLocked({ E: 5, F: 1 }, resolveLock(['E', 'F'], FORCE_ROWS), PARAMS, 'crush');
-  assert.deepEqual(e.partial, { F: 1 });
-  assert.deepEqual(e.notices.map(n => n.key), ['E']);
-});
-
-test('a refused locked key is said beside its control when that is shown, else in the box', () => {
-  const lock = resolveLock(['F', 'E'], FORCE_ROWS);
-  const refused = [lockedNotice('F', lock), lockedNotice('E', lock), { key: 'nu', message: 'clamped', code: 'clamped' }];
-  const shown = new Set(['F']);
-  const { inline, boxed } = splitNotices(refused, key => shown.has(key));
-  assert.deepEqual(inline.map(n => n.key), ['F']);
-  assert.deepEqual(boxed.map(n => n.key), ['E', 'nu']);
-  // An adjusted value of a shown key is not a refusal: it stays in the box.
-  assert.deepEqual(splitNotices([{ key: 'F', code: 'clamped', message: 'x' }], () => true).inline, []);
+test('a notice is said at its control where that is shown, else in the box', () => {
+  const notices = [{ key: 'F', code: 'locked', message: 'F is set' }, { key: 'E', code: 'locked', message: 'E is set' }, { key: 'nu', message: 'clamped', code: 'out_of_range' }];
+  const shown = new Set(['F', 'nu']);
+  const { inline, boxed } = splitNotices(notices, n => shown.has(n.key));
+  assert.deepEqual(inline.map(n => n.key), ['F', 'nu']);
+  assert.deepEqual(boxed.map(n => n.key), ['E']);
 });
 
 test('the builder says what Play does under the locks: the crush to the locked force, or off at 0', () => {
@@ -133,9 +83,3 @@ test('the builder proposes the height the content needs, in tens of px with 4 % 
   }
 });
 
-test('the author\'s crush: the force values it returns to, its maximum from state.ui.play', () => {
-  const state = (F, unload, fmax) => ({ params: { F, unload, E: 1 }, ui: { play: { locked_max_force_n: fmax } } });
-  assert.deepEqual(authorCrush(state(2, 0, 2)), { params: { F: 2, unload: 0 }, fmax: 2 });
-  assert.deepEqual(authorCrush(state(0, 0, null)), { params: { F: 0, unload: 0 }, fmax: null });
-  assert.deepEqual(authorCrush(state(1, 3, 3)).fmax, 3);
-});

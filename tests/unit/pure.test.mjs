@@ -6,7 +6,7 @@ import { orbitRanges, orbitStep } from '../../www/orbit.js';
 import { embedSnippet, embedLink, screenKey, frameSize, pageBase } from '../../www/builder.js';
 import { interactiveScaleFor } from '../../www/resolution.js';
 import { seriesStyle } from '../../www/series.js';
-import { paramsAt, phaseText, STEPS } from '../../www/teach/play.js';
+import { phaseText, STEPS } from '../../www/teach/play.js';
 import { topicsFor } from '../../www/teach/explain.js';
 import { tableRows } from '../../www/teach/datatables.js';
 import { nudgedForce } from '../../www/teach/keys.js';
@@ -80,12 +80,7 @@ test('embed link: show= and lock= only when chosen; sizes clamped', () => {
   assert.equal(frameSize('99999', 'width'), 4000);
 });
 
-test('a crush: loads to F_max at the half, unloads to 0 at the end', () => {
-  assert.deepEqual(paramsAt(0, 10), { F: 0, unload: 0 });
-  assert.deepEqual(paramsAt(STEPS / 4, 10), { F: 5, unload: 0 });
-  assert.deepEqual(paramsAt(STEPS / 2, 10), { F: 10, unload: 0 });
-  assert.deepEqual(paramsAt(STEPS * 3 / 4, 10), { F: 5, unload: 10 });
-  assert.deepEqual(paramsAt(STEPS, 10), { F: 0, unload: 10 });
+test('a crush says what it does at its start and its end (its forces are the core\'s: src/session/drive.rs)', () => {
   const play = { loads_only: false, ready: { template: 'Ready.', args: {} }, end: { template: 'Back at {h}.', args: { h: { number: 3, unit: 'mm' } } } };
   assert.equal(phaseText(0, { outputs: {}, ui: { play } }, 10), 'Ready.');
   assert.equal(phaseText(STEPS, { outputs: {}, ui: { play } }, 10), 'Back at 3 mm.');

@@ -34,3 +34,20 @@ test('the API\'s copies are made when first read, once, and read as plain values
   copy.notices = ['x'];
   assert.deepEqual(copy.notices, ['x'], 'writable like a plain property');
 });
+
+test('a change is read into text pairs before it reaches the core: a throwing getter or trap is a problem, not a borrowed core', async () => {
+  const { pairsOf } = await import('../../www/app.js');
+  assert.deepEqual(pairsOf({ F: 2.5, shape: 'cylinder', cut: true, x: null, y: [1] }),
+    { keys: ['F', 'shape', 'cut'], values: ['2.5', 'cylinder', '1'], badTypes: ['x', 'y'], problem: null });
+  assert.deepEqual(pairsOf({ F: -0 }).values, ['0'], '-0 is written as 0');
+  for (const bad of [null, 3, 'F=1', [1], () => 1, new Map([['F', 1]])]) {
+    assert.equal(pairsOf(bad).problem, 'not_object', String(bad));
+  }
+  assert.deepEqual(pairsOf(Object.create(null)).problem, null, 'an object without a prototype is one');
+  const getter = { get F() { throw new Error('boom'); } };
+  assert.deepEqual(pairsOf(getter), { keys: [], values: [], badTypes: [], problem: 'boom' });
+  const trap = new Proxy({}, { ownKeys() { throw new Error('trap'); }, getPrototypeOf: () => Object.prototype });
+  assert.equal(pairsOf(trap).problem, 'trap');
+  const proto = new Proxy({}, { getPrototypeOf() { throw new Error('proto'); } });
+  assert.equal(pairsOf(proto).problem, 'proto');
+});

@@ -4,9 +4,6 @@
 export const EN_NOTICES = {
   'notice.screen_unknown': "screen: \"{given}\" is no screen ({screens}); opened on {used}",
   'notice.screen_sets_test': "screen: \"{given}\" sets the test itself; the link's test={test} was not used",
-  'notice.locked': '{key} is set by the course author',
-  'notice.locked_by': '{key} is set by the course author (it would change {by})',
-  'notice.lock_unknown': 'lock: unknown parameter "{name}" ignored',
   'notice.show_unknown': 'show: unknown panel "{name}" ignored (panels: {panels})',
   'notice.lang_unknown': 'lang = "{given}" is not a language of this page ({languages}); it is shown in English',
   'notice.lang_failed': 'The texts of {language} could not be loaded ({error}); the page is shown in English',

@@ -1,5 +1,6 @@
 // The breaking-force test of a batch (Ph. Eur. 2.9.8's 10 tablets; diametral as in USP <1217>): "Test 10 tablets" crushes
-// tablets 1 … n in turn, each by the shell's own path (app.apply({ tablet, F })) from 0 N up to its
+// tablets 1 … n in turn, each by the core's ramp (app.testTablet: Rust's Session::test_tablet
+// sets the tablet and the force, so a hidden breaking force never reaches the page) from 0 N up to its
 // breaking force, animated (about 5 s for 10 at 1×); under prefers-reduced-motion each press
 // crushes the next tablet in one step. "Test all" crushes the whole batch in one step. A result
 // table (all n rows from the start, so that it never grows), the pharmacopoeia summary and a
@@ -60,23 +61,22 @@ export const DEFAULT_BATCH = 10;
 const RAMP_SECONDS = 0.35;
 const HOLD_SECONDS = 0.12;
 
-/** The force at fraction `t` ∈ [0, 1] of tablet `fb`'s ramp: exactly `fb` at the end. Pure. */
-export function rampForce(t, fb) {
-  if (t >= 1) return fb;
-  return Number((fb * Math.max(0, t)).toPrecision(8));
-}
+/** Tablets in `batch` (its columns may be null: hidden by the link). Pure. */
+export const batchSize = batch => (batch ? batch.count ?? batch.forces_n?.length ?? 0 : 0);
 
-/** Rows of the result table: [{ tablet, force_n, tensile_mpa }] for the first `count`. Pure. */
+/** Rows of the result table: [{ tablet, force_n, tensile_mpa }] for the first `count`, a hidden
+ * column's values null. Pure. */
 export function batchRows(batch, count = Infinity) {
   if (!batch) return [];
-  return batch.forces_n.slice(0, count).map((f, i) => ({ tablet: i + 1, force_n: f, tensile_mpa: batch.tensile_mpa[i] }));
+  const n = Math.min(batchSize(batch), count);
+  return Array.from({ length: n }, (_, i) => ({ tablet: i + 1, force_n: batch.forces_n?.[i] ?? null, tensile_mpa: batch.tensile_mpa?.[i] ?? null }));
 }
 
 /** The pharmacopoeia summary, two sentences, numbers with their units; the sentence of a
  * quantity the link hides (`hidden.force`, `hidden.tensile`: hide=) left out. Pure. */
 export function summaryText(batch, units = { force: 'N', stress: 'MPa' }, hidden = {}) {
-  if (!batch || !batch.forces_n.length) return '';
-  const n = batch.forces_n.length;
+  const n = batchSize(batch);
+  if (!n) return '';
   return [
     hidden.force ? '' : TEXT.summary(n, fmt(batch.mean_n, units.force), fmt(batch.min_n, units.force), fmt(batch.max_n, units.force)),
     hidden.tensile ? '' : TEXT.tensile(fmt(batch.tensile_mean_mpa, units.stress), fmt(batch.tensile_sd_mpa, units.stress)),
@@ -148,7 +148,7 @@ export function createBatch(app) {
     ? el('td', { class: 'value-hidden' }, t('ui.hidden'))
     : el('td', { 'data-value': String(value) }, formatNumber(value, row.digits, true)));
   for (const col of [ui.current, ui.kept]) setProp(col.figure, 'hidden', hidden.force);
-  const locked = app.locked('F') || app.locked('tablet') || app.locked('batch');
+  const locked = app.guard.batch_locked;
   if (locked) {
     ui.button.disabled = true;
     ui.all.disabled = true;
@@ -163,9 +163,10 @@ export function createBatch(app) {
   let kept = app.kept || null;
   const initialKept = kept;
 
-  const drive = partial => {
+  // Tablet i of n at fraction t of its ramp (the core's): the state, or null without a breaking force.
+  const drive = (n, i, t) => {
     driving = true;
-    try { return app.apply(partial); } finally { driving = false; }
+    try { return app.testTablet(n, i, t); } finally { driving = false; }
   };
   const frame = () => new Promise(r => requestAnimationFrame(r));
   const sleep = s => new Promise(r => setTimeout(r, s * 1000));
@@ -201,11 +202,10 @@ export function createBatch(app) {
 
   // Crushes tablet i: F from 0 to its breaking force (one step under reduced motion).
   async function crush(i, n, my) {
-    let s = drive({ batch: n, tablet: i, F: 0 });
-    const fb = s.outputs.breaking_force_n;
-    if (!(fb > 0)) return false;
+    let s = drive(n, i, 0);
+    if (!s) return false;
     if (reducedMotion.matches) {
-      s = drive({ F: fb });
+      s = drive(n, i, 1);
     } else {
       // Said once per tablet (a live region): the force itself is in the readouts.
       setText(ui.status, TEXT.crushing(i, n));
@@ -214,7 +214,7 @@ export function createBatch(app) {
         await frame();
         if (my !== token) return false;
         t = (clock() - begin) / RAMP_SECONDS;
-        s = drive({ F: rampForce(t, fb) });
+        s = drive(n, i, t);
       }
     }
     shown = i;
@@ -262,11 +262,10 @@ export function createBatch(app) {
     if (locked) return;
     if (running) stop();
     const n = size();
-    const s = drive({ batch: n, tablet: n, F: 0 });
-    const fb = s.outputs.breaking_force_n;
-    if (!(fb > 0)) return;
+    const s = drive(n, n, 1);
+    if (!s) return;
     shown = n;
-    showResults(drive({ F: fb }));
+    showResults(s);
     setText(ui.status, TEXT.allDone(n));
     update();
   }
@@ -282,7 +281,7 @@ export function createBatch(app) {
 
   // The strip charts share their force axis, so that two batches compare at a glance.
   function forceRange() {
-    const forces = [...(app.getState().outputs.batch?.forces_n || []), ...(kept?.batch?.forces_n || [])];
+    const forces = [...(app.getState().outputs.batch?.forces_n ?? []), ...(kept?.batch?.forces_n ?? [])];
     if (!forces.length) return [0, 1];
     const lo = Math.min(...forces);
     const hi = Math.max(...forces);
@@ -296,10 +295,11 @@ export function createBatch(app) {
     const rows = batchRows(batch, count);
     setText(col.caption, caption);
     setText(col.chartCaption, TEXT.chartOf(material));
-    const key = JSON.stringify([rows, batch.forces_n.length, caption]);
-    if (col.tbody.dataset.key !== key) {
-      col.tbody.dataset.key = key;
-      col.tbody.replaceChildren(...batch.forces_n.map((_, i) => {
+    const size = batchSize(batch);
+    const key = JSON.stringify([rows, size, caption]);
+    if (col.key !== key) {
+      col.key = key;
+      col.tbody.replaceChildren(...Array.from({ length: size }, (_, i) => {
         const r = rows[i];
         const tr = el('tr', { 'data-tablet': String(i + 1) });
         if (!r) {
@@ -312,7 +312,7 @@ export function createBatch(app) {
       }));
     }
     // The summary is of the whole batch: shown once every tablet is.
-    setText(col.summary, rows.length === batch.forces_n.length ? summaryText(batch, { force: force.unit, stress: tensile.unit }, hidden) : '');
+    setText(col.summary, rows.length === size ? summaryText(batch, { force: force.unit, stress: tensile.unit }, hidden) : '');
     drawChart(col, rows.length, batch);
   }
 
@@ -321,7 +321,7 @@ export function createBatch(app) {
     setProp(ui.results, 'hidden', !batch);
     if (!batch) return;
     const material = textOf(state.ui.pin);
-    fillColumn(ui.current, batch, shown, TEXT.materialCaption(material, batch.forces_n.length), material);
+    fillColumn(ui.current, batch, shown, TEXT.materialCaption(material, batchSize(batch)), material);
     showKept();
   }
 
@@ -331,7 +331,7 @@ export function createBatch(app) {
     ui.results.classList.toggle('batch-results-two', Boolean(kept));
     if (!kept) return;
     const material = textOf(kept.material);
-    const n = kept.batch.forces_n.length;
+    const n = batchSize(kept.batch);
     fillColumn(ui.kept, kept.batch, n, TEXT.keptCaption(material, n, kept.seed), material);
   }
 
@@ -339,7 +339,7 @@ export function createBatch(app) {
     if (hidden.force) return;
     const range = forceRange();
     const key = JSON.stringify([batch.forces_n, range, app.charts?.contrast]);
-    const n = batch.forces_n.length;
+    const n = batchSize(batch);
     const xs = batch.forces_n.map((_, i) => i + 1);
     const ys = xs.map((x, i) => (i < count ? batch.forces_n[i] : null));
     const mean = xs.map(() => (count === n ? batch.mean_n : null));
@@ -367,12 +367,12 @@ export function createBatch(app) {
   // and the link keeps them (keep=).
   function keep() {
     if (!finished()) return;
-    const view = app.lab.kept(app.getState().query);
+    const view = app.lab.keepCurrent();
     if (!view.batch) return;
     kept = view;
     app.kept = kept;
     app.keys.set('keep', kept.query);
-    setText(ui.status, TEXT.kept(textOf(kept.material), kept.batch.forces_n.length, kept.seed));
+    setText(ui.status, TEXT.kept(textOf(kept.material), batchSize(kept.batch), kept.seed));
     showKept();
     redrawCurrent();
     update();
@@ -418,7 +418,7 @@ export function createBatch(app) {
   function showEmpty(state) {
     const n = DEFAULT_BATCH;
     const material = textOf(state.ui.pin);
-    const empty = { forces_n: Array(n).fill(0), tensile_mpa: Array(n).fill(0), mean_n: 0 };
+    const empty = { forces_n: Array(n).fill(0), tensile_mpa: Array(n).fill(0), mean_n: 0, count: n };
     setProp(ui.results, 'hidden', false);
     fillColumn(ui.current, empty, 0, TEXT.materialCaption(material, n), material);
     showKept();

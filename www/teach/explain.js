@@ -81,7 +81,7 @@ export function createExplain(app) {
     // The attribute, not a property: <math> (MathML) has no `hidden` property.
     for (const m of document.querySelectorAll('#explain-body [data-convention]')) setHidden(m, m.dataset.convention !== state.params.yield);
     // A hidden output (hide=) reads '–' here too.
-    const values = explainValues({ ...state, outputs: app.visibleOutputs(state) }, lawLabel);
+    const values = explainValues(state, lawLabel);
     for (const span of document.querySelectorAll('#explain-body [data-x]')) setText(span, values[span.dataset.x] ?? '–');
     const topics = state.ui.topics.join(' ');
     if (box.dataset.topics !== topics) box.dataset.topics = topics;

@@ -1,20 +1,10 @@
 // Exports: CSV of the curves and state, CSV of a batch of tablets, OBJ/STL of the solid, OBJ of the boundary curves, PNG of
 // the 3D view and of the charts. Files named after the state.
 import { el, download } from '../dom.js';
-import { formatNumber, decimalMark } from '../format.js';
+import { decimalMark } from '../format.js';
 import { t, errorText } from '../i18n.js';
 import { drawMarker } from '../chartmarks.js';
 import { showNotices } from '../notices.js';
-
-/** The file name stem for a state's params. Pure. */
-function baseName(p) {
-  return `tablet-${p.preset}-F${formatNumber(p.F).replace(/[^0-9a-z.+-]/gi, '_')}N${p.unload > 0 ? `-unloading-from-${formatNumber(p.unload)}N` : ''}`;
-}
-
-/** The batch CSV's file name stem: material, batch size and seed, which make the batch. Pure. */
-function batchName(p) {
-  return `tablet-${p.preset}-batch${p.batch}-seed${p.seed}`;
-}
 
 // One image of the chart canvases side by side, with captions, current points and legends.
 function chartsImage(parts) {
@@ -64,15 +54,16 @@ async function contentOf(make, type) {
 /** Downloads the export `kind` (a button's data-export) of the app's current state. */
 export async function runExport(app, kind) {
   const { lab, canvas } = app;
-  const name = () => baseName(app.getState().params);
+  // The core names the files (src/export.rs file_stem), without what the link hides.
+  const name = () => lab.fileStem('state');
   // [file name suffix, MIME type, content, file name stem (else `name`)]
   const exporters = {
     // Where the page's language writes a decimal comma: ';' between fields and decimal commas.
     csv: ['.csv', 'text/csv', () => lab.exportCsv(decimalMark() === ',')],
     // The core's batch CSV (null without a batch: nothing is downloaded, a notice says why).
-    'batch-csv': ['.csv', 'text/csv', () => lab.exportBatchCsv(decimalMark() === ','), () => batchName(app.getState().params)],
+    'batch-csv': ['.csv', 'text/csv', () => lab.exportBatchCsv(decimalMark() === ','), () => lab.fileStem('batch')],
     // The kept batch (keep=), recomputed by the core from its parameters; its material named.
-    'kept-batch-csv': ['.csv', 'text/csv', () => lab.exportKeptBatchCsv(app.keys.get('keep') ?? '', decimalMark() === ','), () => `${batchName(Object.fromEntries(new URLSearchParams(app.keys.get('keep') ?? '')))}-kept`],
+    'kept-batch-csv': ['.csv', 'text/csv', () => lab.exportKeptBatchCsv(app.keys.get('keep') ?? '', decimalMark() === ','), () => lab.fileStem('kept', app.keys.get('keep') ?? '')],
     obj: ['-solid.obj', 'model/obj', () => lab.exportObj()],
     stl: ['-solid.stl', 'model/stl', () => lab.exportStl()],
     'curves-obj': ['-curves.obj', 'model/obj', () => lab.exportCurvesObj()],

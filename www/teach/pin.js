@@ -10,6 +10,8 @@ export const pinLabel = state => t('ui.pin_label', { what: textOf(state.ui.pin),
 /** Returns { pin(query), unpin(render = true), overlays() }; `contrast.on` picks the colour. */
 export function createPin(app, contrast) {
   let pinned = null; // { query, curves, label }
+  // The links the page offers (none where it hides values: app.guard.links_off) carry the pin.
+  const inLink = query => { if (!app.guard.links_off) app.keys.set('pin', query); };
   function pin(query) {
     unpin(false);
     if (!query) return;
@@ -20,7 +22,7 @@ export function createPin(app, contrast) {
     plab.free();
     const label = pinLabel(s);
     pinned = { query: s.query, curves, label };
-    app.keys.set('pin', s.query);
+    inLink(s.query);
     // A pin link with bad values says what was used, like the page's own link.
     $('pin-label').textContent = s.notices.length
       ? t('ui.pin_adjusted', { label, notices: s.notices.map(noticeText).join('; ') })
@@ -34,7 +36,17 @@ export function createPin(app, contrast) {
     $('unpin-button').hidden = true;
     if (render) app.refresh();
   }
-  $('pin-button').addEventListener('click', () => { pin(app.getState().query); app.refresh(); });
+  // The current curves, as they are: the state's own (its query may lack what the link hides).
+  function pinCurrent() {
+    unpin(false);
+    const s = app.getState();
+    const label = pinLabel(s);
+    pinned = { query: s.query, curves: app.getCurves(), label };
+    inLink(s.query);
+    $('pin-label').textContent = t('ui.pin_dotted', { label });
+    $('unpin-button').hidden = false;
+  }
+  $('pin-button').addEventListener('click', () => { pinCurrent(); app.refresh(); });
   $('unpin-button').addEventListener('click', () => { unpin(); $('pin-button').focus(); });
   app.addOverlays((state, curves) => {
     if (!pinned) return [];

@@ -1,21 +1,15 @@
 // Play a crush: load from 0 to F_max, then unload, as a sequence of positions (a diametral test
 // only loads: it ends at F_max, broken if F_max reaches the breaking force). Each position is
-// a state reached by the shell's own path (app.apply({ F, unload })).
+// a state the core reaches from it (app.crush: Rust's Session::crush computes the forces, so a
+// locked or hidden force is the core's to drive, never the page's).
 import { $ } from '../dom.js';
 import { formatValue as fmt, localize } from '../format.js';
-import { t, textOf, canonicalNumber } from '../i18n.js';
+import { t, textOf, canonicalNumber, noticeText } from '../i18n.js';
 
 // Positions of the load–unload cycle: 0 … HALF loads to F_max, HALF … STEPS unloads to 0.
 export const STEPS = 80;
 const HALF = STEPS / 2;
 const CYCLE_SECONDS = 8; // at 1×
-
-/** The parameters at `position` of a crush to `fmax` N. Pure. */
-export function paramsAt(position, fmax) {
-  const f = position <= HALF ? fmax * position / HALF : fmax * (STEPS - position) / HALF;
-  const F = position >= STEPS ? 0 : Number(Math.max(0, Math.min(fmax, f)).toPrecision(8));
-  return position <= HALF ? { F, unload: 0 } : { F, unload: fmax };
-}
 
 /** What the status line says at `position` of a crush in `state`: the state says whether the
  * crush only loads (a diametral test loads to fracture) and what its start and end say
@@ -41,19 +35,21 @@ const phaseOf = pos => (pos >= STEPS ? 'done' : pos === HALF ? 'max' : pos > HAL
 const typedMax = maxInput => Number(canonicalNumber(maxInput.value));
 
 /** Whether the maximum force field takes the state's default (state.ui.play: a diametral test's
- * breaking force rounded up, so it does break; else the current force): when it is empty, not a
- * force the law takes (up to outputs.force_limit_n, like a typed force), or was written for
- * another material or test (`basis`, the ui.play.basis it was last written for). A maximum typed
- * for this material and test stays. Pure. */
+ * breaking force rounded up, so it does break; else the current force): when it is empty, or was
+ * written for another material or test (`basis`, the ui.play.basis it was last written for). A
+ * maximum typed for this material and test stays (the core validated it when it was typed:
+ * lab.playMax). Pure. */
 export function takesDefault(typed, basis, state) {
-  return !(typed > 0) || typed > state.outputs.force_limit_n || basis !== state.ui.play.basis;
+  return !(typed > 0) || basis !== state.ui.play.basis;
 }
 
-function syncMaxInput(maxInput, state) {
-  if (takesDefault(typedMax(maxInput), maxInput.dataset.basis, state)) {
+/** Writes the state's default into the maximum field where it takes it; returns the basis it
+ * is written for now. */
+function syncMaxInput(maxInput, state, basis) {
+  if (takesDefault(typedMax(maxInput), basis, state)) {
     maxInput.value = localize(String(state.ui.play.default_max_force_n));
   }
-  maxInput.dataset.basis = state.ui.play.basis;
+  return state.ui.play.basis;
 }
 
 // The buttons, the position slider, the maximum force and the reduced-motion note.
@@ -72,10 +68,11 @@ function attachPlayControls(crush, { toggle, progress, maxInput, status, reduced
   window.addEventListener('tablet-sim:change', crush.changed);
 }
 
-// A locked force (lock=F or unload, www/lock.js): the crush is the author's. It goes from 0 to
-// the locked force (state.ui.play.locked_max_force_n, the one rule) and back, and ends at the
-// author's values again, so the lock holds; its maximum is not typed. At a locked force of 0
-// there is nothing to crush: the panel is off and says why. The note is under the title.
+// A locked force (lock=F or unload): the crush is the author's. It goes from 0 to the locked
+// force and back (the core holds it: state.ui.play.locked_max_force_n says it, null where the
+// link hides the force) and ends at the author's values again (app.restoreLocked), so the lock
+// holds; its maximum is not typed. At a locked force of 0 there is nothing to crush
+// (ui.play.locked_off): the panel is off and says why. The note is under the title.
 function lockNote(text) {
   const p = document.createElement('p');
   p.className = 'locked-note play-locked';
@@ -86,20 +83,14 @@ function lockNote(text) {
   return p;
 }
 
-function lockPanel(fmax, forceShown) {
+function lockPanel(play) {
   const note = t('ui.lock_note');
-  if (fmax == null) {
+  if (play.locked_off) {
     for (const c of $('play').querySelectorAll('button, input, select')) c.disabled = true;
     return lockNote(t('ui.play_locked_off', { note }));
   }
   $('play-max').disabled = true;
-  return lockNote(t('ui.play_locked_crush', { note, fmax: fmt(forceShown(fmax), 'N') }));
-}
-
-/** The author's force values that a locked crush returns to, and its maximum (null: no crush),
- * from a state not reached by the crush. Pure. */
-export function authorCrush(state) {
-  return { params: { F: state.params.F, unload: state.params.unload }, fmax: state.ui.play.locked_max_force_n ?? null };
+  return lockNote(t('ui.play_locked_crush', { note, fmax: fmt(play.locked_max_force_n, 'N') }));
 }
 
 /** Returns { play, step(by), rewind(), syncMaxInput(state) } and publishes tabletSim.crush. */
@@ -117,19 +108,24 @@ export function createPlay(app) {
   let fmax = 0;
   let driving = false;
 
-  // lock=F: the author's crush (see lockPanel), taken again from each state the crush did not
-  // reach (sync below: the host page's changes, Reset).
+  // lock=F: the author's crush (see lockPanel); its maximum as the state says it (null where
+  // the link hides the force), taken again from each state the crush did not reach.
   const forceLocked = app.lock.forceLocked;
-  let author = forceLocked ? authorCrush(app.getState()) : null;
-  const locked = forceLocked && author.fmax == null;
-  // A hidden force (hide=F or force_n; www/app.js) is said as '–': the crush's maximum is one.
-  const forceShown = f => (app.outputHidden('force_n') ? null : f);
-  if (forceLocked) lockPanel(author.fmax, forceShown);
+  const locked = forceLocked && app.getState().ui.play.locked_off;
+  let lockedMax = app.getState().ui.play.locked_max_force_n;
+  if (forceLocked) lockPanel(app.getState().ui.play);
+  // The maximum of the next crush: the typed one as the core validates it (its default and
+  // range are the state's: lab.playMax), a value it does not take said under the field, as a
+  // parameter's is; a locked crush's is the core's.
+  const maxNote = $('play-max-note');
   function readMax() {
-    if (author) { fmax = author.fmax ?? 0; return; }
-    const v = typedMax(maxInput);
-    const o = app.getState().outputs;
-    fmax = Number.isFinite(v) && v > 0 ? Math.min(v, o.force_limit_n) : o.force_max_n / 2;
+    if (forceLocked) { fmax = lockedMax; return; }
+    const { value, notice } = app.lab.playMax(canonicalNumber(maxInput.value), app.getState().ui.play.default_max_force_n);
+    fmax = value;
+    maxNote.textContent = notice ? noticeText(notice) : '';
+    maxNote.classList.toggle('refused', !!notice);
+    // The field shows the force used, in the page's decimal mark ("1,5" in English is 1.5).
+    if (maxInput.value.trim() !== '') maxInput.value = localize(String(value));
   }
   // The end of this crush: the maximum force for a diametral test, else back at 0.
   const last = () => (app.getState().ui.play.loads_only ? HALF : STEPS);
@@ -139,16 +135,15 @@ export function createPlay(app) {
     pos = Math.max(0, Math.min(last(), position));
     if (pos === 0) readMax();
     driving = true;
-    const state = app.apply(paramsAt(pos, fmax), { source: 'crush' });
+    const state = app.crush(pos, STEPS, fmax ?? NaN) ?? app.getState();
     // The author's crush ends at the author's values (the lock holds), saying so.
-    const back = author && ended() ? app.apply(author.params, { source: 'crush' }) : null;
+    const back = forceLocked && ended() ? app.restoreLocked() : null;
     driving = false;
     progress.value = String(Math.round(pos));
-    // Its words say the outputs the page shows: a hidden one (hide=) reads '–'.
-    const shown = { ...state, outputs: app.visibleOutputs(state) };
-    progress.setAttribute('aria-valuetext', t(pos <= HALF ? 'ui.play_valuetext_loading' : 'ui.play_valuetext_unloading', { force: fmt(shown.outputs.force_n, 'N') }));
-    const text = phaseText(pos, shown, forceShown(fmax));
-    status.textContent = back ? t('ui.play_locked_end', { end: text, force: fmt(app.visibleOutputs(back).force_n, 'N') }) : text;
+    // Its words say the outputs the page has: a hidden one (hide=) is null there and reads '–'.
+    progress.setAttribute('aria-valuetext', t(pos <= HALF ? 'ui.play_valuetext_loading' : 'ui.play_valuetext_unloading', { force: fmt(state.outputs.force_n, 'N') }));
+    const text = phaseText(pos, state, fmax);
+    status.textContent = back ? t('ui.play_locked_end', { end: text, force: fmt(back.outputs.force_n, 'N') }) : text;
     status.dataset.phase = phaseOf(pos);
   }
   function setPlaying(on) {
@@ -219,19 +214,20 @@ export function createPlay(app) {
     if (status.textContent !== text) status.textContent = text;
   };
   const initialStatus = status.textContent;
+  // The ui.play.basis the maximum field was last written for (kept here, not in the DOM).
+  let basis = null;
   // Each state shown: a change the crush did not make (the host page's, Reset) is the author's.
   const sync = state => {
     // Another material or test: the last crush's end ("broken at 219.9 N") is not this tablet's;
     // the crush is back at its start and says what it does.
-    const basis = maxInput.dataset.basis;
-    if (!author && basis !== undefined && basis !== state.ui.play.basis && !playing && !driving && pos !== 0) {
+    if (!forceLocked && basis !== null && basis !== state.ui.play.basis && !playing && !driving && pos !== 0) {
       pos = 0;
       progress.value = '0';
       delete status.dataset.phase;
     }
-    if (author && !driving) author = authorCrush(state);
-    if (author) maxInput.value = forceShown(author.fmax) == null ? '' : localize(String(author.fmax));
-    else syncMaxInput(maxInput, state);
+    if (forceLocked && !driving) lockedMax = state.ui.play.locked_max_force_n;
+    if (forceLocked) maxInput.value = lockedMax == null ? '' : localize(String(lockedMax));
+    else basis = syncMaxInput(maxInput, state, basis);
     idle(state);
   };
   return { play, step, rewind, syncMaxInput: sync };

@@ -16,7 +16,7 @@ export function addUnloadingOverlay(app) {
     if (!u) return [];
     return [{
       // The force it unloads from is `unload`'s value: '–' where the link hides it (hide=).
-      key: u.key, label: t('ui.unloading_from', { force: app.outputHidden('unload_from_n') ? '–' : formatNumber(state.params.unload) }), color: COLOR.unloading, width: 2.5,
+      key: u.key, label: t('ui.unloading_from', { force: formatNumber(state.params.unload) }), color: COLOR.unloading, width: 2.5,
       band: COLOR.unloadingBand, force_n: u.force_n, ys: curves.charts.map(chart => u[chart.overlay]),
     }];
   });

@@ -2,9 +2,16 @@
 //! the last change, the theory curves and the unloading branch (cached by key), and the mesh to
 //! draw. `src/web/` only converts between JS and these calls and hands the mesh to the renderer.
 //!
-//! Every change goes through [`Session::update`] or [`Session::set_query`], which parse with
-//! [`params`]: a change the laws refuse keeps the last good state and says so in a notice; a
-//! camera-only change recomputes nothing.
+//! Every change goes through [`Session::update_from`] (or [`Session::reset`]), which parse with
+//! [`params`] behind the link's [`Guard`]: a locked key is refused, a change the laws refuse
+//! keeps the last good state and says so in a notice; a camera-only change recomputes nothing.
+
+mod changes;
+mod drive;
+mod guard;
+
+use changes::{imported_state, shape_changed, stale_batch};
+pub use guard::{Guard, Source};
 
 use crate::contact::Shape;
 use crate::export;
@@ -17,7 +24,7 @@ use crate::pde::SolidGrid;
 use crate::shape::TabletShape;
 use crate::text::{Arg, NoticeCode};
 use crate::views::state::IMPORTED_CHOICE_KEY;
-use crate::views::{Hide, StateView};
+use crate::views::{Hide, Lock, StateView};
 
 /// Where the tablet sits in the scene and how big the frame around it is (mm).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,39 +57,14 @@ pub struct Session {
     unloading: Option<Curves>,
     /// Why the curves are empty, if they are.
     curves_notice: Option<Notice>,
-    /// What the opening link hides (`hide=`): fixed for the session, left out of its exports.
-    hide: Hide,
+    /// What the opening link locks and hides, and the values it holds (`lock=`, `hide=`).
+    guard: Guard,
+    /// The query the session opened on (Reset returns to it).
+    opening: String,
     /// Boundary curves opened from a file and shown as a shape only (issue 22 §4), with the
     /// state that reads their solid (volume, height, coefficients). `params` stay the last
     /// link-able ones: the share link cannot hold a file.
     imported: Option<(Box<Imported>, State)>,
-}
-
-/// The keys whose change leaves an imported shape for the params' own tablet.
-fn shape_changed(a: &Params, b: &Params) -> bool {
-    a.shape != b.shape
-        || a.radius_mm != b.radius_mm
-        || a.height_mm != b.height_mm
-        || a.band_mm != b.band_mm
-        || a.length_mm != b.length_mm
-}
-
-/// The state of an imported shape: the params' state (its material, its force) with the
-/// solid's own read-outs, no contact law's warnings, nothing broken, no batch.
-fn imported_state(base: &State, shape: &TabletShape, params: &Params) -> State {
-    let grid = model::grid(params);
-    let volume_mm3 = shape.volume_mm3();
-    State {
-        height_mm: shape.full_height_mm(),
-        volume_mm3,
-        initial_volume_mm3: volume_mm3,
-        coefficients: shape.solution().coefficients(),
-        cells: shape.patches.len() * grid.u_divisions * grid.w_divisions * grid.v_divisions,
-        warnings: Vec::new(),
-        broken: false,
-        batch: None,
-        ..base.clone()
-    }
 }
 
 impl Session {
@@ -103,6 +85,7 @@ impl Session {
                 (p, c)
             }
         };
+        let params_for_guard = params.clone();
         let mut session = Session {
             mesh: TriangleMesh::default(),
             mesh_revision: 0,
@@ -113,7 +96,8 @@ impl Session {
             curves: None,
             unloading: None,
             curves_notice: None,
-            hide: Hide::from_query(query),
+            guard: Guard::new(query, &params_for_guard),
+            opening: query.to_string(),
             imported: None,
         };
         session.remesh();
@@ -122,7 +106,17 @@ impl Session {
 
     /// What the opening link hides (`hide=`, [`Hide`]).
     pub fn hide(&self) -> &Hide {
-        &self.hide
+        &self.guard.hide
+    }
+
+    /// What the opening link locks (`lock=` and the hidden parameters, [`Lock`]).
+    pub fn lock(&self) -> &Lock {
+        &self.guard.lock
+    }
+
+    /// The guard of the link's promises ([`Guard`]).
+    pub fn guard(&self) -> &Guard {
+        &self.guard
     }
 
     pub fn params(&self) -> &Params {
@@ -161,19 +155,35 @@ impl Session {
     /// params, any other shape is shown as a shape only, a bad file changes nothing; the
     /// notices say which ([`import::open`]).
     /// `declared_bytes`: the file's size as the shell knows it (it reads no file over the limit).
+    /// A file is a change of the page's: where the lock holds a key a file sets, none is opened,
+    /// and a recognised tablet that would change a locked value is refused whole.
     pub fn open_curves(&mut self, text: &str, file: &str, declared_bytes: usize) {
+        // Any change of the page's ends a crush that moved a locked force.
+        self.update_from(Source::Page, &[], Vec::new());
+        if let Some(key) = self.guard.file_blocked_by() {
+            self.notices = vec![guard::file_notice(file, key)];
+            return;
+        }
         match import::open(text, file, declared_bytes, &self.params) {
             Err(notice) => self.notices = vec![notice],
             Ok(Outcome::Recognised { pairs, notice }) => {
-                let left_import = self.imported.take().is_some();
-                self.update(&pairs, Vec::new());
-                if left_import {
+                if let Some((key, _)) = pairs.iter().find(|(k, v)| self.guard.would_change(k, v)) {
+                    self.notices = vec![guard::file_notice(file, key)];
+                    return;
+                }
+                let imported = self.imported.take();
+                if !self.update_from(Source::Page, &pairs, Vec::new()) {
+                    // Refused whole (it would move a locked key): nothing changed.
+                    self.imported = imported;
+                    return;
+                }
+                if imported.is_some() {
                     self.remesh();
                 }
                 self.notices.insert(0, notice);
             }
             Ok(Outcome::ShapeOnly(imported, notice)) => {
-                let state = imported_state(&self.state, &imported.shape, &self.params);
+                let state = imported_state(&self.state, &imported, &self.params);
                 self.imported = Some((imported, state));
                 self.remesh();
                 self.notices = vec![notice];
@@ -256,9 +266,25 @@ impl Session {
         }
     }
 
-    /// Replaces the whole state from a URL query.
+    /// Replaces the whole state from a URL query, as the host (not held by the lock, which then
+    /// holds the new values).
     pub fn set_query(&mut self, query: &str) {
         let (params, notices) = params::parse_query(query);
+        let left_import = self.imported.take().is_some();
+        self.apply(params, notices);
+        self.guard.hold(&self.params);
+        if left_import {
+            self.remesh();
+        }
+    }
+
+    /// Back to the state the author set (Reset): the opening link's, or the one the host set
+    /// last (the host is the author: a course page that set the hidden values by message).
+    pub fn reset(&mut self) {
+        let (params, notices) = match self.guard.host_state() {
+            Some(p) => (p.clone(), Vec::new()),
+            None => params::parse_query(&self.opening),
+        };
         let left_import = self.imported.take().is_some();
         self.apply(params, notices);
         if left_import {
@@ -266,18 +292,123 @@ impl Session {
         }
     }
 
-    /// Applies a partial update over the current state; `notices` are the caller's own (e.g. a
-    /// value of the wrong type), shown with those of the update.
-    pub fn update(&mut self, partial: &[(String, String)], mut notices: Vec<Notice>) {
-        let (params, mut more) = params::update(&self.params, partial);
+    /// Applies a partial update of the page's own ([`Source::Page`]), as [`Self::update_from`].
+    pub fn update(&mut self, partial: &[(String, String)], notices: Vec<Notice>) {
+        self.update_from(Source::Page, partial, notices);
+    }
+
+    /// Applies a partial update from `source` over the current state; `notices` are the caller's
+    /// own (e.g. a value of the wrong type), shown with those of the update. The guard refuses
+    /// what `source` may not change ([`Guard`]): a locked key with a notice, and a change that
+    /// would still move one, whole. Returns false when it was refused whole.
+    pub fn update_from(
+        &mut self,
+        source: Source,
+        partial: &[(String, String)],
+        mut notices: Vec<Notice>,
+    ) -> bool {
+        // A change of the page's ends a crush that moved a locked force: the force back first,
+        // whatever becomes of the change.
+        if source == Source::Page && self.guard.moved(&self.params, Source::Page).is_some() {
+            let (params, _) = params::update(&self.params, &self.guard.held_pairs(Source::Page));
+            if self.guard.moved(&params, Source::Page).is_none() {
+                self.apply(params, Vec::new());
+            }
+        }
+        let (mut pairs, mut refused) = self.guard.admit(partial, source);
+        notices.append(&mut refused);
+        let asked: Vec<String> = pairs.iter().map(|(k, _)| k.clone()).collect();
+        pairs.extend(self.guard.held_pairs(source));
+        let (mut params, mut more) = params::update(&self.params, &pairs);
+        if let Some(notice) = stale_batch(&self.params, &params, &asked) {
+            // Through the parser, as any change: the limits follow the tablet under the platens.
+            pairs.extend([("batch", "0"), ("tablet", "0")].map(|(k, v)| (k.into(), v.into())));
+            (params, more) = params::update(&self.params, &pairs);
+            more.push(notice);
+        }
+        if let Some(by) = self.guard.moved(&params, source) {
+            let key = asked.first().map_or(by, String::as_str);
+            notices.push(guard::moved_notice(key, by));
+            self.notices = notices;
+            return false;
+        }
         notices.append(&mut more);
         // A shape chosen in the menu that shows the file's leaves it, even the params' own.
         let left_import =
-            partial.iter().any(|(k, _)| k == IMPORTED_CHOICE_KEY) && self.imported.take().is_some();
+            asked.iter().any(|k| k == IMPORTED_CHOICE_KEY) && self.imported.take().is_some();
         self.apply(params, notices);
+        if source == Source::Host {
+            self.guard.hold(&self.params);
+        }
         if left_import {
             self.remesh();
         }
+        true
+    }
+
+    /// Plays a crush to `position` of `steps` (load to the maximum at half, unload to 0 at the
+    /// end; a diametral test only loads). `max_force_n`: the page's maximum, within the force
+    /// limit; a locked force crushes to the author's instead (the larger of its F and unload),
+    /// which the page need not know (it may be hidden). Returns false when there is no crush to
+    /// play (a maximum of 0).
+    pub fn crush(&mut self, position: f64, steps: f64, max_force_n: f64) -> bool {
+        let limit = self.state.force_limit_n;
+        let fmax = if ["F", "unload"].iter().any(|k| self.guard.lock.locks(k)) {
+            let held = self.guard.held();
+            held.force_n.max(held.unload_from_n)
+        } else {
+            max_force_n
+        }
+        .min(limit);
+        if !(fmax.is_finite() && fmax > 0.0 && steps > 0.0 && position.is_finite()) {
+            return false;
+        }
+        let (force, unload) = drive::crush_forces(position, steps, fmax);
+        let pairs = [("F", force), ("unload", unload)].map(|(k, v)| (k.to_string(), v.to_string()));
+        self.update_from(Source::Crush, &pairs, Vec::new())
+    }
+
+    /// Play's maximum force as typed, validated as a field is ([`drive::play_max`]): the force
+    /// to use and the notice of a value not used as typed. `default`: the state's
+    /// (`ui.play.default_max_force_n`, as the page has it).
+    pub fn play_max(&self, text: &str, default: f64) -> (f64, Option<Notice>) {
+        let limit = self.state.force_limit_n;
+        let default = if default > 0.0 && default <= limit {
+            default
+        } else {
+            limit
+        };
+        drive::play_max(text, default, limit)
+    }
+
+    /// Tests tablet `tablet` of a batch of `batch`: the force at fraction `t` of its ramp to its
+    /// breaking force (t ≥ 1: broken). Returns false where the tablet has no breaking force.
+    pub fn test_tablet(&mut self, batch: usize, tablet: usize, t: f64) -> bool {
+        let text = |v: usize| v.to_string();
+        let select =
+            [("batch", text(batch)), ("tablet", text(tablet))].map(|(k, v)| (k.to_string(), v));
+        let (under, _) = params::update(&self.params, &select);
+        let Some(fb) = under
+            .breaking_force_n()
+            .filter(|f| f.is_finite() && *f > 0.0)
+        else {
+            return false;
+        };
+        let mut pairs = select.to_vec();
+        let force = if t >= 1.0 && self.guard.hide.output("breaking_force_n") {
+            // The ramp's end is F_b itself: past it, rounded up to two digits, where F_b is hidden.
+            drive::round_up(fb, 2)
+        } else {
+            drive::ramp_force(t, fb)
+        };
+        pairs.push(("F".into(), force.to_string()));
+        self.update_from(Source::Page, &pairs, Vec::new())
+    }
+
+    /// The locked keys back at the values the lock holds (the end of a played crush of a locked
+    /// force, which moved them).
+    pub fn restore_locked(&mut self) {
+        self.update_from(Source::Page, &[], Vec::new());
     }
 
     /// The key of the current curves, computed or not.
@@ -293,7 +424,7 @@ impl Session {
     /// they are empty and a notice says why, instead of a panic.
     pub fn curves(&mut self) -> &Curves {
         if self.curves.is_none() {
-            let curves = match model::compute_curves(&self.params) {
+            let curves = match model::compute_curves_sampled(&self.params, self.sampling()) {
                 Ok(c) => c,
                 Err(e) => {
                     let notice = Notice::new(
@@ -318,13 +449,13 @@ impl Session {
     pub fn curves_with_hide(&mut self) -> (&Params, &Curves, &Hide) {
         self.curves();
         let curves = self.curves.get_or_insert_with(Curves::default);
-        (&self.params, curves, &self.hide)
+        (&self.params, curves, &self.guard.hide)
     }
 
     /// The unloading branch ([`Self::unloading_curves`]) and what the link hides, together.
     pub fn unloading_with_hide(&mut self) -> (Option<&Curves>, &Hide) {
         let branch = self.unloading_curves().is_some();
-        (self.unloading.as_ref().filter(|_| branch), &self.hide)
+        (self.unloading.as_ref().filter(|_| branch), &self.guard.hide)
     }
 
     /// Why the current curves are empty, if they are.
@@ -377,8 +508,13 @@ impl Session {
         self.export_csv_styled(export::CsvStyle::default())
     }
 
-    /// The CSV in a locale's style (`;` and decimal commas where the locale writes commas).
+    /// The CSV in a locale's style (`;` and decimal commas where the locale writes commas); a
+    /// shape from a file's own ([`export::imported_to_csv`]).
     pub fn export_csv_styled(&mut self, style: export::CsvStyle) -> String {
+        if let Some((i, shown)) = &self.imported {
+            let (curves, patches) = (i.curves.len(), i.shape.patches.len());
+            return export::imported_to_csv(&i.file, curves, patches, shown, style);
+        }
         let unloading = self.unloading_curves().cloned();
         let curves = self.curves().clone();
         export::curves_to_csv_hiding(
@@ -387,7 +523,7 @@ impl Session {
             &curves,
             unloading.as_ref(),
             style,
-            &self.hide,
+            &self.guard.hide,
         )
     }
 
@@ -403,7 +539,7 @@ impl Session {
             &self.params,
             batch,
             style,
-            &self.hide,
+            &self.guard.hide,
         ))
     }
 
@@ -411,6 +547,11 @@ impl Session {
     fn apply(&mut self, params: Params, mut notices: Vec<Notice>) {
         if self.params.same_but_view(&params) {
             self.params = params;
+            self.notices = notices;
+            return;
+        }
+        if let Some(refused) = self.import_follows(&params) {
+            notices.push(refused);
             self.notices = notices;
             return;
         }
@@ -422,7 +563,7 @@ impl Session {
                     self.imported = None;
                 }
                 if let Some((imported, shown)) = &mut self.imported {
-                    *shown = imported_state(&state, &imported.shape, &params);
+                    *shown = imported_state(&state, imported, &params);
                 }
                 self.params = params;
                 self.state = state;
@@ -442,6 +583,45 @@ impl Session {
         self.notices = notices;
     }
 
+    /// A shape from a file follows a change that keeps it (issue 31): solved again where `modes`
+    /// changed, its mesh bounded at the new resolution. The notice of a change it cannot follow
+    /// (the change is then refused), else `None`.
+    fn import_follows(&mut self, params: &Params) -> Option<Notice> {
+        let (imported, _) = self.imported.as_mut()?;
+        if shape_changed(&self.params, params) {
+            return None;
+        }
+        let nodes = import::mesh_nodes(imported.shape.patches.len(), &model::grid(params));
+        if nodes > import::MAX_MESH_NODES {
+            return Some(import::mesh_notice(&imported.file, nodes));
+        }
+        if params.modes != imported.modes {
+            match imported.solved_with(params.modes) {
+                Ok(again) => **imported = again,
+                Err(e) => {
+                    return Some(Notice::new(
+                        "import",
+                        NoticeCode::ImportSolveFailed,
+                        vec![
+                            ("file", Arg::text(imported.file.clone())),
+                            ("error", Arg::text(e.to_string())),
+                        ],
+                    ))
+                }
+            }
+        }
+        None
+    }
+
+    /// How the curves are sampled: not to say a point the link hides ([`model::Sampling`]).
+    fn sampling(&self) -> model::Sampling {
+        let hide = &self.guard.hide;
+        model::Sampling {
+            past_break: hide.output("breaking_force_n"),
+            no_yield_points: hide.output("yield_force_n") || hide.output("yield_displacement_mm"),
+        }
+    }
+
     /// The state, the shape and (when stale) the curves of `params`, all or nothing.
     fn compute(
         &self,
@@ -450,7 +630,7 @@ impl Session {
     ) -> Result<(State, TabletShape, Option<Curves>), ModelError> {
         let (state, shape) = model::compute_state(params)?;
         let curves = if curves_stale {
-            Some(model::compute_curves(params)?)
+            Some(model::compute_curves_sampled(params, self.sampling())?)
         } else {
             None
         };
