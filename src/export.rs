@@ -421,10 +421,7 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
     st.query_and_format(&mut s, params, hide);
     // Which material the batch is (two batches kept side by side are told apart by it).
     let mut material = crate::views::applies::material(params, &ENGLISH);
-    if !hide.params.is_empty() {
-        // A custom material is named by its E: `?` where a parameter is hidden.
-        material.args = Hide::mask_args(&material.args);
-    }
+    hide.mask_material(&mut material);
     let material = material.render();
     st.line(&mut s, &["# material".into(), st.field(&material)]);
     // Which tablets: the shape and its size, and the seed of the strengths (issue 31: the

@@ -35,10 +35,8 @@ fn is_word(unit: &str) -> bool {
 pub fn per_shape(base: String, pair: (&str, &str), shape: Shape) -> String {
     if pair.0 == pair.1 {
         base
-    } else if shape == Shape::Cylinder {
-        format!("{base}.cylinder")
     } else {
-        format!("{base}.sphere")
+        format!("{base}.{}", shape.pick(("sphere", "cylinder")))
     }
 }
 fn diametral(base: String) -> String {
@@ -245,6 +243,7 @@ pub const UI_TEXTS: &[(&str, &str)] = &[
         "Under the platens: tablet {i} of the batch, strength {strength} (the batch's \
          characteristic strength σ₀ is {ts}).",
     ),
+    ("ui.chart_yield", "yield {force}"),
     ("ui.pin_preset", "{preset}"),
     ("ui.pin_custom", "custom {shape}, E {E} MPa"),
     ("ui.pin_law_sphere", "{convention}"),

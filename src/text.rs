@@ -331,6 +331,10 @@ notice_codes! {
         "{key} was not changed: the change would also change {by}, which the course author set";
     ImportLocked => "import_locked",
         "{file} was not opened: it would change {key}, which the course author set; kept the current tablet";
+    OriginEmpty => "origin_empty",
+        "origin= names no origin: no course page may script this lab by messages";
+    OriginNotOrigin => "origin_not_origin",
+        "origin: \"{given}\" is not an origin such as https://example.org; ignored";
     BatchCleared => "batch_cleared",
         "the batch of {n} tablets was cleared: {key} changed, and its results were of the tablets before";
     ListCut => "list_cut",

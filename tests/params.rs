@@ -309,3 +309,46 @@ fn a_force_typed_past_the_range_grows_it_past_the_force() {
     assert!(grown > p.force_n, "{grown} > {}", p.force_n);
     assert!(grown <= tablet_crushing_lab::params::force_limit_n(&p));
 }
+
+/// Links that fail loudly or mean plainly what they say (issue 31, found by probing hostile links).
+#[test]
+fn odd_numbers_in_links_are_what_they_plainly_mean_and_write_back_short() {
+    use tablet_crushing_lab::params::{parse_query, update, Params};
+    // -0 is 0, and is written so.
+    let (p, n) = parse_query("F=-0");
+    assert!(n.is_empty(), "{n:?}");
+    assert!(p.force_n == 0.0 && p.force_n.is_sign_positive());
+    assert!(
+        p.to_query().split('&').any(|kv| kv == "F=0"),
+        "{}",
+        p.to_query()
+    );
+    // A subnormal force is written in exponent form, and reads back the same.
+    let (p, _) = parse_query("F=1e-320");
+    let q = p.to_query();
+    assert!(q.split('&').any(|kv| kv == "F=1e-320"), "{q}");
+    assert!(q.len() < 300, "{}", q.len());
+    assert_eq!(parse_query(&q).0.force_n.to_bits(), p.force_n.to_bits());
+    // A force at the limit stays at it, without a notice, when a material value moves the
+    // limit by its last bits.
+    let (at, _) = parse_query("preset=kostrolith-sphere&F=1e9");
+    let limit = at.force_n;
+    let (p, n) = update(
+        &at,
+        &[("sy".into(), format!("{}", at.micro_yield_strength_mpa))],
+    );
+    assert!(n.is_empty(), "{n:?}");
+    assert_eq!(p.force_n, limit);
+    let mut nudged = at.clone();
+    nudged.force_n = limit * (1.0 + 4e-16);
+    let (p, n) = update(&nudged, &[("nu".into(), format!("{}", at.poisson_ratio))]);
+    assert!(n.is_empty(), "a last-bit overshoot is the limit: {n:?}");
+    assert_eq!(p.force_n, limit);
+    // A thousand unknown keys are one short notice.
+    let many: Vec<String> = (0..1000).map(|i| format!("k{i}=1")).collect();
+    let (_, n) = parse_query(&many.join("&"));
+    assert_eq!(n.len(), 1);
+    assert!(n[0].message.len() < 200, "{}", n[0].message);
+    assert!(n[0].message.contains("1000 in all"), "{}", n[0].message);
+    let _ = Params::default();
+}

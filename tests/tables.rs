@@ -137,9 +137,31 @@ fn a_new_preset_replaces_exactly_the_material_rows() {
 fn shell_keys_are_no_parameters_and_pass_without_notice() {
     for k in SHELL_KEYS {
         assert!(spec(k.key).is_none(), "{}", k.key);
-        let (_, notices) = parse_query(&format!("{}=1", k.key));
+        // A value of the key's own kind (an origin's is an origin).
+        let value = if k.key == "origin" {
+            "https://example.org"
+        } else {
+            "1"
+        };
+        let (_, notices) = parse_query(&format!("{}={value}", k.key));
         assert!(notices.is_empty(), "{}: {notices:?}", k.key);
     }
+    // What the page would read other than as written is said (issue 31).
+    for (q, code) in [
+        ("embed=maybe", "not_toggle"),
+        ("explain=2", "not_toggle"),
+        ("origin=", "origin_empty"),
+        ("origin=example.org", "origin_not_origin"),
+    ] {
+        let (_, notices) = parse_query(q);
+        assert_eq!(
+            notices.iter().map(|n| n.code.id()).collect::<Vec<_>>(),
+            [code],
+            "{q}"
+        );
+    }
+    let (_, notices) = parse_query("embed=true&explain=yes&origin=https://a.org,*");
+    assert!(notices.is_empty(), "{notices:?}");
 }
 
 #[test]

@@ -154,7 +154,7 @@ fn a_pinned_curve_is_named_by_its_preset_or_material_and_its_convention_by_its_l
     let de = german();
     assert_eq!(
         of("yield=paper", &de).law.render(),
-        "Gl. 5 wie gedruckt (Paper)"
+        "Gl. 5 wie gedruckt (Artikel)"
     );
     assert_eq!(of("", &de).pin.render(), "Kostrolith-Kugel (r 0,7 mm)");
     assert_eq!(

@@ -8,7 +8,7 @@ import { COLOR } from './palette.js';
 import { ROLE_COLOR, seriesStyle } from './series.js';
 
 import { resample } from './resample.js';
-import { t } from './i18n.js';
+import { t, textOf } from './i18n.js';
 import { drawMarkers, drawBreaking, drawValidity, drawValidityLabel } from './chartmarks.js';
 import { localize, formatValue } from './format.js';
 import { setProp } from './dom.js';
@@ -27,9 +27,12 @@ export function breakingForce(curves) {
   return Number.isFinite(f) && f > 0 ? f : null;
 }
 
-/** The yield marker's label: 'yield 1.145 N', in the page's language and decimal mark. Pure but
- * for the language. */
-export const yieldLabel = f => t('ui.chart_yield', { force: formatValue(f, 'N') });
+/** The yield point's marks on the first chart, as the state says them (state.ui.yield_marks:
+ * the yield force, and the plastic onset where it is another force; none where the link hides
+ * them): the first labelled, 'yield 1.145 N' in the page's language. Pure but for the mark. */
+export const yieldMarks = state => (state.ui.yield_marks ?? []).map(m => ({
+  x: m.force_n, y: m.displacement_mm, fill: COLOR.yield, shape: 'diamond', ...(m.label ? { label: textOf(m.label) } : {}),
+}));
 
 // What the line at F_b is called: the readout's label (the core's output row), else its words.
 const breakingLabel = state => state.readouts?.find(r => r.key === 'breaking_force_n')?.label || t('ui.breaking_force');
@@ -152,13 +155,11 @@ export class Charts {
       chart.series.map((s, k) => ({ label: s.label, ...seriesStyle(s, k) })),
       [f, ...chart.series.map(s => Array.from(curves[s.curve]))]]);
     this.xLabel = curves.charts[0]?.x_label ?? '';
-    // A chart's caption, where the core's chart row gives one (the diametral test renames them).
+    // A chart's caption is the core's chart row's (the diametral test renames them): the page
+    // states none of its own.
     curves.charts.forEach((chart, i) => {
       const cap = this.containers[i]?.closest('figure')?.querySelector('figcaption');
-      if (!cap) return;
-      cap.dataset.initial ??= cap.textContent;
-      const text = chart.caption || cap.dataset.initial;
-      if (cap.textContent !== text) cap.textContent = text;
+      if (cap && cap.textContent !== chart.caption) cap.textContent = chart.caption;
     });
     const bands = this.addOverlays(defs, f);
     if (this.contrast) for (const [, s] of defs) for (const ser of s) ser.width = (ser.width || 1) * 1.8;
@@ -210,15 +211,7 @@ export class Charts {
     if (shownAgain) this.resize();
     const o = state.outputs;
     const F = o.force_n;
-    const yieldMarkers = [];
-    // A hidden yield force (hide=) draws no marker: its place on the force axis would say it.
-    const hidden = this.hiddenOutputs || new Set();
-    if (o.yield_force_n !== null && !hidden.has('yield_force_n') && !hidden.has('yield_displacement_mm')) {
-      yieldMarkers.push({ x: o.yield_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond', label: yieldLabel(o.yield_force_n) });
-      if (o.plastic_onset_force_n !== null && o.plastic_onset_force_n > o.yield_force_n * (1 + 1e-9)) {
-        yieldMarkers.push({ x: o.plastic_onset_force_n, y: o.yield_displacement_mm, fill: COLOR.yield, shape: 'diamond' });
-      }
-    }
+    const yieldMarkers = yieldMarks(state);
     this.markers = [yieldMarkers, [], []];
     // A diametral test's curves end at the breaking force: a cross on each chart's first curve
     // at its end, and the labelled line (the label is the core's output row's).

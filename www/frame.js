@@ -21,7 +21,12 @@ export function createFrameLoop({ lab, canvas, surface, markFirstFrame }) {
   function draw() {
     pending = false;
     try {
+      // The pixel scale changes with the frame drawn at it, never between frames.
+      surface.applyPending();
       canvas.dataset.quality = surface.pixelScale === 1 ? 'full' : 'interactive';
+      // What this frame drew, beside the scale the CSS shows it at (canvas.dataset.renderWidth,
+      // surface.js): equal after every frame (tests/e2e/playframes.test.mjs).
+      canvas.dataset.drawnWidth = canvas.dataset.renderWidth ?? String(canvas.width);
       if (lab.render()) {
         showScale();
         markFirstFrame();

@@ -95,6 +95,7 @@ export function createReadouts(schema) {
     setText(tablet, textOf(state.ui.batch_tablet));
     setProp(tablet, 'hidden', !state.ui.batch_tablet);
     showWarnings($('warnings'), o.warnings);
-    if ($('app').dataset.regime !== o.regime) $('app').dataset.regime = o.regime;
+    const regime = o.regime ?? '';
+    if ($('app').dataset.regime !== regime) $('app').dataset.regime = regime;
   };
 }

@@ -44,7 +44,7 @@ export function createResolution({ lab, canvas, surface, meshKey, requestFrame }
     const rapid = pointerHeld || now - lastChangeAt < RAPID_MS;
     lastChangeAt = now;
     if (rapid && interactiveScale < 1) surface.setPixelScale(interactiveScale);
-    if (settleTimer === null && (surface.pixelScale !== 1 || calibratedFor !== meshKey())) settleTimer = setTimeout(settleWhenQuiet, SETTLE_MS);
+    if (settleTimer === null && (surface.wantedScale !== 1 || calibratedFor !== meshKey())) settleTimer = setTimeout(settleWhenQuiet, SETTLE_MS);
   }
   const dragsTheView = t => t instanceof Element && (t === canvas || t.matches('input[type="range"]') || !!t.closest('.u-over'));
   addEventListener('pointerdown', e => { if (dragsTheView(e.target)) pointerHeld = true; }, { capture: true, passive: true });
@@ -67,7 +67,7 @@ export function createResolution({ lab, canvas, surface, meshKey, requestFrame }
   // at s = 1 and s = 1/2.
   function calibrate() {
     const gl = lab.webglError ? null : canvas.getContext('webgl2');
-    if (!gl || surface.pixelScale !== 1 || performance.now() - lastChangeAt < SETTLE_MS) return;
+    if (!gl || surface.pixelScale !== 1 || surface.wantedScale !== 1 || performance.now() - lastChangeAt < SETTLE_MS) return;
     const [w, h] = [canvas.width, canvas.height];
     const full = frameMs(gl, [w, h]);
     const half = frameMs(gl, [Math.max(1, Math.round(w / 2)), Math.max(1, Math.round(h / 2))]);

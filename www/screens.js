@@ -15,7 +15,7 @@ export function openingScreen(screens, linkScreen, ui, linkTest = null) {
   if (linkScreen === null || linkScreen === undefined) return { id: home, enter: false, notices: [] };
   if (!ids.includes(linkScreen)) {
     const used = screens.find(s => s.id === home)?.title ?? home;
-    return { id: home, enter: false, notices: [shellNotice('screen', 'screen_unknown', { given: linkScreen, screens: ids.join(', '), used })] };
+    return { id: home, enter: false, notices: [shellNotice('screen', 'screen_unknown', { given: String(linkScreen).slice(0, 40), screens: ids.join(', '), used })] };
   }
   const enter = !admit.includes(linkScreen);
   const notices = enter && linkTest !== null ? [shellNotice('screen', 'screen_sets_test', { given: linkScreen, test: linkTest })] : [];

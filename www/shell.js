@@ -11,7 +11,7 @@ import { createFrameLoop } from './frame.js';
 import { attachOrbit, orbitRanges, orbitStep } from './orbit.js';
 import { attachShare } from './share.js';
 import { publishApi } from './api.js';
-import { t, language } from './i18n.js';
+import { t, language, shellNotice } from './i18n.js';
 import { attachFullscreen } from './fullscreen.js';
 import { attachImport } from './import.js';
 
@@ -52,7 +52,6 @@ export function startShell({ app, surface, Charts, markFirstFrame }) {
   controls.lock(app.lock.keys, t('ui.lock_note'));
   controls.hide(new Set(app.hidden.params), t('ui.hidden'));
   const charts = new Charts([$('chart-displacement'), $('chart-radius'), $('chart-height')], F => app.apply({ F }, { coalesce: true }));
-  charts.hiddenOutputs = new Set(app.hidden.outputs);
   // A locked force: the charts say so under the pointer (a click is refused with a notice).
   if (app.locked('F')) document.querySelector('.charts').classList.add('force-locked');
   showWebglError(lab, canvas);
@@ -72,6 +71,11 @@ export function startShell({ app, surface, Charts, markFirstFrame }) {
   app.attach({ controls, readouts, charts, url, resolution, requestFrame });
   app.screens = createScreens(app, controls);
   app.addLinkNotices(app.screens.notices);
+  // What a link holds that the page does not read, said rather than dropped (issue 31): state
+  // after the # (a link's fragment), a kept batch where there is no breaking test.
+  const fragment = location.hash.slice(1);
+  if (fragment.includes('=')) app.addLinkNotices([shellNotice('link', 'fragment_ignored', { fragment: fragment.slice(0, 40) })]);
+  if (app.kept && !app.getState().ui.batch_panel) app.addLinkNotices([shellNotice('keep', 'keep_not_shown', {})]);
 
   const resize = () => {
     surface.measure();

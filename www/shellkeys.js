@@ -24,8 +24,20 @@
 /** The keys a course author sets in the link: fixed for the page's life and kept in its links. */
 const AUTHOR_KEYS = ['origin', 'show', 'lock', 'hide'];
 
-/** A comma list: its trimmed, non-empty items ([] for none). Pure. */
-const commaList = text => (text || '').split(',').map(s => s.trim()).filter(Boolean);
+/** A toggle's value as the core reads a toggle (src/params/parse.rs parse_toggle: 1, true, on,
+ * yes; 0, false, off, no): true, false, or null for anything else (the core says so). Pure. */
+export function toggle(text) {
+  if (text === null || text === undefined) return null;
+  const t = String(text).trim();
+  if (['1', 'true', 'on', 'yes'].includes(t)) return true;
+  if (['0', 'false', 'off', 'no'].includes(t)) return false;
+  return null;
+}
+
+/** A comma list: its trimmed, non-empty items ([] for none), at most 64 of at most 40
+ * characters each, as the core reads lock= and hide= (src/views/lists.rs, which says when a list
+ * is cut): a 100 kB name would fill the page with the link's text. Pure. */
+const commaList = text => (text || '').split(',').map(s => s.trim()).filter(Boolean).slice(0, 64).map(s => s.slice(0, 40));
 
 /** The shell keys of a link's query: `{ embed, explain, contrast, pin, keep, origin, show, lock, hide,
  * lang, screen, adv }`; `screen` is the link's text or null;
@@ -33,16 +45,16 @@ const commaList = text => (text || '').split(',').map(s => s.trim()).filter(Bool
  * `show`, `lock` and `hide` are lists, null when the link does not say; `lang` is the link's text or null. */
 export function parseShellKeys(search) {
   const q = new URLSearchParams(search);
-  const contrast = q.get('contrast');
   return {
-    embed: q.get('embed') === '1',
-    explain: q.get('explain') === '1',
-    contrast: contrast === null ? null : contrast === '1',
+    embed: toggle(q.get('embed')) === true,
+    explain: toggle(q.get('explain')) === true,
+    // An invalid value is as none: the system's preference decides (the core says so).
+    contrast: toggle(q.get('contrast')),
     pin: q.get('pin') || null,
     keep: q.get('keep') || null,
     lang: q.get('lang'),
     screen: q.get('screen'),
-    adv: q.get('adv') === '1',
+    adv: toggle(q.get('adv')) === true,
     ...Object.fromEntries(AUTHOR_KEYS.map(k => [k, q.has(k) ? commaList(q.get(k)) : null])),
   };
 }

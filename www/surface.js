@@ -11,6 +11,11 @@ export class Surface {
     // canvas and CSS scales that part up to the box (which clips the rest), so the drawing buffer
     // is never reallocated (a canvas resize costs SwiftShader ~40 ms).
     this.pixelScale = 1;
+    // The scale asked for, applied with the next frame drawn (applyPending): the CSS scale and
+    // the part of the buffer drawn must change in the same frame, or the compositor shows the
+    // last frame's full-size picture magnified (a platen's corner) or a small one in a corner
+    // (issue 31: 6 of 14 frames of a crush on a phone).
+    this.wantedScale = 1;
   }
 
   /** Reads the box's content size (CSS pixels). */
@@ -41,9 +46,15 @@ export class Surface {
     this.applyPixelScale();
   }
 
+  /** Asks for pixel scale `s` from the next frame on (www/frame.js applies it as it draws). */
   setPixelScale(s) {
-    if (s === this.pixelScale) return;
-    this.pixelScale = s;
+    this.wantedScale = s;
+  }
+
+  /** Applies the scale asked for, in the frame that draws with it. */
+  applyPending() {
+    if (this.wantedScale === this.pixelScale) return;
+    this.pixelScale = this.wantedScale;
     this.applyPixelScale();
   }
 

@@ -73,9 +73,14 @@ function attachExports(app) {
   showKept();
 }
 
-/** Reset: back to the link as opened (state, pin, contrast, explanation; the crush rewound). */
+/** Reset: back to the link as opened (state, pin, contrast, explanation; the crush rewound). A
+ * page opened from a link also offers its start page, the lab without the link's settings (not
+ * in a frame, whose link is the course author's). */
 function attachReset(app, { play, batch, pin, contrast, explain }) {
   const { initial } = app.keys;
+  const start = $('start-page');
+  start.href = location.pathname;
+  start.hidden = !location.search || app.keys.embed;
   $('reset-button').addEventListener('click', () => {
     play.rewind();
     batch.reset();

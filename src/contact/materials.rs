@@ -66,6 +66,17 @@ impl Shape {
         matches!(self, Shape::Capsule | Shape::Oval)
     }
 
+    /// Of a pair of per-shape texts (a label, an axis), the one this shape takes: a sphere and a
+    /// biconvex tablet (whose crowns a sphere law loads) the first, the flat-faced tablets (the
+    /// cylinder, capsule and oval) the second. The one rule of every per-shape text: its English
+    /// and its catalogue id (`…sphere`, `…cylinder`) follow it alike.
+    pub fn pick<T>(self, pair: (T, T)) -> T {
+        match self {
+            Shape::Sphere | Shape::Biconvex => pair.0,
+            Shape::Cylinder | Shape::Capsule | Shape::Oval => pair.1,
+        }
+    }
+
     /// A tablet that stands on its edge: the diametral test applies (round or elongated).
     pub fn stands_on_edge(self) -> bool {
         self.is_round_tablet() || self.is_elongated()

@@ -22,6 +22,9 @@ use super::diametral::Tablet;
 
 /// The largest batch the page tests.
 pub const MAX_BATCH: usize = 50;
+/// The tablets of a batch the page tests when none is set: Ph. Eur. 2.9.8's 10 (USP <1217> asks
+/// at least 6).
+pub const PHARMACOPOEIA_BATCH: usize = 10;
 
 /// Strength of tablet `i` (1-based; 0 = the nominal tablet, σ_0 itself), in MPa. `None` when the
 /// Weibull parameters are not positive and finite.

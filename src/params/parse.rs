@@ -13,6 +13,14 @@ use super::shell_keys::SHELL_KEYS;
 use super::table::{spec, Kind, Spec, Value, CUSTOM, PARAMS};
 use super::{Notice, Params};
 
+/// The most unknown keys a notice names.
+const MAX_UNKNOWN_NAMED: usize = 8;
+
+/// A value that a bound's last bit moved (a limit computed again for a new material, or a
+/// force written at the old one): within this relative distance of the bound, it is the bound,
+/// without a notice (issue 31: "F = 0.250638 N is outside 0 N … 0.2506 N").
+const BOUND_SLACK: f64 = 1e-12;
+
 /// Parses key/value pairs into validated params. Later pairs win over earlier ones; a preset
 /// supplies the material, explicit values override it; every value not used as given is noticed.
 pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
@@ -59,13 +67,23 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
                     }
                 }
             }
-            None if SHELL_KEYS.iter().any(|s| s.key == k) => {}
+            None if SHELL_KEYS.iter().any(|s| s.key == k) => {
+                notices.extend(check_shell_key(k, v));
+            }
             None if unknown.contains(&k.as_str()) => {}
             None => unknown.push(k),
         }
     }
     if !unknown.is_empty() {
-        let names: Vec<String> = unknown.iter().map(|k| shorten(k)).collect();
+        // At most a few names, each short: a link of a thousand keys is one line, not a page.
+        let mut names: Vec<String> = unknown
+            .iter()
+            .take(MAX_UNKNOWN_NAMED)
+            .map(|k| shorten(k))
+            .collect();
+        if unknown.len() > MAX_UNKNOWN_NAMED {
+            names.push(format!("… ({} in all)", unknown.len()));
+        }
         notices.push(Notice::new(
             names.join(", "),
             NoticeCode::UnknownKeys,
@@ -202,7 +220,7 @@ fn parse_value(
     }
 }
 
-fn parse_toggle(text: &str) -> Option<bool> {
+pub(super) fn parse_toggle(text: &str) -> Option<bool> {
     match text {
         "1" | "true" | "on" | "yes" => Some(true),
         "0" | "false" | "off" | "no" => Some(false),
@@ -278,7 +296,14 @@ fn parse_number_in(
             fallback
         }
         Typed::Number(v) if v.is_finite() => {
-            if v < min || v > max {
+            // -0 is 0 (a link writes it back as 0).
+            let v = v + 0.0;
+            let slack = |bound: f64| BOUND_SLACK * bound.abs().max(f64::MIN_POSITIVE);
+            if v > max && v - max <= slack(max) {
+                max
+            } else if v < min && min - v <= slack(min) {
+                min
+            } else if v < min || v > max {
                 let c = v.clamp(min, max);
                 notices.push(Notice::new(
                     key,
@@ -348,4 +373,70 @@ pub(super) fn shorten(s: &str) -> String {
         out.push(c);
     }
     out
+}
+
+/// The keys that are on or off (the shell reads `1`, `true`, `on`, `yes` as on, as the parser
+/// reads a toggle parameter).
+const TOGGLES: [&str; 4] = ["embed", "explain", "contrast", "adv"];
+
+/// The notices of a shell key's value the page reads other than as written (issue 31: a link's
+/// `embed=maybe` was read as off without a word; an `origin=` entry that is no origin, or an
+/// empty list, shut the message API for every page silently).
+pub(super) fn check_shell_key(key: &str, value: &str) -> Vec<Notice> {
+    let v = value.trim();
+    let text = |s: &str| Arg::text(shorten(s));
+    if TOGGLES.contains(&key) && parse_toggle(v).is_none() {
+        let used = if key == "contrast" {
+            "the system's"
+        } else {
+            "0"
+        };
+        return vec![Notice::new(
+            key,
+            NoticeCode::NotToggle,
+            vec![
+                ("key", Arg::text(key)),
+                ("given", text(v)),
+                ("used", Arg::text(used)),
+            ],
+        )];
+    }
+    if key != "origin" {
+        return Vec::new();
+    }
+    let entries: Vec<&str> = v
+        .split(',')
+        .map(str::trim)
+        .filter(|e| !e.is_empty())
+        .collect();
+    if entries.is_empty() {
+        return vec![Notice::new("origin", NoticeCode::OriginEmpty, Vec::new())];
+    }
+    entries
+        .into_iter()
+        .filter(|e| *e != "*" && !is_origin(e))
+        .take(4)
+        .map(|e| {
+            Notice::new(
+                "origin",
+                NoticeCode::OriginNotOrigin,
+                vec![("given", text(e))],
+            )
+        })
+        .collect()
+}
+
+/// `http(s)://host[:port]`, with nothing after the host but a `/`.
+fn is_origin(entry: &str) -> bool {
+    let Some(rest) = entry
+        .strip_prefix("https://")
+        .or_else(|| entry.strip_prefix("http://"))
+    else {
+        return false;
+    };
+    let host = rest.strip_suffix('/').unwrap_or(rest);
+    !host.is_empty()
+        && host
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-.:[]".contains(c))
 }

@@ -1,5 +1,6 @@
 //! The shell's own link keys: page state in the link that is not simulation state. The parser
-//! passes them over without a notice; the shell reads them from this list.
+//! passes them over, saying only what it reads other than as written (`parse::check_shell_key`);
+//! the shell reads them from this list.
 
 /// The link key of a kept batch of the breaking-force test (issue 23; its text:
 /// [`super::parse_keep`]).

@@ -157,10 +157,19 @@ impl Spec {
     }
 
     /// The value as the query encodes it. Numbers use Rust's shortest round-trip formatting,
-    /// so decoding the query gives back exactly the same `f64`.
+    /// so decoding the query gives back exactly the same `f64`; in exponent form where the plain
+    /// one would be long (`1e-320`, not 322 characters).
     pub fn text(&self, p: &Params) -> String {
         match self.get(p) {
-            Value::Number(x) => x.to_string(),
+            Value::Number(x) => {
+                let plain = x.to_string();
+                let exp = format!("{x:e}");
+                if plain.len() > 20 && exp.len() < plain.len() {
+                    exp
+                } else {
+                    plain
+                }
+            }
             Value::Choice(id) => id.to_string(),
             Value::Toggle(b) => if b { "1" } else { "0" }.to_string(),
         }

@@ -144,12 +144,7 @@ impl OutputSpec {
     }
 
     pub fn label(&self, shape: Shape) -> &'static str {
-        match shape {
-            Shape::Sphere | Shape::Biconvex => self.label.0,
-            // A capsule or oval is a flat-or-domed tablet like the cylinder (only ever loaded
-            // diametrally, where the diametral labels replace these).
-            Shape::Cylinder | Shape::Capsule | Shape::Oval => self.label.1,
-        }
+        shape.pick(self.label)
     }
 
     /// The label for a shape in a test: the diametral one where there is one.
@@ -352,9 +347,17 @@ pub const OUTPUTS: &[OutputSpec] = &[
     OutputSpec {
         essential: true,
         spoken: Spoken::Label { unless: None },
-        ..row("regime", Unit::None, "Regime", |s| Out::Text {
-            id: s.regime.id(),
-            label: regime_label(s.regime),
+        // No contact law covers an elongated tablet: it has no regime to say (issue 31: a
+        // capsule read "Regime: elastic").
+        ..row("regime", Unit::None, "Regime", |s| {
+            if WITH_CONTACT.contains(&s.shape) {
+                Out::Text {
+                    id: s.regime.id(),
+                    label: regime_label(s.regime),
+                }
+            } else {
+                Out::Missing
+            }
         })
     },
     OutputSpec {
@@ -410,7 +413,7 @@ pub const OUTPUTS: &[OutputSpec] = &[
         ..row(
             "tensile_stress",
             Unit::Mpa,
-            "Tensile stress σ_t at the centre",
+            "Tensile stress σ_x at the centre",
             |s| Out::maybe(s.tensile_stress_mpa),
         )
     }),

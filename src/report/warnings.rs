@@ -83,12 +83,17 @@ impl ValidityWarning {
             ValidityWarning::PaperYieldJump => &["yield_force_n", "plastic_onset_force_n"],
             ValidityWarning::CylinderLargeStroke { .. } => &["displacement_mm"],
             ValidityWarning::CylinderSignChange { .. } => &["displacement_mm"],
-            ValidityWarning::DiametralWideContact { .. }
-            | ValidityWarning::DiametralPlasticContact { .. } => &[
+            ValidityWarning::DiametralWideContact { .. } => &[
                 "tensile_stress_mpa",
                 "breaking_force_n",
                 "contact_radius_mm",
             ],
+            // The elastic line contact's width and approach: the test's result, F_b and
+            // 2F/(πDt), is the pharmacopoeia's formula whatever the contact does (issue 31: the
+            // default test flagged its own result from 55 N).
+            ValidityWarning::DiametralPlasticContact { .. } => {
+                &["contact_radius_mm", "displacement_mm"]
+            }
             ValidityWarning::PittOutsideFit { .. } => &["tensile_stress_mpa", "breaking_force_n"],
             ValidityWarning::CrownAsSphere { .. } => &["cup_radius_mm"],
             ValidityWarning::CrownBeyondDome { .. } => &["contact_radius_mm", "displacement_mm"],

@@ -50,6 +50,38 @@ impl Text {
     }
 }
 
+/// A point marked on the first chart: its force (N) and displacement (mm), and its label.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Mark {
+    pub force_n: f64,
+    pub displacement_mm: f64,
+    pub label: Option<Text>,
+}
+
+/// The yield point's marks ([`Applies::yield_marks`]).
+fn yield_marks(state: &State, c: &Catalogue) -> Vec<Mark> {
+    let (Some(fy), Some(wy)) = (state.yield_force_n, state.yield_displacement_mm) else {
+        return Vec::new();
+    };
+    let label = Text::new(c, "ui.chart_yield", vec![("force", quantity(fy, Unit::N))]);
+    let mut marks = vec![Mark {
+        force_n: fy,
+        displacement_mm: wy,
+        label: Some(label),
+    }];
+    if let Some(onset) = state
+        .plastic_onset_force_n
+        .filter(|f| *f > fy * (1.0 + 1e-9))
+    {
+        marks.push(Mark {
+            force_n: onset,
+            displacement_mm: wy,
+            label: None,
+        });
+    }
+    marks
+}
+
 /// Why a control does not apply to a state.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -116,6 +148,10 @@ pub struct Applies {
     /// Which tablet of the batch is under the platens and its strength, where one is (`tablet`
     /// > 0): a break then happens at that tablet's strength, not the slider's σ₀.
     pub batch_tablet: Option<Text>,
+    /// The yield point's marks on the first chart (force–displacement): the yield force, and
+    /// the plastic onset where it is another force (the printed Eq. 5's √2 jump); the first
+    /// labelled. None where a law has no yield point, or the link hides it.
+    pub yield_marks: Vec<Mark>,
     /// The explanation's sections (`data-topic`) that this state shows, in the page's order.
     pub topics: Vec<&'static str>,
     /// The controls that do not apply, by key, and why.
@@ -162,6 +198,7 @@ impl Serialize for AppliesSince<'_> {
             model_line,
             energy_line,
             batch_tablet,
+            yield_marks,
             topics,
             not_used,
             screens
@@ -467,6 +504,7 @@ pub fn applies(params: &Params, state: &State, catalogue: &Catalogue) -> Applies
         model_line: model_line(state, catalogue),
         energy_line: energy_line(params, state, catalogue),
         batch_tablet: batch_tablet(params, state, catalogue),
+        yield_marks: yield_marks(state, catalogue),
         topics: topics(state),
         not_used: not_used_rows(params),
         screens: super::screens::screens_view(params),

@@ -44,10 +44,7 @@ pub fn charts_in<'a>(
 ) -> Vec<ChartView<'a>> {
     let tr = |id: &str, english: &'static str| -> &'a str { catalogue.get(id, english) };
     let diametral = test == LoadTest::Diametral && shape.stands_on_edge();
-    let pick = |pair: (&'static str, &'static str)| match shape {
-        Shape::Sphere | Shape::Biconvex => pair.0,
-        Shape::Cylinder | Shape::Capsule | Shape::Oval => pair.1,
-    };
+    let pick = |pair: (&'static str, &'static str)| shape.pick(pair);
     CHARTS
         .iter()
         .map(|c| ChartView {

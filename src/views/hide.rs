@@ -167,6 +167,15 @@ impl Hide {
         self.param(key)
     }
 
+    /// What a pinned curve or a kept batch is ([`crate::views::applies::material`]) as a page
+    /// that hides this says it: a custom material is named by its E, `?` where any parameter is
+    /// hidden (the one rule of the state's pin, the kept batch and the batch CSV).
+    pub fn mask_material(&self, material: &mut crate::views::applies::Text) {
+        if !self.params.is_empty() {
+            material.args = Hide::mask_args(&material.args);
+        }
+    }
+
     /// `args` with every number said as [`HIDDEN_NUMBER`] (texts stay: ids and keys).
     pub fn mask_args(args: &Args) -> Args {
         Args(

@@ -41,9 +41,7 @@ impl<'h> KeptView<'h> {
         match batch_of(&params) {
             Some(batch) => {
                 let mut material = material(&params, catalogue);
-                if !hide.params.is_empty() {
-                    material.args = Hide::mask_args(&material.args);
-                }
+                hide.mask_material(&mut material);
                 KeptView {
                     query: Some(kept_query(&params)),
                     material: Some(material),

@@ -171,6 +171,8 @@ pub struct Schema<'a> {
     pub outputs: Vec<OutputRow<'a>>,
     /// The task screens, in the tab bar's order.
     pub screens: Vec<ScreenRow<'a>>,
+    /// The tablets "Test a batch" crushes when the link sets none.
+    pub batch_default: usize,
 }
 
 fn section_id(s: Section) -> &'static str {
@@ -231,5 +233,6 @@ pub fn schema<'a>(catalogue: &'a Catalogue) -> Schema<'a> {
                 choices: s.choices(),
             })
             .collect(),
+        batch_default: crate::contact::PHARMACOPOEIA_BATCH,
     }
 }

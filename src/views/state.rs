@@ -132,9 +132,10 @@ impl<'a> StateView<'a> {
         self.spoken
             .retain(|p| !matches!(p, SpokenPart::Number { key, .. } if hide.output(key)));
         self.outputs.2 = hide;
-        if !hide.params.is_empty() {
-            // The pinned curve's name says a custom material's E.
-            self.ui.now.pin.args = Hide::mask_args(&self.ui.now.pin.args);
+        hide.mask_material(&mut self.ui.now.pin);
+        // A hidden yield point draws no mark: its place on the force axis would say it.
+        if hide.output("yield_force_n") || hide.output("yield_displacement_mm") {
+            self.ui.now.yield_marks.clear();
         }
         hide.mask_text(&mut self.ui.now.play.end);
         for line in [&mut self.ui.now.energy_line, &mut self.ui.now.batch_tablet]
@@ -190,6 +191,7 @@ impl<'a> StateView<'a> {
         // The unloading sentence is the params' tablet's (no law unloads the file's shape).
         self.ui.now.energy_line = None;
         self.ui.now.batch_tablet = None;
+        self.ui.now.yield_marks.clear();
         // The law's line would name the params' tablet, which is not the one shown.
         self.ui.now.model_line =
             super::applies::Text::new(catalogue, "ui.import_model_line", vec![]);

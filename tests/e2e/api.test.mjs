@@ -96,3 +96,27 @@ test('a malformed value in setParams keeps the current material value', async ()
     await context.close();
   }
 });
+
+test('a call that throws leaves the lab working: a throwing getter, a proxy\'s trap, a view that throws (issue 31)', async () => {
+  const { page, errors, context } = await open(env, '?preset=kostrolith-sphere&F=3');
+  const r = await page.evaluate(() => {
+    const sim = window.tabletSim;
+    const getter = sim.setParams({ get F() { throw new Error('boom'); } });
+    const trap = sim.setParams(new Proxy({}, { ownKeys() { throw new Error('trap'); } }));
+    // A view of the teaching layer that throws on a change: the others and the next change go on.
+    window.__tabletSimApp.onShown(() => { throw new Error('a broken view'); });
+    const after = sim.setParams({ F: 2 });
+    return {
+      getter: getter.notices.map(n => n.code), trap: trap.notices.map(n => n.code),
+      F: after.params.F, again: sim.setParams({ F: 2.5 }).params.F,
+    };
+  });
+  assert.deepEqual(r.getter, ['update_unreadable']);
+  assert.deepEqual(r.trap, ['update_unreadable']);
+  assert.equal(r.F, 2);
+  assert.equal(r.again, 2.5, 'the lab is not left borrowed');
+  assert.equal(await page.evaluate(() => document.getElementById('out-force_n')?.dataset.value ?? window.tabletSim.getState().outputs.force_n), 2.5);
+  // The broken view said so on the console; nothing else failed.
+  assert.ok(errors.every(e => /a broken view/.test(e)), errors.join('\n'));
+  await context.close();
+});

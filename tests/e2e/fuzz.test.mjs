@@ -29,7 +29,8 @@ function rng(seed) {
   return { next, int, pick: xs => xs[int(xs.length)], chance: p => next() < p };
 }
 
-const JUNK = ['<b class=fuzz>b</b>', '', ' ', 'abc', '1e', '--1', '0x10', '<img src=x onerror=alert(1)>', '"><script>alert(1)</script>', '%', '&', '=', '∞', '١٢', 'x'.repeat(10000), '9'.repeat(400), 'NaN', 'Infinity', '-0', '1,5'];
+const JUNK = ['<b class=fuzz>b</b>', '', ' ', 'abc', '1e', '--1', '0x10', '<img src=x onerror=alert(1)>', '"><script>alert(1)</script>', '%', '&', '=', '∞', '١٢', 'x'.repeat(10000), '9'.repeat(400), 'NaN', 'Infinity', '1,5,0', '0,0,1'];
+// (Not junk, so not here: '-0' is 0 and '1,5' is 1.5, read so in every language: issue 31.)
 const SPECIAL = [NaN, Infinity, -Infinity, -0, 0, Number.MAX_VALUE, -Number.MAX_VALUE, Number.MIN_VALUE, 1e308, -1e308, 1e-320];
 
 /** A random number of any magnitude and sign. */

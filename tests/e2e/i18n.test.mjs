@@ -49,7 +49,7 @@ test('lang=de: German labels and page, 0,05806 in readouts, ticks, sentence and 
   assert.equal(await page.$eval('html', e => e.lang), 'de');
   assert.equal(await labelOf(page, 'E'), 'Elastizitätsmodul E (MPa)');
   assert.equal(await labelOf(page, 'nu'), 'Querkontraktionszahl (Poissonzahl) γ');
-  assert.equal(await labelOf(page, 'sy'), 'Fließgrenze s_y (MPa)');
+  assert.equal(await labelOf(page, 'sy'), 'Fließspannung s_y (MPa)');
   assert.equal(await text(page, '.group-load legend'), 'Belastung');
   assert.equal(await text(page, '#copy-link'), 'Link kopieren');
   assert.equal(await text(page, '#help-title'), 'Tastaturhilfe');

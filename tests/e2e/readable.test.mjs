@@ -77,7 +77,7 @@ test('the Kostrolith sphere\'s charts span a few times its yield, the yield mark
   // In German, with a decimal comma.
   const de = await open(env, '?preset=kostrolith-sphere&lang=de', { context });
   await de.page.waitForFunction(() => /,/.test(document.getElementById('chart-displacement').dataset.yieldLabel ?? ''), null, { timeout: 10000 });
-  assert.match(await de.page.$eval('#chart-displacement', c => c.dataset.yieldLabel), /^Fließgrenze \d,\d+ N$/);
+  assert.match(await de.page.$eval('#chart-displacement', c => c.dataset.yieldLabel), /^Fließbeginn \d,\d+ N$/);
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -91,14 +91,27 @@ test('the breaking test\'s charts end at F_b, its line labelled with its value',
   assert.ok(s.outputs.force_max_n > fb && s.outputs.force_max_n <= 1.9 * fb, `slider to ${s.outputs.force_max_n} N`);
   assert.equal(s.outputs.regime, s.outputs.warnings.some(w => w.id === 'diametral-plastic-contact') ? 'elastic-plastic' : 'elastic');
   await page.locator('.charts').screenshot({ path: join(ARTIFACTS, 'readable-mcc-diametral-charts.png') });
-  // A force typed past the limit: the field and the notice show rounded numbers, the link the exact one.
+  // Its largest force is twice F_b rounded up to a readable number (issue 31: no more of F_b's
+  // digits than the slider says).
+  assert.ok(s.outputs.force_limit_n >= 2 * fb && s.outputs.force_limit_n < 3 * fb, `limit ${s.outputs.force_limit_n}`);
+  assert.ok(String(s.outputs.force_limit_n).length <= 4, String(s.outputs.force_limit_n));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a force typed past a limit of many digits: the field and its notice show rounded numbers, the link the exact one', async () => {
+  const { page, errors, context } = await open(env, '?preset=kostrolith-sphere');
+  const s = await getState(page);
+  assert.ok(String(s.outputs.force_limit_n).length > 8, 'the limit has more digits than the field shows');
   await page.fill('#param-F-field', '500');
   await page.press('#param-F-field', 'Enter');
   await page.waitForFunction(l => window.tabletSim.getState().params.F === l, s.outputs.force_limit_n);
   assert.equal(await page.inputValue('#param-F-field'), String(Number(s.outputs.force_limit_n.toPrecision(6))));
-  assert.ok(String(s.outputs.force_limit_n).length > 8, 'the limit has more digits than the field shows');
-  const notice = await page.textContent('#notices');
+  // Said under the field it was typed into (issue 31).
+  const notice = await page.textContent('#param-F-understood');
+  assert.match(notice, /outside/, notice);
   assert.doesNotMatch(notice, /\d\.\d{7,}/, notice);
+  await page.waitForFunction(() => !document.body.dataset.urlPending);
   assert.match(await page.evaluate(() => location.search), new RegExp(`F=${String(s.outputs.force_limit_n).replace('.', '\\.')}`));
   assert.deepEqual(errors, []);
   await context.close();

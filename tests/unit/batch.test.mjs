@@ -2,7 +2,7 @@
 // tablet's breaking force is the core's: src/session/drive.rs).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { batchRows, batchSize, summaryText, DEFAULT_BATCH } from '../../www/teach/batch.js';
+import { batchRows, batchSize, summaryText } from '../../www/teach/batch.js';
 import { loadCatalogue } from '../../www/i18n.js';
 
 // The English page's texts, as an English page loads them (www/i18n/en.js is loaded on demand).
@@ -21,7 +21,6 @@ test('rows list tablet number, force and tensile strength, the first `count` onl
   ]);
   assert.equal(batchRows(BATCH, 2).length, 2);
   assert.deepEqual(batchRows(null), []);
-  assert.equal(DEFAULT_BATCH, 10);
   // A column the link hides comes empty from the core: its cells are null, the rows still there.
   const hidden = { ...BATCH, forces_n: [], mean_n: null, min_n: null, max_n: null, count: 3 };
   assert.equal(batchSize(hidden), 3);

@@ -76,10 +76,12 @@ test('templates: {name}s filled from objects or pairs, unknown ones kept; the ca
     'a code the catalogue lacks: the English message');
 });
 
-test('the yield marker carries its force, in the page\'s language and decimal mark', async () => {
-  const { yieldLabel } = await import('../../www/charts.js');
-  assert.equal(yieldLabel(1.14504), 'yield 1.145 N');
-  setLanguage('de', { 'ui.chart_yield': 'Fließgrenze {force}' });
+test('the yield marks are the state\'s, the first labelled in the page\'s decimal mark', async () => {
+  const { yieldMarks } = await import('../../www/charts.js');
+  const label = { id: 'ui.chart_yield', template: 'Fließbeginn {force}', args: { force: { number: 1.14504, unit: 'N' } } };
+  const state = { ui: { yield_marks: [{ force_n: 1.14504, displacement_mm: 0.01, label }, { force_n: 1.6, displacement_mm: 0.01, label: null }] } };
   setDecimalMark(',');
-  assert.equal(yieldLabel(1.14504), 'Fließgrenze 1,145 N');
+  const marks = yieldMarks(state);
+  assert.deepEqual(marks.map(m => [m.x, m.label]), [[1.14504, 'Fließbeginn 1,145 N'], [1.6, undefined]]);
+  assert.deepEqual(yieldMarks({ ui: {} }), [], 'none where the state has none');
 });

@@ -3,16 +3,23 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { parseShellKeys, ShellKeys } from '../../www/shellkeys.js';
 
-test('parsing: only "1" turns embed and explain on; contrast has three states; pin is a query', () => {
+test('parsing: toggles read as the core reads them (1, true, on, yes); contrast has three states; pin is a query', () => {
   assert.deepEqual(parseShellKeys(''), { embed: false, explain: false, contrast: null, pin: null, keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false });
   assert.deepEqual(parseShellKeys('?embed=1&explain=1&contrast=1&pin=preset%3Dmcc%26F%3D5'),
     { embed: true, explain: true, contrast: true, pin: 'preset=mcc&F=5', keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false });
+  // What a link plainly means (issue 31: embed=true was read as off without a word).
   assert.deepEqual(parseShellKeys('?embed=true&explain=yes&contrast=0&pin='),
-    { embed: false, explain: false, contrast: false, pin: null, keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false });
-  assert.equal(parseShellKeys('contrast=2').contrast, false, 'any other value is off');
+    { embed: true, explain: true, contrast: false, pin: null, keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false });
+  assert.equal(parseShellKeys('contrast=2').contrast, null, 'any other value is as none (the core says so): the system decides');
+  assert.equal(parseShellKeys('embed=maybe').embed, false);
   assert.equal(parseShellKeys('screen=lab&adv=1').screen, 'lab');
   assert.equal(parseShellKeys('screen=lab&adv=1').adv, true);
-  assert.equal(parseShellKeys('adv=yes').adv, false, 'only "1" opens Advanced');
+  assert.equal(parseShellKeys('adv=yes').adv, true);
+  assert.equal(parseShellKeys('adv=2').adv, false);
+  // Lists are bounded as the core's: 64 names of 40 characters.
+  const long = parseShellKeys(`show=${'x'.repeat(100000)},${Array.from({ length: 100 }, (_, i) => `p${i}`).join(',')}`).show;
+  assert.equal(long.length, 64);
+  assert.equal(long[0].length, 40);
 });
 
 test('the link part: embed first, then the keys in the order first set, encoded', () => {

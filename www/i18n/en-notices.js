@@ -4,6 +4,8 @@
 export const EN_NOTICES = {
   'notice.screen_unknown': "screen: \"{given}\" is no screen ({screens}); opened on {used}",
   'notice.screen_sets_test': "screen: \"{given}\" sets the test itself; the link's test={test} was not used",
+  'notice.fragment_ignored': "The link's part after # is not read (#{fragment}): the lab's state goes after the ?",
+  'notice.keep_not_shown': 'keep= holds a kept batch of the breaking test, shown on its screen: this state is not a breaking test',
   'notice.show_unknown': 'show: unknown panel "{name}" ignored (panels: {panels})',
   'notice.lang_unknown': 'lang = "{given}" is not a language of this page ({languages}); it is shown in English',
   'notice.lang_failed': 'The texts of {language} could not be loaded ({error}); the page is shown in English',

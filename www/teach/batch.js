@@ -54,8 +54,6 @@ const TEXT = {
   get untested() { return t('ui.batch_untested'); },
 };
 
-/** Tablets in a batch when the link has none (Ph. Eur. 2.9.8 tests 10). */
-export const DEFAULT_BATCH = 10;
 /** Seconds of one tablet's ramp at 1×, and the pause on the broken tablet: a batch of 10 in
  * 4.7 s (issue 23 asks for at most ~6 s; it took 22 s with 1.6 s and 0.5 s). */
 const RAMP_SECONDS = 0.35;
@@ -110,11 +108,12 @@ function buildColumn(id, cols) {
   return { box, caption, tbody, summary, plot, figure: chart, chartCaption, chart: null, chartKey: '' };
 }
 
-// The panel's elements, made once into #batch (index.html holds the empty section).
-function buildPanel(box, cols) {
+// The panel's elements, made once into #batch (index.html holds the empty section); `n` the
+// tablets of a batch when the link sets none.
+function buildPanel(box, cols, n) {
   const title = el('h2', { id: 'batch-title' }, TEXT.title);
   const standard = el('p', { class: 'batch-standard' }, TEXT.standard);
-  const button = el('button', { type: 'button', id: 'batch-run' }, TEXT.run(DEFAULT_BATCH));
+  const button = el('button', { type: 'button', id: 'batch-run' }, TEXT.run(n));
   const all = el('button', { type: 'button', id: 'batch-all' }, TEXT.testAll);
   const keep = el('button', { type: 'button', id: 'batch-keep', disabled: '' }, TEXT.keep);
   const clear = el('button', { type: 'button', id: 'batch-clear-kept', hidden: '' }, TEXT.clearKept);
@@ -139,7 +138,9 @@ export function createBatch(app) {
   const force = rowOf(app.schema, 'breaking_force_n');
   const tensile = rowOf(app.schema, 'tensile_stress_mpa');
   const colOf = r => (r.unit ? `${r.label} (${r.unit})` : r.label);
-  const ui = buildPanel(box, [colOf(force), colOf({ ...tensile, label: TEXT.tensileColumn })]);
+  // Tablets in a batch when the link has none: the core's (Ph. Eur. 2.9.8 tests 10).
+  const DEFAULT_BATCH = app.schema.batch_default;
+  const ui = buildPanel(box, [colOf(force), colOf({ ...tensile, label: TEXT.tensileColumn })], DEFAULT_BATCH);
   // What the link hides (hide=): a hidden quantity's cells say "hidden", its summary sentence
   // goes, and hidden forces take the strip chart (its points are the forces) with them.
   const hidden = { force: app.outputHidden('breaking_force_n'), tensile: app.outputHidden('tensile_stress_mpa') };
