@@ -80,18 +80,22 @@ const rels = attrs => (attrs.get('rel') || '').toLowerCase().split(/\s+/);
 /** The wasm an inline script compiles early (`compileStreaming(fetch('…wasm'))`), if any. */
 const wasmOf = body => body.match(/["'`]([^"'`]+\.wasm)["'`]/)?.[1];
 
-async function bundleJs(entry, format) {
+// The metafile names its inputs relative to `absWorkingDir`: the page's own root, so that they
+// read as the site's paths wherever the checkout is (issue 35: with the project's root there, a
+// page packed from a temporary folder named its files from the project, which only agreed when
+// both sat two folders below /).
+async function bundleJs(entry, format, root) {
   const r = await build({
     entryPoints: [entry], bundle: true, splitting: false, format, write: false, minify: true,
-    metafile: true, charset: 'utf8', legalComments: 'eof', logLevel: 'warning', absWorkingDir: ROOT,
+    metafile: true, charset: 'utf8', legalComments: 'eof', logLevel: 'warning', absWorkingDir: root,
   });
   return { code: r.outputFiles[0].text, inputs: Object.keys(r.metafile.inputs) };
 }
 
-async function bundleCss(entry) {
+async function bundleCss(entry, root) {
   const r = await build({
     entryPoints: [entry], bundle: true, write: false, minify: true, metafile: true, charset: 'utf8',
-    logLevel: 'warning', absWorkingDir: ROOT, outdir: 'out',
+    logLevel: 'warning', absWorkingDir: root, outdir: 'out',
     loader: { '.png': 'dataurl', '.jpg': 'dataurl', '.gif': 'dataurl', '.svg': 'dataurl', '.webp': 'dataurl', '.woff': 'dataurl', '.woff2': 'dataurl' },
   });
   return { code: r.outputFiles.find(f => f.path.endsWith('.css')).text, inputs: Object.keys(r.metafile.inputs) };
@@ -167,7 +171,7 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist'), quiet =
       needed.add(rel(href));
       if (r.includes('stylesheet')) {
         if (!existsSync(join(root, href))) { problems.push(`index.html: stylesheet ${href} is missing`); continue; }
-        const { code, inputs } = await bundleCss(join(root, href));
+        const { code, inputs } = await bundleCss(join(root, href), root);
         inputs.forEach(i => needed.add(rel(i)));
         const media = t.attrs.get('media');
         replacements.push([t.match, `${tagWith('style', media ? [['media', media]] : [])}${inlineSafe(code.trim(), 'style')}</style>`]);
@@ -188,7 +192,7 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist'), quiet =
           problems.push(`index.html: classic script ${src} with defer/async cannot be inlined as is`);
           continue;
         }
-        const { code, inputs } = await bundleJs(join(root, src), module ? 'esm' : 'iife');
+        const { code, inputs } = await bundleJs(join(root, src), module ? 'esm' : 'iife', root);
         inputs.forEach(i => needed.add(rel(i)));
         const attrs = [...t.attrs].filter(([k]) => !['src', 'integrity', 'crossorigin', 'async', 'defer'].includes(k));
         replacements.push([t.match, `${tagWith('script', attrs)}${inlineSafe(code.trim(), 'script')}</script>`]);
