@@ -244,6 +244,8 @@ pub const UI_TEXTS: &[(&str, &str)] = &[
          characteristic strength σ₀ is {ts}).",
     ),
     ("ui.chart_yield", "yield {force}"),
+    ("ui.explain_broken_at", "broken at {force}"),
+    ("ui.explain_broken", "broken"),
     ("ui.pin_preset", "{preset}"),
     ("ui.pin_custom", "custom {shape}, E {E} MPa"),
     ("ui.pin_law_sphere", "{convention}"),

@@ -6,6 +6,7 @@
 pub mod applies;
 pub mod charts;
 pub mod curves;
+pub mod explain;
 pub mod hide;
 pub mod kept;
 pub mod lists;

@@ -294,6 +294,18 @@ impl Lab {
         self.changed()
     }
 
+    /// The explanation's current values (`[{ x, text }]`, [`crate::views::explain`]): the page
+    /// asks while the explanation is open.
+    #[wasm_bindgen(js_name = explainValues)]
+    pub fn explain_values(&self) -> Result<JsValue, JsError> {
+        let s = &self.session;
+        to_js(&crate::views::explain::explain_values(
+            s.state(),
+            &self.catalogue,
+            s.hide(),
+        ))
+    }
+
     /// What the link's `lock=` and `hide=` keep the page from doing ([`GuardView`]).
     pub fn guard(&self) -> Result<JsValue, JsError> {
         let s = &self.session;

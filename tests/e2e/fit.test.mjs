@@ -29,7 +29,9 @@ test('no state scrolls sideways at 390, 800 or 1400 px', async () => {
     // A readout with a flag after its value (found by the fuzzer: 449 px wide at 390 px).
     '?shape=biconvex&r=1.7459524931413684&h=3&F=424.428',
     // A notice quoting a long run of digits (found by the fuzzer in WebKit: 479 px at 390 px).
-    `?test=axial&sy=${'9'.repeat(400)}`];
+    `?test=axial&sy=${'9'.repeat(400)}`,
+    // The capsule's formula, explanation open (issue 31: 7 px sideways on a phone).
+    '?shape=capsule&explain=1', '?shape=oval&band=2&explain=1&lang=fr'];
   for (const width of WIDTHS) {
     const context = await env.browser.newContext({ viewport: { width, height: 844 } });
     for (const q of states) {

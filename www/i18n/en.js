@@ -74,7 +74,6 @@ export const EN = {
   'ui.not_applicable_test': 'not used in this test',
   'ui.breaking_force': 'breaking force',
   // The yield marker's label on the first chart: its force in the page's format.
-  'ui.explain_broken_at': 'broken at {force}',
   'ui.batch_title': 'Breaking-force test of a batch',
   'ui.batch_standard': 'As in Ph. Eur. 2.9.8 “Resistance to crushing of tablets”: 10 tablets, each in the same orientation, and the mean, minimum and maximum force; each tablet is loaded across its diameter until it breaks, as USP <1217> “Tablet breaking force” describes.',
   'ui.batch_run': 'Test {n} tablets',
