@@ -45,7 +45,7 @@ impl Arg {
         match self {
             Arg::Text(s) => s.clone(),
             Arg::Number(v) => notice_number(*v),
-            Arg::Fixed { number, decimals } => format!("{number:.*}", *decimals as usize),
+            Arg::Fixed { number, decimals } => format_fixed(*number, *decimals),
             Arg::Quantity { number, unit: "" } => notice_number(*number),
             Arg::Quantity { number, unit } => format!("{} {unit}", notice_number(*number)),
             Arg::Typed { typed, unit: "" } => typed_number(*typed),
@@ -182,29 +182,135 @@ pub fn decimal_digits(x: f64, digits: usize) -> f64 {
     parse_number(&format!("{x:.*e}", digits.max(1) - 1)).unwrap_or(x)
 }
 
+/// The one rule by which every number a user reads is written, on the page as in the API and
+/// the notices (issue 31; the page's `formatNumber` is this function): `digits` significant
+/// digits (1 to 6), shortest form unless `keep_zeros` (a table's column, whose numbers then all
+/// show one precision: 4.170 under 3.962); plain digits from 1e-4 up to 1e6 after rounding,
+/// exponent form outside (`1.5e-7`, `4.295e9`: written out, 4295000000 reads as 10 digits and
+/// 0.00000015 as 8 decimals); `0` for zero, `–` for no number. The mark is '.': the page puts
+/// its language's.
+pub fn format_number(v: f64, digits: u8, keep_zeros: bool) -> String {
+    if !v.is_finite() {
+        return "–".to_string();
+    }
+    if v == 0.0 {
+        return "0".to_string();
+    }
+    let digits = usize::from(digits.clamp(1, 6));
+    let rounded = round_half_up(v, digits);
+    let plain = (1e-4..1e6).contains(&rounded.abs());
+    match (plain, keep_zeros) {
+        (true, false) => format!("{rounded}"),
+        (true, true) => {
+            // The decimals that show `digits` figures: none from 10^(digits-1) on (12350).
+            let exponent = decimal_exponent(rounded);
+            let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
+            format!("{rounded:.decimals$}")
+        }
+        (false, false) => format!("{rounded:e}"),
+        (false, true) => format!("{rounded:.*e}", digits - 1),
+    }
+}
+
+/// `x` to `digits` significant decimal digits, a half rounded away from zero as one rounds by
+/// hand (the mean 103.25 N reads 103.3 N; `{:.3e}` would print 1.032e2). The digits after the
+/// kept ones are read to 20 places, exactly rounded: no double lies that close to a half
+/// without being one.
+fn round_half_up(x: f64, digits: usize) -> f64 {
+    let long = format!("{:.*e}", digits - 1 + 20, x.abs());
+    let Some((mantissa, exponent)) = long.split_once('e') else {
+        return x;
+    };
+    let Ok(mut exponent) = exponent.parse::<i32>() else {
+        return x;
+    };
+    let all: Vec<u8> = mantissa.bytes().filter(u8::is_ascii_digit).collect();
+    let mut kept = all[..digits].to_vec();
+    if all[digits] >= b'5' {
+        // Carry from the last kept digit; 9.99 → 10.0 moves the exponent.
+        let mut i = digits;
+        loop {
+            if i == 0 {
+                kept.insert(0, b'1');
+                kept.pop();
+                exponent += 1;
+                break;
+            }
+            i -= 1;
+            if kept[i] == b'9' {
+                kept[i] = b'0';
+            } else {
+                kept[i] += 1;
+                break;
+            }
+        }
+    }
+    let text = format!(
+        "{}.{}e{exponent}",
+        kept[0] as char,
+        std::str::from_utf8(&kept[1..]).unwrap_or("0")
+    );
+    parse_number(&text).map_or(x, |v| v.copysign(x))
+}
+
+/// The power of ten of `x`'s first digit, read from its decimal text (`log10` is off by one
+/// next to the powers of ten).
+fn decimal_exponent(x: f64) -> i32 {
+    let text = format!("{x:e}");
+    text.rsplit('e')
+        .next()
+        .and_then(|e| e.parse().ok())
+        .unwrap_or(0)
+}
+
+/// `decimals` digits after the mark (`20.2` %), by the same rule for every reader; `–` for no
+/// number, and no minus on a zero.
+pub fn format_fixed(v: f64, decimals: u8) -> String {
+    if !v.is_finite() {
+        return "–".to_string();
+    }
+    let decimals = usize::from(decimals.min(12));
+    // Read to 20 more places, then a half rounded away from zero (as round_half_up).
+    let long = format!("{:.*}", decimals + 20, v.abs());
+    let cut = long.len() - 20 - usize::from(decimals == 0);
+    let mut kept: Vec<u8> = long.as_bytes()[..cut].to_vec();
+    if long.as_bytes()[long.len() - 20] >= b'5' {
+        let mut i = kept.len();
+        loop {
+            if i == 0 {
+                kept.insert(0, b'1');
+                break;
+            }
+            i -= 1;
+            match kept[i] {
+                b'.' => {}
+                b'9' => kept[i] = b'0',
+                _ => {
+                    kept[i] += 1;
+                    break;
+                }
+            }
+        }
+    }
+    let text = String::from_utf8(kept).unwrap_or_default();
+    let zero = text.bytes().all(|b| b == b'0' || b == b'.');
+    if v < 0.0 && !zero {
+        format!("-{text}")
+    } else {
+        text
+    }
+}
+
 /// A number as a notice shows it: 4 significant digits (`113.1`, `4.295e9`), so that no
 /// sentence carries a limit's 17 digits; the params keep the exact value.
 pub fn notice_number(v: f64) -> String {
-    let rounded = decimal_digits(v, 4);
-    // Exponent form from 1e6 on: written out, 4295000000 would read as 10 digits.
-    if rounded.abs() >= 1e6 {
-        format!("{rounded:e}")
-    } else {
-        typed_number(rounded)
-    }
+    format_number(v, 4, false)
 }
 
 /// A number the user gave, echoed as given up to 6 significant digits (a link's 17-digit value
 /// would bury the sentence; `1.5` stays `1.5`), never 300 digits long.
 pub fn typed_number(v: f64) -> String {
-    let v = decimal_digits(v, 6);
-    let a = v.abs();
-    // Exponent form from 1e6 on, as notice_number: written out, 1e11 would read as 12 digits.
-    if a != 0.0 && !(1e-6..1e6).contains(&a) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
+    format_number(v, 6, false)
 }
 
 /// A key made of values (a cache key, what Play's default is derived from) as the page gets it:

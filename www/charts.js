@@ -10,12 +10,12 @@ import { ROLE_COLOR, seriesStyle } from './series.js';
 import { resample } from './resample.js';
 import { t, textOf } from './i18n.js';
 import { drawMarkers, drawBreaking, drawValidity, drawValidityLabel } from './chartmarks.js';
-import { localize, formatValue } from './format.js';
+import { formatValue, formatNumber } from './format.js';
 import { setProp } from './dom.js';
 
 /** Tick labels in the page's decimal mark (uPlot's own follow navigator.language). Pure but for
  * the mark. */
-export const tickValues = (u, splits) => splits.map(v => (Number.isFinite(v) ? localize(String(Number(v.toPrecision(6)))) : ''));
+export const tickValues = (u, splits) => splits.map(v => (Number.isFinite(v) ? formatNumber(v, 6) : ''));
 
 /** The force axis: 0 to the core's range (curves.force_range_n), else the data's. Pure. */
 export const forceAxis = (range, min, max) => (Number.isFinite(range) && range > 0 ? [0, range] : [min, max]);

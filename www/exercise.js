@@ -7,7 +7,8 @@
 // <meta name="exercise-origins"> lists; any other is refused with a message.
 // Tests: tests/e2e/exercise.test.mjs.
 
-import init, { checkExercise, gradeTask, exercisePassed, exerciseTexts } from './pkg-exercise/tablet_crushing_lab.js';
+import init, { checkExercise, gradeTask, exercisePassed, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
+import { setNumberRule } from './format.js';
 import { connect } from './embed.js';
 import { t, pickLanguage, browserLanguages, loadCatalogue, setLanguage } from './i18n.js';
 
@@ -78,6 +79,7 @@ async function main() {
   // The page's languages, chosen as the page chooses (the link's lang=, else the browser's).
   const { lang } = pickLanguage(q.get('lang'), browserLanguages());
   await init();
+  setNumberRule({ number: formatNumber, fixed: formatFixed });
   english = Object.fromEntries(exerciseTexts());
   setLanguage(lang, (await loadCatalogue(lang, 'exercise/')).texts);
   const x = q.get('x');

@@ -8,7 +8,7 @@
 // three (tests/e2e/i18n.test.mjs and tests/i18n.rs fail on a missing one). The URL, the scripting
 // API and the message API stay canonical: English ids, dot decimals.
 import { EN_NOTICES } from './i18n/en-notices.js';
-import { setDecimalMark, formatNumber, formatFixed, localize } from './format.js';
+import { setDecimalMark, formatNumber, formatFixed } from './format.js';
 
 /** The languages offered, by their own names. */
 export const LANGUAGES = { en: 'English', de: 'Deutsch', es: 'Español', fr: 'Français' };
@@ -122,13 +122,13 @@ export const language = () => current.lang;
 /** The loaded catalogue (the core's handles get it too: lab.setCatalogue). */
 export const catalogue = () => current.texts;
 
-/** An argument as the sentence shows it: numbers in the page's format, to 4 significant digits
- * as the core's English (src/text.rs notice_number); a number the user gave ({ typed, unit })
- * as given, to 6 significant digits (src/text.rs typed_number). Pure but for the mark. */
+/** An argument as the sentence shows it, by the core's number rule (www/format.js) as its
+ * English (src/text.rs Arg::english): numbers to 4 significant digits; a number the user gave
+ * ({ typed, unit }) as given, to 6. Pure but for the mark. */
 export function formatArg(a) {
   if (typeof a === 'number') return formatNumber(a, 4);
   const withUnit = (n, unit) => (unit ? `${n} ${unit}` : n);
-  if (a && typeof a === 'object' && Number.isFinite(a.typed)) return withUnit(localize(String(Number(a.typed.toPrecision(6)))), a.unit);
+  if (a && typeof a === 'object' && Number.isFinite(a.typed)) return withUnit(formatNumber(a.typed, 6), a.unit);
   if (a && typeof a === 'object' && Number.isFinite(a.number)) {
     if (Number.isInteger(a.decimals)) return formatFixed(a.number, a.decimals);
     return withUnit(formatNumber(a.number, 4), a.unit);

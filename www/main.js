@@ -3,7 +3,8 @@
 // Data flows one way: input → lab.update() (Rust validates) → state → views (3D, charts,
 // readouts, URL). Nothing from the URL or from Rust is ever inserted as HTML.
 
-import init, { Lab } from './pkg/tablet_crushing_lab.js';
+import init, { Lab, formatNumber, formatFixed } from './pkg/tablet_crushing_lab.js';
+import { setNumberRule } from './format.js';
 import { $ } from './dom.js';
 import { fatal, showNotices } from './notices.js';
 import { startApi, apiReady, apiFailed } from './api.js';
@@ -39,6 +40,7 @@ async function loadWasm() {
   try {
     const compiled = await window.__tabletSimWasm;
     await init(compiled ? { module_or_path: compiled } : undefined);
+    setNumberRule({ number: formatNumber, fixed: formatFixed });
     return { ok: true };
   } catch (error) {
     return { ok: false, error };

@@ -588,3 +588,16 @@ impl Lab {
 pub fn max_curves_file_bytes() -> usize {
     crate::import::MAX_FILE_BYTES
 }
+
+/// A number as every reader sees it ([`crate::text::format_number`]): the page's one rule
+/// (www/format.js installs it when the core has loaded), with '.' as the mark.
+#[wasm_bindgen(js_name = formatNumber)]
+pub fn format_number(value: f64, digits: u8, keep_zeros: bool) -> String {
+    crate::text::format_number(value, digits, keep_zeros)
+}
+
+/// `decimals` digits after the mark ([`crate::text::format_fixed`]).
+#[wasm_bindgen(js_name = formatFixed)]
+pub fn format_fixed(value: f64, decimals: u8) -> String {
+    crate::text::format_fixed(value, decimals)
+}

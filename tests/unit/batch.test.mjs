@@ -1,5 +1,6 @@
 // The batch panel's pure helpers: the result rows and the pharmacopoeia summary (the ramp to a
 // tablet's breaking force is the core's: src/session/drive.rs).
+import './core.mjs';
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { batchRows, batchSize, summaryText } from '../../www/teach/batch.js';

@@ -1,4 +1,5 @@
 // Number formatting (www/format.js).
+import './core.mjs';
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { formatNumber, formatValue, fieldNumber, setDecimalMark } from '../../www/format.js';
@@ -20,17 +21,25 @@ test('a table column keeps its trailing zeros, so its numbers show one precision
   // From 10^digits there are no decimals: the plain digits, not toPrecision's exponent.
   assert.equal(formatNumber(12345.6, 4, true), '12350');
   assert.equal(formatNumber(9999.7, 4, true), '10000');
-  assert.equal(formatNumber(123456, 4, true), '1.235e+5');
+  assert.equal(formatNumber(123456, 4, true), '123500');
+  assert.equal(formatNumber(1234567, 4, true), '1.235e6');
+  assert.equal(formatNumber(2e-7, 3, true), '2.00e-7');
   setDecimalMark(',');
   try { assert.equal(formatNumber(4.17, 4, true), '4,170'); } finally { setDecimalMark('.'); }
 });
 
-test('exponent form for large and tiny values', () => {
-  assert.equal(formatNumber(123456), '1.235e+5');
-  assert.equal(formatNumber(0.000123456), '1.235e-4');
-  assert.equal(formatNumber(-2e-7, 2), '-2.0e-7');
-  // Just below the exponent threshold, rounding to four figures reaches it: plain digits.
-  assert.equal(formatNumber(99999), '100000');
+test('exponent form from 1e6 and below 1e-4, as the core writes numbers (src/text.rs format_number)', () => {
+  // issue 31: the page wrote 1.000e+5 MPa where the API and the CSV said 100000 MPa.
+  assert.equal(formatNumber(100000), '100000');
+  assert.equal(formatNumber(123456), '123500');
+  assert.equal(formatNumber(4.295e9), '4.295e9');
+  assert.equal(formatNumber(0.000123456), '0.0001235');
+  assert.equal(formatNumber(0.0000123456), '1.235e-5');
+  assert.equal(formatNumber(-2e-7, 2), '-2e-7');
+  // Just below the exponent threshold, rounding to four figures reaches it: exponent form.
+  assert.equal(formatNumber(999999), '1e6');
+  // At most 6 significant digits, whatever is asked.
+  assert.equal(formatNumber(Math.PI, 17), '3.14159');
 });
 
 test('zero, and no number', () => {

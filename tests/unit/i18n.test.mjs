@@ -1,4 +1,5 @@
 // The page's language and number forms (www/i18n.js, www/format.js): pure parts.
+import './core.mjs';
 import { test, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { pickLanguage, baseLanguage, canonicalNumber, fill, formatArg, decimalMarkOf, t, setLanguage, noticeText, shellNotice } from '../../www/i18n.js';
@@ -37,7 +38,8 @@ test('the decimal mark is Intl\'s: a comma in de, es and fr, a dot in English', 
 test('numbers with the page\'s mark: 0,05806 mm, exponent forms too, no digit grouping', () => {
   setDecimalMark(',');
   assert.equal(formatNumber(0.058061), '0,05806');
-  assert.equal(formatNumber(123456), '1,235e+5');
+  assert.equal(formatNumber(123456), '123500');
+  assert.equal(formatNumber(4.295e9), '4,295e9');
   assert.equal(formatNumber(12345.6, 6), '12345,6');
   assert.equal(formatArg({ number: 20.24, decimals: 1 }), '20,2');
   assert.equal(formatArg({ number: 1.5, unit: 'MPa' }), '1,5 MPa');

@@ -1,5 +1,6 @@
 // Other pure helpers of the shell and the teaching layer: orbit, the crush's positions, file
 // names, the explanation's topics, the embed snippet, the chart table.
+import './core.mjs';
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { orbitRanges, orbitStep } from '../../www/orbit.js';
