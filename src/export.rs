@@ -316,56 +316,35 @@ pub fn curves_to_csv_hiding(
         let (message, _) = hide.said(w);
         st.line(&mut s, &["# warning".into(), w.id().into(), text(&message)]);
     }
-    let mut columns = vec![
-        "force_N",
-        "displacement_mm",
-        "contact_radius_mm",
-        "pde_contact_radius_mm",
-        "height_mm",
-        "hertz_displacement_mm",
-    ];
-    if unloading.is_some() {
-        columns.extend([
-            "unloading_displacement_mm",
-            "unloading_contact_radius_mm",
-            "unloading_height_mm",
-        ]);
-    }
-    // The output of each column's quantity: a hidden one's columns are left out (the force,
-    // every curve's x, stays).
-    let keep: Vec<bool> = [
-        "",
-        "displacement_mm",
-        "contact_radius_mm",
-        "pde_contact_radius_mm",
-        "height_mm",
-        "hertz_displacement_mm",
-        "displacement_mm",
-        "contact_radius_mm",
-        "height_mm",
-    ]
-    .iter()
-    .map(|k| !hide.output(k))
-    .collect();
-    let columns: Vec<String> = columns.iter().map(|c| c.to_string()).collect();
+    // The columns are the curve tables' own ([`Curves::columns`]): the loading branch's, then the
+    // unloading branch's that it fills, named `unloading_…`. A hidden output's columns are
+    // left out (the force, every curve's x, stays).
+    let loading = curves.columns();
+    let branch: Vec<(&str, &[f64])> = unloading.map_or_else(Vec::new, |u| {
+        u.columns()
+            .into_iter()
+            .skip(1)
+            .filter(|(_, v)| !v.is_empty())
+            .collect()
+    });
+    let mut columns: Vec<String> = loading.iter().map(|(name, _)| csv_column(name)).collect();
+    columns.extend(branch.iter().map(|(name, _)| format!("unloading_{name}")));
+    let keep: Vec<bool> = loading
+        .iter()
+        .chain(&branch)
+        .map(|(name, _)| hide.shows_column(name))
+        .collect();
     st.line_kept(&mut s, &columns, &keep);
     let at = |v: &[f64], i: usize| v.get(i).map_or(String::new(), |&x| st.number(x));
     for (i, f) in curves.force_n.iter().enumerate() {
-        let mut row = vec![
-            st.number(*f),
-            at(&curves.displacement_mm, i),
-            at(&curves.contact_radius_mm, i),
-            at(&curves.pde_contact_radius_mm, i),
-            at(&curves.height_mm, i),
-            at(&curves.hertz_displacement_mm, i),
-        ];
-        if let Some(u) = unloading {
-            // The unloading branch is sampled at the same forces below its F_max.
-            let j = u.force_n.iter().position(|&g| g == *f);
-            for col in [&u.displacement_mm, &u.contact_radius_mm, &u.height_mm] {
-                row.push(j.map_or(String::new(), |j| at(col, j)));
-            }
-        }
+        let mut row: Vec<String> = loading.iter().map(|(_, v)| at(v, i)).collect();
+        // The unloading branch is sampled at the same forces below its F_max.
+        let j = unloading.and_then(|u| u.force_n.iter().position(|&g| g == *f));
+        row.extend(
+            branch
+                .iter()
+                .map(|(_, v)| j.map_or(String::new(), |j| at(v, j))),
+        );
         st.line_kept(&mut s, &row, &keep);
     }
     if let Some(u) = unloading {
@@ -374,15 +353,22 @@ pub fn curves_to_csv_hiding(
         for (j, g) in u.force_n.iter().enumerate() {
             if !curves.force_n.contains(g) {
                 let mut row = vec![st.number(*g)];
-                row.extend(std::iter::repeat_n(String::new(), 5));
-                for col in [&u.displacement_mm, &u.contact_radius_mm, &u.height_mm] {
-                    row.push(at(col, j));
-                }
+                row.extend(std::iter::repeat_n(String::new(), loading.len() - 1));
+                row.extend(branch.iter().map(|(_, v)| at(v, j)));
                 st.line_kept(&mut s, &row, &keep);
             }
         }
     }
     s
+}
+
+/// A curve column's CSV name: its key, the force's unit in its SI case (`force_N`, as every
+/// file this lab wrote since the first).
+fn csv_column(name: &str) -> String {
+    match name {
+        "force_n" => "force_N".to_string(),
+        other => other.to_string(),
+    }
 }
 
 /// The batch of the breaking-force test as CSV, comma-separated with dot decimals

@@ -188,7 +188,7 @@ fn csv_with_the_unloading_branch_has_its_columns() {
     let csv = curves_to_csv(&p, &out.state, &out.curves, Some(&unl));
     assert!(csv.contains("# output,branch,unloading,"));
     assert!(csv
-        .contains(",unloading_displacement_mm,unloading_contact_radius_mm,unloading_height_mm\n"));
+        .contains(",unloading_displacement_mm,unloading_contact_radius_mm,unloading_pde_contact_radius_mm,unloading_height_mm\n"));
     let first = csv.lines().find(|l| l.starts_with("0,")).unwrap();
     let cols: Vec<&str> = first.split(',').collect();
     let residual = out
