@@ -5,7 +5,8 @@
 // commands. After each step, on the DOM and the page's address: a locked key keeps its value (as
 // the host has it; a crush may move a locked force until its next step), no hidden value is in
 // any text a reader meets (the visible text with every <details> open, the fields, the live
-// region, every aria-label, aria-valuetext, title and alt), nor in the page's own state, and the
+// region, every aria-label, aria-valuetext, title and alt, the files it saves: CSV and OBJ), nor
+// in the page's own state, and the
 // address stays the author's link; no error. GUARD_E2E_SEED and GUARD_E2E_RUNS replay a run.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -44,8 +45,17 @@ const LEAKS = async values => {
   const attrs = [...document.querySelectorAll(names.map(n => `[${n}]`).join())].flatMap(e => names.map(n => e.getAttribute(n) || ''));
   const fields = [...document.querySelectorAll('input, select, textarea')]
     .filter(e => !e.closest('[hidden]') && !e.hidden && !['range', 'radio', 'checkbox', 'hidden'].includes(e.type)).map(e => e.value);
-  const text = [document.title, document.body.innerText, document.getElementById('live').textContent, ...attrs, ...fields].join('\n');
-  const { formatNumber } = await import(new URL('www/format.js', document.baseURI));
+  // The files the page saved (engines.mjs keeps each download in the page): a CSV or OBJ a
+  // student gets is read too.
+  const saved = (window.__e2eDownloads || []).filter(d => d.done && d.base64).map(d => `${d.name}\n${atob(d.base64)}`);
+  const text = [document.title, document.body.innerText, document.getElementById('live').textContent, ...attrs, ...fields, ...saved].join('\n');
+  // The page's number rule is the core's (www/format.js setNumberRule): installed here from a
+  // module of its own, as www/main.js installs it.
+  const format = await import(new URL('www/format.js', document.baseURI));
+  const core = await import(new URL('www/pkg/tablet_crushing_lab.js', document.baseURI));
+  await core.default();
+  format.setNumberRule({ number: core.formatNumber, fixed: core.formatFixed });
+  const { formatNumber } = format;
   const spelled = [...new Set(values.flatMap(v => [5, 6].map(d => formatNumber(v, d))))].filter(n => (n.match(/\d/g) || []).length >= 5);
   const found = [];
   for (const n of spelled) {
@@ -135,6 +145,22 @@ class Drop {
   toString() { return 'drop a file on the view'; }
 }
 
+class Save {
+  constructor(kind) { this.kind = kind; }
+  check() { return true; }
+  async run(m, r) {
+    await act(r.page, kind => {
+      const b = document.querySelector(`[data-export="${kind}"]`);
+      if (!b || b.hidden || b.disabled || !b.getClientRects().length) return false;
+      b.click();
+      return true;
+    }, this.kind);
+    await r.page.waitForFunction(() => (window.__e2eDownloads || []).every(d => d.done), null, 15000);
+    await invariants(m, r, this);
+  }
+  toString() { return `save ${this.kind}`; }
+}
+
 class Crush {
   constructor(steps) { this.steps = steps; }
   check() { return true; }
@@ -179,6 +205,7 @@ const commands = [
   fc.tuple(fc.constantFrom('shape', 'preset', 'test', 'law', 'yield'), fc.double({ min: 0, max: 0.999, noNaN: true })).map(([k, a]) => new ChooseMenu(k, a)),
   fc.constantFrom('batch-all', 'batch-run', 'reset-button', 'screen-tab-crush', 'screen-tab-breaking', 'screen-tab-lab', 'pin-button').map(id => new Click(id)),
   fc.constant(new Drop()),
+  fc.constantFrom('csv', 'batch-csv', 'kept-batch-csv', 'curves-obj').map(kind => new Save(kind)),
   fc.constantFrom(5, 20, 40).map(n => new Crush(n)),
   fc.constantFrom(']', '}', '[').map(k => new Key(k)),
 ];
