@@ -47,30 +47,45 @@ export function drawMarkers(u, points) {
 // so the label goes above and to the left where it fits, else below and to the right. On a
 // white tag, so that another series passing under it cannot cut it.
 function drawLabel(u, x, y, p) {
-  const { left, top, width, height } = u.bbox;
   const ctx = u.ctx;
-  const px = devicePixelRatio;
   ctx.save();
-  ctx.font = `${11 * px}px system-ui, sans-serif`;
-  const w = ctx.measureText(p.label).width;
+  ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+  const at = labelPlace(u, x, y, p.label);
+  tagText(ctx, p.label, at.tx, at.ty, at.align, ['rgba(255, 255, 255, 0.85)'], p.fill);
+  ctx.restore();
+}
+
+/** Where drawLabel puts the label `text` of the point at canvas (x, y), the 11 px font set:
+ * its text's anchor and its tag's box. */
+function labelPlace(u, x, y, text) {
+  const { left, top, height } = u.bbox;
+  const px = devicePixelRatio;
+  const w = u.ctx.measureText(text).width;
   const gap = 8 * px;
   const onLeft = x - gap - w >= left;
   const tx = onLeft ? x - gap : x + gap;
   // The text's baseline: the glyphs span about 10 px above it and 3 below.
   const ty = onLeft ? Math.max(top + 12 * px, y - gap) : Math.min(top + height - 4 * px, y + gap + 10 * px);
-  tagText(ctx, p.label, tx, ty, onLeft ? 'right' : 'left', ['rgba(255, 255, 255, 0.85)'], p.fill);
-  ctx.restore();
+  const align = onLeft ? 'right' : 'left';
+  return { tx, ty, align, box: tagBox(text, tx, ty, align, w) };
 }
+
+/** The tag tagText draws behind `text` (its width `w`) at (tx, ty). */
+function tagBox(text, tx, ty, align, w) {
+  const px = devicePixelRatio;
+  const x0 = align === 'right' ? tx - w - 2 * px : tx - 2 * px;
+  return { x0, y0: ty - 10 * px, x1: x0 + w + 4 * px, y1: ty + 3 * px };
+}
+
+const overlap = (a, b) => a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
 
 // `text` at (tx, ty) aligned `align`, on a tag filled with each of `fills` in turn (11 px font
 // set): a curve passing under it cannot cut it.
 function tagText(ctx, text, tx, ty, align, fills, color) {
-  const px = devicePixelRatio;
-  const w = ctx.measureText(text).width;
-  const x0 = align === 'right' ? tx - w - 2 * px : tx - 2 * px;
+  const b = tagBox(text, tx, ty, align, ctx.measureText(text).width);
   for (const fill of fills) {
     ctx.fillStyle = fill;
-    ctx.fillRect(x0, ty - 10 * px, w + 4 * px, 13 * px);
+    ctx.fillRect(b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
   }
   ctx.textAlign = align;
   ctx.fillStyle = color;
@@ -120,9 +135,11 @@ export function drawValidity(u, limit) {
 }
 
 // The band's label, over the curves: in the band's top right corner unless a curve ends in the
-// plot's upper third (a rising one), then at the bottom; on a tag of the band's colour, so that a
-// curve ending in both thirds passes under it rather than through it.
-export function drawValidityLabel(u, limit) {
+// plot's upper third (a rising one), then at the bottom; in the other corner where a marker's
+// label (`markers`: drawn after it) would cover it there (issue 31: 'Fließbeginn 1,145 N' over
+// 'außerhalb kleiner Dehnungen' on a phone). On a tag of the band's colour, so that a curve
+// ending in both thirds passes under it rather than through it.
+export function drawValidityLabel(u, limit, markers = []) {
   if (validityStart(u, limit) === null) return;
   const { left, top, width, height } = u.bbox;
   const ctx = u.ctx;
@@ -134,12 +151,18 @@ export function drawValidityLabel(u, limit) {
     return [];
   });
   const atBottom = ends.some(y => y < top + height / 3);
-  const ty = atBottom ? top + height - 5 * px : top + 13 * px;
+  const [bottom, upper] = [top + height - 5 * px, top + 13 * px];
   const label = t('ui.validity_band');
   ctx.save();
   ctx.font = `${11 * px}px system-ui, sans-serif`;
+  const tx = left + width - 4 * px;
+  const w = ctx.measureText(label).width;
+  const taken = markers.filter(m => m.label && Number.isFinite(m.x) && Number.isFinite(m.y))
+    .map(m => labelPlace(u, u.valToPos(m.x, 'x', true), u.valToPos(m.y, m.scale || 'y', true), m.label).box);
+  const free = ty => !taken.some(b => overlap(b, tagBox(label, tx, ty, 'right', w)));
+  const ty = [atBottom ? bottom : upper, atBottom ? upper : bottom].find(free) ?? (atBottom ? bottom : upper);
   // The band's own colour, made opaque: its translucent fill over the chart's white.
-  tagText(ctx, label, left + width - 4 * px, ty, 'right', ['#ffffff', COLOR.validityFill], COLOR.validityText);
+  tagText(ctx, label, tx, ty, 'right', ['#ffffff', COLOR.validityFill], COLOR.validityText);
   ctx.restore();
 }
 

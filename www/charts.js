@@ -121,7 +121,7 @@ export class Charts {
       hooks: {
         drawClear: [u => drawValidity(u, self.validityLimit)],
         // uPlot commits a new size or data in a microtask: the current points follow its draw.
-        draw: [u => drawValidityLabel(u, self.validityLimit), u => drawBreaking(u, self.breaking, self.markers[i]), u => drawMarkers(u, self.markers[i]), () => { if (self.plots.length) self.placePoints(); }],
+        draw: [u => drawValidityLabel(u, self.validityLimit, self.markers[i]), u => drawBreaking(u, self.breaking, self.markers[i]), u => drawMarkers(u, self.markers[i]), () => { if (self.plots.length) self.placePoints(); }],
         ready: [u => self.attachPointer(u)],
       },
     };
