@@ -161,7 +161,7 @@ fn warning_ids_unique_and_messages_carry_numbers() {
     assert!(all[2].message().contains("1.414"));
     assert!(all[3].message().contains("25.0 %"));
     assert!(all[4].message().contains("2.000") && all[4].message().contains("1.915"));
-    assert!(all[5].message().contains("12 %") && all[6].message().contains("123 MPa"));
+    assert!(all[5].message().contains("13 %") && all[6].message().contains("123 MPa"));
     assert!(all[7].message().contains("0.040") && all[8].message().contains("16.250"));
     assert!(all[9].message().contains("101 %"));
     for w in &all {
