@@ -21,6 +21,7 @@
 //! References: Wavefront OBJ specification; 3D Systems StereoLithography Interface Specification
 //! (1988); paper.md §3 (curves kept in .OBJ files).
 
+use crate::params::key;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
 
@@ -414,10 +415,10 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
     // file says what it is of without its query).
     let mut tablet = vec!["# tablet".into(), params.shape.id().to_string()];
     for (key, label, value) in [
-        ("r", "D (mm)", 2.0 * params.radius_mm),
-        ("h", "t (mm)", params.height_mm),
-        ("band", "W (mm)", params.band_mm),
-        ("L", "L (mm)", params.length_mm),
+        (key::R, "D (mm)", 2.0 * params.radius_mm),
+        (key::H, "t (mm)", params.height_mm),
+        (key::BAND, "W (mm)", params.band_mm),
+        (key::L, "L (mm)", params.length_mm),
     ] {
         let applies = crate::params::spec(key).is_some_and(|s| s.shapes.contains(&params.shape));
         if applies && !hide.param(key) {
@@ -425,7 +426,7 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
         }
     }
     st.line(&mut s, &tablet);
-    if !hide.param("seed") {
+    if !hide.param(key::SEED) {
         st.line(&mut s, &["# seed".into(), params.seed.to_string()]);
     }
     st.line(
@@ -534,28 +535,28 @@ pub fn file_stem(params: &Params, hide: &Hide, kind: &str) -> String {
     }
     let material = p
         .preset
-        .filter(|_| !hide.param("preset"))
+        .filter(|_| !hide.param(key::PRESET))
         .unwrap_or("custom");
     let parts = if kind == "batch" {
         [
-            (Some("batch"), "batch", Some(p.batch as f64), ""),
+            (Some(key::BATCH), "batch", Some(p.batch as f64), ""),
             name(p.shape.id()),
-            (Some("r"), "D", Some(2.0 * p.radius_mm), "mm"),
+            (Some(key::R), "D", Some(2.0 * p.radius_mm), "mm"),
             (
-                Some("h"),
+                Some(key::H),
                 "t",
                 Some(p.height_mm).filter(|_| p.shape.stands_on_edge()),
                 "mm",
             ),
             name(material),
-            (Some("seed"), "seed", Some(p.seed as f64), ""),
+            (Some(key::SEED), "seed", Some(p.seed as f64), ""),
         ]
     } else {
         let unload = Some(p.unload_from_n).filter(|u| *u > 0.0);
         [
             name(material),
-            (Some("F"), "F", Some(p.force_n), "N"),
-            (Some("unload"), "unloading-from-", unload, "N"),
+            (Some(key::F), "F", Some(p.force_n), "N"),
+            (Some(key::UNLOAD), "unloading-from-", unload, "N"),
             name(""),
             name(""),
             name(""),

@@ -17,6 +17,7 @@
 
 use crate::export;
 use crate::model;
+use crate::params::key;
 use crate::params::{self, Notice, Params};
 use crate::pde::{read_polylines, BoundaryCurve, ObjError, ObjLimits, ObjProblem};
 use crate::shape::{shape_from_curves, TabletShape};
@@ -210,7 +211,7 @@ pub fn open(
     if let Some(pairs) = recognise(&curves, params) {
         let values = pairs
             .iter()
-            .filter(|(k, _)| k != "F")
+            .filter(|(k, _)| k != key::F)
             .map(|(k, v)| format!("{k} = {v}"))
             .collect::<Vec<_>>()
             .join(", ");
@@ -352,19 +353,19 @@ fn recognise(curves: &[BoundaryCurve], params: &Params) -> Option<Vec<(String, S
     let candidates: Vec<Vec<(&str, String)>> = match circles.len() {
         4 => vec![
             vec![
-                ("shape", "cylinder".into()),
-                ("r", micrometres(circles[0].0)),
-                ("h", micrometres(height)),
+                (key::SHAPE, "cylinder".into()),
+                (key::R, micrometres(circles[0].0)),
+                (key::H, micrometres(height)),
             ],
             // The hemisphere's pole is at z = r (its equator's radius is the volume-conserving
             // ρ_0, a little over r: shape/sphere.rs).
-            vec![("shape", "sphere".into()), ("r", micrometres(height))],
+            vec![(key::SHAPE, "sphere".into()), (key::R, micrometres(height))],
         ],
         12 => vec![vec![
-            ("shape", "biconvex".into()),
-            ("r", micrometres(r_max)),
-            ("h", micrometres(height)),
-            ("band", micrometres(circles[7].1 - circles[4].1)),
+            (key::SHAPE, "biconvex".into()),
+            (key::R, micrometres(r_max)),
+            (key::H, micrometres(height)),
+            (key::BAND, micrometres(circles[7].1 - circles[4].1)),
         ]],
         _ => return None,
     };
@@ -418,12 +419,12 @@ fn recognise_elongated(
         .into_iter()
         .map(|shape| {
             vec![
-                ("shape", shape.to_string()),
-                ("test", "diametral".to_string()),
-                ("L", micrometres(2.0 * half_length)),
-                ("r", micrometres(half_width)),
-                ("h", micrometres(height)),
-                ("band", micrometres(band)),
+                (key::SHAPE, shape.to_string()),
+                (key::TEST, "diametral".to_string()),
+                (key::L, micrometres(2.0 * half_length)),
+                (key::R, micrometres(half_width)),
+                (key::H, micrometres(height)),
+                (key::BAND, micrometres(band)),
             ]
         })
         .collect();
@@ -443,7 +444,7 @@ fn first_rebuilt(
             .into_iter()
             .map(|(k, v)| (k.to_string(), v))
             .collect();
-        pairs.push(("F".into(), "0".into()));
+        pairs.push((key::F.into(), "0".into()));
         let (p, _) = params::update(params, &pairs);
         let (_, shape) = model::compute_state(&p).ok()?;
         let ours = export::boundary_curves(&shape, samples);

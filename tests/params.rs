@@ -352,3 +352,12 @@ fn odd_numbers_in_links_are_what_they_plainly_mean_and_write_back_short() {
     assert!(n[0].message.contains("1000 in all"), "{}", n[0].message);
     let _ = Params::default();
 }
+
+/// The named keys are the table's, each once, in its order (issue 31: a key is a typed name,
+/// `params::key::F`, so a misspelt one does not compile).
+#[test]
+fn the_named_keys_are_the_tables() {
+    use tablet_crushing_lab::params::{key, PARAMS};
+    let table: Vec<&str> = PARAMS.iter().map(|s| s.key).collect();
+    assert_eq!(key::ALL.to_vec(), table);
+}

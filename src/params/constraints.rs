@@ -1,5 +1,6 @@
 //! Cross-field rules: values that are valid alone but not together are moved, with a notice.
 
+use super::key;
 use crate::contact::{LoadTest, Shape, Tablet, ELONGATED_MIN_ASPECT};
 use crate::text::{round_sig, Arg, NoticeCode};
 
@@ -34,7 +35,7 @@ pub(super) fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
     if params.shape.is_elongated() && params.band_mm > params.height_mm {
         // A capsule or oval may be flat-faced (W = h), not thicker than itself.
         notices.push(given_mm_notice(
-            "band",
+            key::BAND,
             NoticeCode::BandOverThickness,
             params.band_mm,
             vec![
@@ -60,7 +61,7 @@ pub(super) fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
         let target = Tablet::pitt_min_thickness_mm(diameter_mm, BAND_FRACTION) * 1.05;
         let used = round_sig(target, 3);
         notices.push(given_mm_notice(
-            "h",
+            key::H,
             NoticeCode::HeightTooThin,
             params.height_mm,
             vec![("diameter", mm(diameter_mm)), ("used", mm(used))],
@@ -97,13 +98,13 @@ pub(super) fn keep_band_inside(params: &mut Params, notices: &mut Vec<Notice>) {
     let used = params.band_mm;
     match code {
         Some(NoticeCode::BandTooThick) => notices.push(given_mm_notice(
-            "band",
+            key::BAND,
             NoticeCode::BandTooThick,
             given,
             vec![("height", mm(h)), ("used", mm(used))],
         )),
         Some(code) => notices.push(given_mm_notice(
-            "band",
+            key::BAND,
             code,
             given,
             vec![("used", mm(used))],
@@ -123,10 +124,10 @@ pub(super) fn keep_tablet_in_batch(params: &mut Params, notices: &mut Vec<Notice
         unit: "",
     };
     notices.push(Notice::new(
-        "tablet",
+        key::TABLET,
         NoticeCode::OutOfRange,
         vec![
-            ("key", Arg::text("tablet")),
+            ("key", Arg::text(key::TABLET)),
             (
                 "given",
                 Arg::Typed {
@@ -154,7 +155,7 @@ pub(super) fn keep_elongated(params: &mut Params, asked: Option<&str>, notices: 
     if !params.shape.has_axial_law() && params.test != LoadTest::Diametral {
         if asked == Some(LoadTest::Axial.id()) {
             notices.push(Notice::new(
-                "test",
+                key::TEST,
                 NoticeCode::AxialNotForElongated,
                 vec![("shape", Arg::text(params.shape.id()))],
             ));
@@ -173,7 +174,7 @@ pub(super) fn keep_elongated(params: &mut Params, asked: Option<&str>, notices: 
             rounded
         };
         notices.push(given_mm_notice(
-            "L",
+            key::L,
             NoticeCode::LengthTooShort,
             params.length_mm,
             vec![("width", mm(width)), ("used", mm(used))],

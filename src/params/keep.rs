@@ -6,6 +6,7 @@
 //! Untrusted like any link: a text that does not parse without a notice, or that holds no batch
 //! of the diametral test, is refused with one notice, and no batch is kept (the safe value).
 
+use super::key;
 use super::parse::shorten;
 use super::query::parse_query;
 use super::shell_keys::KEEP_KEY;
@@ -16,7 +17,7 @@ use crate::text::{Arg, NoticeCode};
 /// Whether a row makes the batch: every row but the force (F, and Play's unloading force), the
 /// camera and the tablet under the platens, which only say where the crush is now.
 fn makes_batch(s: &Spec) -> bool {
-    !s.force && s.effect != Effect::View && s.key != "tablet"
+    !s.force && s.effect != Effect::View && s.key != key::TABLET
 }
 
 /// The text of `keep=` for the batch of `params`: its canonical query without the rows that do

@@ -18,6 +18,7 @@
 
 mod constraints;
 mod keep;
+pub mod key;
 mod limits;
 mod parse;
 mod presets;

@@ -1,5 +1,6 @@
 //! Text → validated values: every input path ends here, each value not used as given noticed.
 
+use super::key;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
@@ -92,33 +93,33 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
     }
 
     // Shape and preset first: they decide the defaults of everything else.
-    let shape = match values.get("shape") {
+    let shape = match values.get(key::SHAPE) {
         Some(v) => match Shape::from_id(v) {
             Some(s) => Some(s),
             None => {
-                notices.push(choice_notice("shape", v, "sphere"));
+                notices.push(choice_notice(key::SHAPE, v, "sphere"));
                 None
             }
         },
         None => None,
     };
-    let custom = values.get("preset") == Some(&CUSTOM);
-    let chosen_preset = match values.get("preset") {
+    let custom = values.get(key::PRESET) == Some(&CUSTOM);
+    let chosen_preset = match values.get(key::PRESET) {
         Some(&CUSTOM) | None => None,
         Some(v) => match preset(v) {
             Some(p) => Some(p),
             None => {
                 let fallback = default_preset_for(shape);
-                notices.push(choice_notice("preset", v, fallback.id));
+                notices.push(choice_notice(key::PRESET, v, fallback.id));
                 Some(fallback)
             }
         },
     };
     if let (Some(s), Some(p)) = (shape, chosen_preset) {
         // The explicit shape wins; the preset's material still fills in what is not given.
-        if !p.shape.shares_material_with(s) && values.contains_key("preset") {
+        if !p.shape.shares_material_with(s) && values.contains_key(key::PRESET) {
             notices.push(Notice::new(
-                "preset",
+                key::PRESET,
                 NoticeCode::PresetShape,
                 vec![
                     ("preset", Arg::text(p.id)),
@@ -135,13 +136,13 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
     }
 
     // The rest in table order; the forces last, since their limit depends on all the others.
-    let later = |s: &&Spec| s.key != "shape" && s.key != "preset";
+    let later = |s: &&Spec| s.key != key::SHAPE && s.key != key::PRESET;
     for s in PARAMS.iter().filter(later).filter(|s| !s.force) {
         if let Some(text) = values.get(s.key) {
             parse_value(s, text, None, &mut params, &mut notices);
         }
     }
-    keep_elongated(&mut params, values.get("test").copied(), &mut notices);
+    keep_elongated(&mut params, values.get(key::TEST).copied(), &mut notices);
     keep_band_inside(&mut params, &mut notices);
     keep_tablet_in_batch(&mut params, &mut notices);
     let limit = force_limit_n(&params);

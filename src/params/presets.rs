@@ -1,5 +1,6 @@
 //! Table 1's presets as parameters, and the defaults of the settings that are no material's.
 
+use super::key;
 use crate::contact::{preset, LoadTest, Preset, Shape, SphereModel, YieldConvention, PRESETS};
 
 use super::limits::default_force_n;
@@ -68,7 +69,7 @@ impl Params {
     pub(super) fn matches_preset(&self, p: &Preset) -> bool {
         PARAMS.iter().all(|s| {
             // A cylinder's preset describes the biconvex tablet's material too.
-            if s.key == "shape" {
+            if s.key == key::SHAPE {
                 return p.shape.shares_material_with(self.shape);
             }
             s.preset.is_none_or(|value| s.get(self) == value(p))

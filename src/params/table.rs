@@ -7,7 +7,7 @@ use crate::contact::{
     MAX_BATCH, TABLE1_TENSILE_STRENGTH_MPA,
 };
 
-use super::Params;
+use super::{key, Params};
 
 /// What kind of control a parameter gets.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -311,7 +311,7 @@ pub const PARAMS: &[Spec] = &[
                breaking-force test only)",
         preset: Some(|p| Value::Choice(p.shape.id())),
         ..row(
-            "shape",
+            key::SHAPE,
             "Shape",
             "",
             Kind::Choice(SHAPES),
@@ -331,7 +331,7 @@ pub const PARAMS: &[Spec] = &[
         help: "A material of the paper's Table 1; explicit values below override it",
         effect: Effect::State,
         ..row(
-            "preset",
+            key::PRESET,
             "Material",
             "",
             Kind::Choice(PRESET_CHOICES),
@@ -346,7 +346,7 @@ pub const PARAMS: &[Spec] = &[
         help: "Elastic modulus of the tablet material (N/mm²)",
         preset: Some(|p| Value::Number(p.youngs_modulus_mpa)),
         ..row(
-            "E",
+            key::E,
             "Young's modulus E",
             "MPa",
             number(1.0, 100_000.0, 1.0, true),
@@ -358,7 +358,7 @@ pub const PARAMS: &[Spec] = &[
         help: "Lateral contraction ratio, 0 ≤ γ < 0.5",
         preset: Some(|p| Value::Number(p.poisson_ratio)),
         ..row(
-            "nu",
+            key::NU,
             "Poisson ratio γ",
             "",
             number(0.0, 0.49, 0.01, false),
@@ -371,7 +371,7 @@ pub const PARAMS: &[Spec] = &[
                platen contacts of the diametral test; unused by the axial cylinder law)",
         preset: Some(|p| Value::Number(p.micro_yield_strength_mpa)),
         ..row(
-            "sy",
+            key::SY,
             "Yield strength s_y",
             "MPa",
             number(0.1, 10_000.0, 0.001, true),
@@ -384,7 +384,7 @@ pub const PARAMS: &[Spec] = &[
                D/2 of a capsule or oval",
         preset: Some(|p| Value::Number(p.radius_mm)),
         ..row(
-            "r",
+            key::R,
             "Radius",
             "mm",
             number(0.01, 50.0, 0.001, true),
@@ -399,7 +399,7 @@ pub const PARAMS: &[Spec] = &[
         shapes: TABLETS,
         preset: Some(|p| Value::Number(p.height_mm.unwrap_or(DEFAULT_CYLINDER_HEIGHT_MM))),
         ..row(
-            "h",
+            key::H,
             "Height h (thickness t)",
             "mm",
             number(0.1, 50.0, 0.01, true),
@@ -413,7 +413,7 @@ pub const PARAMS: &[Spec] = &[
         shapes: BANDED,
         omit: Some(Value::Number(DEFAULT_BAND_MM)),
         ..row(
-            "band",
+            key::BAND,
             "Band thickness W",
             "mm",
             number(0.01, 50.0, 0.01, true),
@@ -427,7 +427,7 @@ pub const PARAMS: &[Spec] = &[
         shapes: ELONGATED,
         omit: Some(Value::Number(DEFAULT_LENGTH_MM)),
         ..row(
-            "L",
+            key::L,
             "Length L",
             "mm",
             number(0.02, 200.0, 0.01, true),
@@ -446,7 +446,7 @@ pub const PARAMS: &[Spec] = &[
         preset: Some(|p| Value::Number(p.tensile_strength_mpa)),
         omit: Some(Value::Number(TABLE1_TENSILE_STRENGTH_MPA)),
         ..row(
-            "ts",
+            key::TS,
             "Tensile strength σ_t",
             "MPa",
             number(0.01, 100.0, 0.01, true),
@@ -460,7 +460,7 @@ pub const PARAMS: &[Spec] = &[
         effect: Effect::State,
         force: true,
         ..row(
-            "F",
+            key::F,
             "Platen force F",
             "N",
             number(0.0, 1.0e6, 0.0, false),
@@ -477,7 +477,7 @@ pub const PARAMS: &[Spec] = &[
         shapes: ROUND,
         omit: Some(Value::Choice("axial")),
         ..row(
-            "test",
+            key::TEST,
             "Test",
             "",
             Kind::Choice(TESTS),
@@ -497,7 +497,7 @@ pub const PARAMS: &[Spec] = &[
         shapes: SPHERE,
         tests: AXIAL,
         ..row(
-            "yield",
+            key::YIELD,
             "Yield point formula",
             "",
             Kind::Choice(CONVENTIONS),
@@ -520,7 +520,7 @@ pub const PARAMS: &[Spec] = &[
         tests: AXIAL,
         omit: Some(Value::Choice("antonyuk")),
         ..row(
-            "law",
+            key::LAW,
             "Law past yield",
             "",
             Kind::Choice(LAWS),
@@ -537,7 +537,7 @@ pub const PARAMS: &[Spec] = &[
     Spec {
         help: "Modes of the Bloor–Wilson series (Eq. 9); circles need only n = 1",
         ..row(
-            "modes",
+            key::MODES,
             "Shape detail (Fourier modes N)",
             "",
             whole(1.0, 16.0),
@@ -548,7 +548,7 @@ pub const PARAMS: &[Spec] = &[
         help: "Divisions of u and w (v gets twice as many); 10 gives the paper's 2000 cells",
         effect: Effect::State,
         ..row(
-            "res",
+            key::RES,
             "Mesh resolution",
             "cells",
             whole(4.0, 64.0),
@@ -560,7 +560,7 @@ pub const PARAMS: &[Spec] = &[
         shapes: CYLINDER,
         tests: AXIAL,
         ..row(
-            "fric",
+            key::FRIC,
             "Platen friction κ",
             "",
             number(0.0, 1.0, 0.01, false),
@@ -573,7 +573,7 @@ pub const PARAMS: &[Spec] = &[
         help: "Show v ∈ [π/2, 2π] so the interior cells of the solid are visible",
         effect: Effect::State,
         ..row(
-            "cut",
+            key::CUT,
             "Cut away a quarter",
             "",
             Kind::Toggle,
@@ -585,7 +585,7 @@ pub const PARAMS: &[Spec] = &[
         help: "Camera angle around the tablet's axis",
         effect: Effect::View,
         ..row(
-            "az",
+            key::AZ,
             "View azimuth",
             "°",
             number(-180.0, 180.0, 1.0, false),
@@ -597,7 +597,7 @@ pub const PARAMS: &[Spec] = &[
         help: "Camera angle above the platen plane",
         effect: Effect::View,
         ..row(
-            "el",
+            key::EL,
             "View elevation",
             "°",
             number(-85.0, 85.0, 1.0, false),
@@ -609,7 +609,7 @@ pub const PARAMS: &[Spec] = &[
         help: "Magnification of the 3D view",
         effect: Effect::View,
         ..row(
-            "zoom",
+            key::ZOOM,
             "Zoom",
             "×",
             number(0.25, 8.0, 0.01, true),
@@ -625,7 +625,7 @@ pub const PARAMS: &[Spec] = &[
         force: true,
         omit: Some(Value::Number(0.0)),
         ..row(
-            "unload",
+            key::UNLOAD,
             "Unloading from F_max",
             "N",
             number(0.0, 1.0e6, 0.0, false),
@@ -641,7 +641,7 @@ pub const PARAMS: &[Spec] = &[
         effect: Effect::State,
         omit: Some(Value::Number(0.0)),
         ..row(
-            "batch",
+            key::BATCH,
             "Tablets in the batch",
             "",
             whole(0.0, MAX_BATCH as f64),
@@ -655,7 +655,7 @@ pub const PARAMS: &[Spec] = &[
         tests: DIAMETRAL,
         omit: Some(Value::Number(DEFAULT_WEIBULL_MODULUS)),
         ..row(
-            "m",
+            key::M,
             "Weibull modulus m",
             "",
             number(1.0, 100.0, 0.1, true),
@@ -669,7 +669,7 @@ pub const PARAMS: &[Spec] = &[
         tests: DIAMETRAL,
         omit: Some(Value::Number(DEFAULT_SEED as f64)),
         ..row(
-            "seed",
+            key::SEED,
             "Seed",
             "",
             whole(0.0, u32::MAX as f64),
@@ -683,7 +683,7 @@ pub const PARAMS: &[Spec] = &[
         tests: DIAMETRAL,
         omit: Some(Value::Number(0.0)),
         ..row(
-            "tablet",
+            key::TABLET,
             "Tablet loaded",
             "",
             whole(0.0, MAX_BATCH as f64),

@@ -1,5 +1,6 @@
 //! A partial change merged over the current state, through the same parser.
 
+use super::key;
 use crate::contact::{preset, Shape};
 
 use super::limits::force_limit_n;
@@ -17,13 +18,13 @@ pub fn update(current: &Params, partial: &[(String, String)]) -> (Params, Vec<No
     let new_preset = partial
         .iter()
         .rev()
-        .find(|(k, _)| k == "preset")
+        .find(|(k, _)| k == key::PRESET)
         .map(|(_, v)| v.as_str())
         .filter(|v| preset(v).is_some() && Some(*v) != current.preset);
     let new_shape = partial
         .iter()
         .rev()
-        .find(|(k, _)| k == "shape")
+        .find(|(k, _)| k == key::SHAPE)
         .and_then(|(_, v)| Shape::from_id(v))
         .filter(|s| *s != current.shape);
     let reload_material = new_preset.is_some() || new_shape.is_some();
@@ -32,32 +33,32 @@ pub fn update(current: &Params, partial: &[(String, String)]) -> (Params, Vec<No
         .iter()
         .filter(|s| {
             // A new material replaces the old one, its forces and its preset.
-            if reload_material && (s.is_material() || s.force || s.key == "preset") {
+            if reload_material && (s.is_material() || s.force || s.key == key::PRESET) {
                 return false;
             }
             // A force set on its own (slider, chart, API) is a force on the loading curve.
-            if s.key == "unload" && given("F") && !given("unload") {
+            if s.key == key::UNLOAD && given(key::F) && !given(key::UNLOAD) {
                 return false;
             }
             // A material value given alone turns the preset into a custom material.
-            !(s.key == "preset" && material_given)
+            !(s.key == key::PRESET && material_given)
         })
         .map(|s| (s.key.to_string(), s.text(current)))
         .collect();
     if let (Some(s), None) = (new_shape, new_preset) {
-        if !given("preset") {
+        if !given(key::PRESET) {
             // A cylinder's preset stays for the biconvex tablet (and back): same material.
             let kept = current
                 .preset
                 .and_then(preset)
                 .filter(|p| p.shape.shares_material_with(s));
             let p = kept.unwrap_or_else(|| default_preset_for(Some(s)));
-            pairs.push(("preset".into(), p.id.into()));
+            pairs.push((key::PRESET.into(), p.id.into()));
         }
     }
     pairs.extend(partial.iter().cloned());
     let (mut params, notices) = parse(&pairs);
-    if !given("F") && !reload_material {
+    if !given(key::F) && !reload_material {
         // Keep the force, inside the new material's limit (the limit itself moved).
         params.force_n = current.force_n.clamp(0.0, force_limit_n(&params));
     }

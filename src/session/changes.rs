@@ -4,6 +4,7 @@
 
 use crate::import::Imported;
 use crate::model::{self, State};
+use crate::params::key;
 use crate::params::{self, Notice, Params};
 use crate::text::{Arg, NoticeCode};
 
@@ -20,14 +21,23 @@ pub(super) fn shape_changed(a: &Params, b: &Params) -> bool {
 /// test and strengths. A change of one of them leaves the batch another tablet's.
 fn makes_tablets(key: &str) -> bool {
     params::spec(key).is_some_and(|s| s.is_material())
-        || ["shape", "preset", "band", "L", "test", "m", "seed"].contains(&key)
+        || [
+            key::SHAPE,
+            key::PRESET,
+            key::BAND,
+            key::L,
+            key::TEST,
+            key::M,
+            key::SEED,
+        ]
+        .contains(&key)
 }
 
 /// A batch belongs to the tablets it tested (issue 31): a change of what makes them, by a change
 /// that does not set the batch itself, clears it (and the tablet under the platens), saying so,
 /// rather than recomputing it for tablets never tested. The notice, where `new` would.
 pub(super) fn stale_batch(old: &Params, new: &Params, asked: &[String]) -> Option<Notice> {
-    if old.batch == 0 || asked.iter().any(|k| k == "batch" || k == "tablet") {
+    if old.batch == 0 || asked.iter().any(|k| k == key::BATCH || k == key::TABLET) {
         return None;
     }
     let changed = params::PARAMS

@@ -12,6 +12,7 @@
 //!        hold at the host's values.
 //! ```
 
+use crate::params::key;
 use crate::params::{spec, Kind, Notice, Params, Value};
 use crate::text::{parse_number, Arg, NoticeCode};
 use crate::views::{Hide, Lock};
@@ -110,7 +111,7 @@ impl Guard {
             let (now, was) = (s.get(params), s.get(&self.held));
             match (now, was) {
                 (Value::Number(a), Value::Number(b)) => a.to_bits() != b.to_bits(),
-                (Value::Choice("custom"), Value::Choice(_)) if *k == "preset" => false,
+                (Value::Choice("custom"), Value::Choice(_)) if *k == key::PRESET => false,
                 (a, b) => a != b,
             }
         })

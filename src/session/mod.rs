@@ -10,6 +10,7 @@ mod changes;
 mod drive;
 mod guard;
 
+use crate::params::key;
 use changes::{imported_state, shape_changed, stale_batch};
 pub use guard::{Guard, Source};
 
@@ -322,7 +323,8 @@ impl Session {
         let (mut params, mut more) = params::update(&self.params, &pairs);
         if let Some(notice) = stale_batch(&self.params, &params, &asked) {
             // Through the parser, as any change: the limits follow the tablet under the platens.
-            pairs.extend([("batch", "0"), ("tablet", "0")].map(|(k, v)| (k.into(), v.into())));
+            pairs
+                .extend([(key::BATCH, "0"), (key::TABLET, "0")].map(|(k, v)| (k.into(), v.into())));
             (params, more) = params::update(&self.params, &pairs);
             more.push(notice);
         }
@@ -353,7 +355,10 @@ impl Session {
     /// play (a maximum of 0).
     pub fn crush(&mut self, position: f64, steps: f64, max_force_n: f64) -> bool {
         let limit = self.state.force_limit_n;
-        let fmax = if ["F", "unload"].iter().any(|k| self.guard.lock.locks(k)) {
+        let fmax = if [key::F, key::UNLOAD]
+            .iter()
+            .any(|k| self.guard.lock.locks(k))
+        {
             let held = self.guard.held();
             held.force_n.max(held.unload_from_n)
         } else {
@@ -364,7 +369,8 @@ impl Session {
             return false;
         }
         let (force, unload) = drive::crush_forces(position, steps, fmax);
-        let pairs = [("F", force), ("unload", unload)].map(|(k, v)| (k.to_string(), v.to_string()));
+        let pairs =
+            [(key::F, force), (key::UNLOAD, unload)].map(|(k, v)| (k.to_string(), v.to_string()));
         self.update_from(Source::Crush, &pairs, Vec::new())
     }
 
@@ -385,8 +391,8 @@ impl Session {
     /// breaking force (t ≥ 1: broken). Returns false where the tablet has no breaking force.
     pub fn test_tablet(&mut self, batch: usize, tablet: usize, t: f64) -> bool {
         let text = |v: usize| v.to_string();
-        let select =
-            [("batch", text(batch)), ("tablet", text(tablet))].map(|(k, v)| (k.to_string(), v));
+        let select = [(key::BATCH, text(batch)), (key::TABLET, text(tablet))]
+            .map(|(k, v)| (k.to_string(), v));
         let (under, _) = params::update(&self.params, &select);
         let Some(fb) = under
             .breaking_force_n()
@@ -401,7 +407,7 @@ impl Session {
         } else {
             drive::ramp_force(t, fb)
         };
-        pairs.push(("F".into(), force.to_string()));
+        pairs.push((key::F.into(), force.to_string()));
         self.update_from(Source::Page, &pairs, Vec::new())
     }
 

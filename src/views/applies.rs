@@ -7,6 +7,7 @@
 //! The texts are [`UI_TEXTS`]' (their one English home), given in the catalogue's language as a
 //! template with arguments: the page fills them with numbers in its own format.
 
+use crate::params::key;
 use std::collections::BTreeMap;
 
 use serde::Serialize;
@@ -312,7 +313,7 @@ fn play(params: &Params, state: &State, c: &Catalogue) -> Play {
             ],
         ),
         // The unloading law (science.md §3.7) is the sphere's (the `unload` row).
-        (false, _, Some(u)) if row_applies("unload", params) => Text::new(
+        (false, _, Some(u)) if row_applies(key::UNLOAD, params) => Text::new(
             c,
             "ui.play_unloaded_sphere",
             vec![
@@ -350,7 +351,7 @@ pub fn material(params: &Params, c: &Catalogue) -> Text {
         Some(id) => Text::new(
             c,
             "ui.pin_preset",
-            vec![("preset", Arg::text(choice_label("preset", id, c)))],
+            vec![("preset", Arg::text(choice_label(key::PRESET, id, c)))],
         ),
         None => Text::new(
             c,
@@ -358,7 +359,7 @@ pub fn material(params: &Params, c: &Catalogue) -> Text {
             vec![
                 (
                     "shape",
-                    Arg::text(choice_label("shape", params.shape.id(), c).to_ascii_lowercase()),
+                    Arg::text(choice_label(key::SHAPE, params.shape.id(), c).to_ascii_lowercase()),
                 ),
                 ("E", Arg::Number(params.youngs_modulus_mpa)),
             ],
@@ -369,7 +370,7 @@ pub fn material(params: &Params, c: &Catalogue) -> Text {
 /// The pinned curve's law: the sphere law's convention (a biconvex crown's too) by its label,
 /// Eq. 1, or the diametral test's stress formula.
 fn law(params: &Params, state: &State, c: &Catalogue) -> Text {
-    let label = choice_label("yield", params.yield_convention.id(), c);
+    let label = choice_label(key::YIELD, params.yield_convention.id(), c);
     let convention = || vec![("convention", Arg::text(label))];
     match (state.test, state.shape) {
         (LoadTest::Diametral, Shape::Biconvex) => {
@@ -426,7 +427,7 @@ fn energy_line(params: &Params, state: &State, c: &Catalogue) -> Option<Text> {
     let u = state
         .unloading
         .as_ref()
-        .filter(|_| row_applies("unload", params))?;
+        .filter(|_| row_applies(key::UNLOAD, params))?;
     let id = if state.unloading_branch {
         "ui.energy_loop"
     } else {
@@ -494,7 +495,7 @@ fn topics(state: &State) -> Vec<&'static str> {
 /// What applies to `state` of `params`, its texts in `catalogue`'s language.
 pub fn applies(params: &Params, state: &State, catalogue: &Catalogue) -> Applies {
     Applies {
-        batch_panel: row_applies("batch", params),
+        batch_panel: row_applies(key::BATCH, params),
         batch_csv: state.batch.is_some(),
         charts: !state.shape.is_elongated(),
         play: play(params, state, catalogue),
@@ -525,7 +526,7 @@ fn not_used_rows(params: &Params) -> BTreeMap<&'static str, NotUsed> {
 
 /// The keys whose change reloads the material (and resets the forces): see
 /// [`crate::params::update`]. A lock of any key keeps them at their values.
-pub const MATERIAL_CHOICES: [&str; 2] = ["preset", "shape"];
+pub const MATERIAL_CHOICES: [&str; 2] = [key::PRESET, key::SHAPE];
 
 /// The keys locked with `spec` (`lock=` of a link): a change of one of them would change it.
 /// A material value (a preset sets it) locks the material choice; the preset locks the shape and
@@ -539,10 +540,14 @@ pub fn lock_implies(spec: &Spec) -> Vec<&'static str> {
             .map(|s| s.key)
     };
     let others = |keys: Vec<&'static str>| keys.into_iter().filter(|k| *k != spec.key).collect();
-    if spec.key == "preset" {
-        others(std::iter::once("shape").chain(material_values()).collect())
-    } else if spec.key == "shape" {
-        vec!["preset"]
+    if spec.key == key::PRESET {
+        others(
+            std::iter::once(key::SHAPE)
+                .chain(material_values())
+                .collect(),
+        )
+    } else if spec.key == key::SHAPE {
+        vec![key::PRESET]
     } else if spec.is_material() {
         MATERIAL_CHOICES.to_vec()
     } else if spec.force {

@@ -3,6 +3,7 @@
 //! and units as arguments, so the shell states no value, symbol or unit of its own (issue 31).
 //! An output the link hides reads `–`, as its readout says "hidden".
 
+use crate::params::key;
 use serde::Serialize;
 
 use super::applies::{ui_text, Text};
@@ -129,11 +130,14 @@ pub fn explain_values(state: &State, catalogue: &Catalogue, hide: &Hide) -> Vec<
     });
     // The sphere law by its choice label; the convention in use by its words.
     let law = state.law.map(|m| {
-        let english = match spec("law").map(|s| s.kind) {
+        let english = match spec(key::LAW).map(|s| s.kind) {
             Some(Kind::Choice(c)) => c.iter().find(|(id, _)| *id == m.id()).map_or("", |c| c.1),
             _ => "",
         };
-        plain(catalogue.get(&param_choice("law", m.id()), english), vec![])
+        plain(
+            catalogue.get(&param_choice(key::LAW, m.id()), english),
+            vec![],
+        )
     });
     out.push(ExplainValue {
         x: "law",

@@ -6,6 +6,7 @@
 //! `state.params` keep the values (a host page grades with them), and so does the page's link.
 
 use crate::contact::ValidityWarning;
+use crate::params::key;
 use crate::params::{Notice, PARAMS};
 use crate::report::OUTPUTS;
 use crate::text::{Arg, Args, NoticeCode};
@@ -39,9 +40,9 @@ pub static NOTHING_HIDDEN: Hide = Hide {
 /// cylinder's contact radii are one value, and the PDE's contact radius (Eq. 26) is the first
 /// mode's coefficients A₁x(1), B₁y(1) of a round tablet.
 pub const SAME_NUMBER: [&[&str]; 6] = [
-    &["F", "force_n"],
-    &["unload", "unload_from_n"],
-    &["ts", "tablet_strength_mpa", "tensile_stress_mpa"],
+    &[key::F, "force_n"],
+    &[key::UNLOAD, "unload_from_n"],
+    &[key::TS, "tablet_strength_mpa", "tensile_stress_mpa"],
     &["breaking_force_n", "broken_at_n"],
     &["yield_force_n", "plastic_onset_force_n"],
     &[

@@ -6,6 +6,7 @@
 //! page has (`crate::session::Guard`); the host page (the message API) is the author and may set
 //! them.
 
+use crate::params::key;
 use serde::Serialize;
 
 use super::applies::Text;
@@ -18,11 +19,11 @@ use crate::text::{Arg, NoticeCode};
 
 /// The keys a file sets when it shows another tablet (a recognised one sets them; a shape shown
 /// from a file replaces the tablet they make): where one is locked, no file is opened.
-pub const FILE_KEYS: [&str; 5] = ["shape", "r", "h", "band", "L"];
+pub const FILE_KEYS: [&str; 5] = [key::SHAPE, key::R, key::H, key::BAND, key::L];
 
 /// The keys a batch sets (its size, the tablet under the platens, the force of its ramp): where
 /// one is locked, no batch is crushed.
-pub const BATCH_KEYS: [&str; 3] = ["batch", "tablet", "F"];
+pub const BATCH_KEYS: [&str; 3] = [key::BATCH, key::TABLET, key::F];
 
 /// What a link locks: each locked key with the locked key that implies it (`None`: the link
 /// names it, or hides it), and the names the table does not know.

@@ -7,6 +7,7 @@
 //! tab bar and places the controls from these rules (`schema.screens`, each parameter row's
 //! `places`, `state.ui.screen`); it decides none of them.
 
+use crate::params::key;
 use serde::Serialize;
 
 use crate::contact::{LoadTest, Shape, PRESETS};
@@ -39,7 +40,18 @@ pub const BREAKING_PRESET: &str = "mcc-typical";
 /// The research settings (issue 23: modes, resolution, yield convention, law, friction,
 /// camera): under "Advanced" on every screen.
 const RESEARCH: &[&str] = &[
-    "yield", "law", "modes", "res", "fric", "cut", "az", "el", "zoom", "m", "seed", "tablet",
+    key::YIELD,
+    key::LAW,
+    key::MODES,
+    key::RES,
+    key::FRIC,
+    key::CUT,
+    key::AZ,
+    key::EL,
+    key::ZOOM,
+    key::M,
+    key::SEED,
+    key::TABLET,
 ];
 
 impl Screen {
@@ -114,13 +126,13 @@ impl Screen {
         }
         match (self, key) {
             // The screen sets the test; the Lab offers both.
-            (Screen::Crush | Screen::Breaking, "test") => Place::Hidden,
-            (_, "shape" | "preset" | "F") => Place::Basic,
+            (Screen::Crush | Screen::Breaking, key::TEST) => Place::Hidden,
+            (_, key::SHAPE | key::PRESET | key::F) => Place::Basic,
             // The tensile strength decides the breaking force: the breaking test's lesson.
-            (Screen::Breaking, "ts") => Place::Basic,
+            (Screen::Breaking, key::TS) => Place::Basic,
             (Screen::Lab, _) => Place::Basic,
             // The batch panel's own button runs a batch: its size is a setting.
-            (Screen::Crush, "ts" | "batch") => Place::Hidden,
+            (Screen::Crush, key::TS | key::BATCH) => Place::Hidden,
             // The material's values and the tablet's size: a preset sets them.
             _ => Place::Advanced,
         }
@@ -148,16 +160,16 @@ pub fn entry(screen: Screen, params: &Params) -> Vec<(&'static str, &'static str
     match screen {
         // An elongated tablet has no axial law: the crush takes the round tablet of its width.
         Screen::Crush if !params.shape.has_axial_law() => vec![
-            ("shape", Shape::Cylinder.id()),
-            ("test", LoadTest::Axial.id()),
+            (key::SHAPE, Shape::Cylinder.id()),
+            (key::TEST, LoadTest::Axial.id()),
         ],
-        Screen::Crush => vec![("test", LoadTest::Axial.id())],
+        Screen::Crush => vec![(key::TEST, LoadTest::Axial.id())],
         Screen::Breaking if params.shape.stands_on_edge() => {
-            vec![("test", LoadTest::Diametral.id())]
+            vec![(key::TEST, LoadTest::Diametral.id())]
         }
         Screen::Breaking => vec![
-            ("preset", BREAKING_PRESET),
-            ("test", LoadTest::Diametral.id()),
+            (key::PRESET, BREAKING_PRESET),
+            (key::TEST, LoadTest::Diametral.id()),
         ],
         Screen::Lab => Vec::new(),
     }

@@ -2,6 +2,7 @@
 //! output under its API key with the warnings, the readouts and the spoken sentence in the
 //! catalogue's language, the share-link query, the notices and the cache keys.
 
+use crate::params::key;
 use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
 
@@ -52,7 +53,7 @@ pub struct ImportedView {
 
 /// The parameter whose menu shows an imported shape as its choice ([`ImportedChoice`]): setting
 /// it, to any value, leaves the file's shape for the params' tablet (the session does).
-pub const IMPORTED_CHOICE_KEY: &str = "shape";
+pub const IMPORTED_CHOICE_KEY: &str = key::SHAPE;
 
 /// A choice control's entry for an imported shape: the page shows `text` as the selected
 /// entry of the control of `key` (a state with `imported: null` has none).
@@ -69,7 +70,7 @@ pub const IMPORTED_READOUTS: [&str; 4] = ["height", "volume", "cells", "triangle
 /// The controls that still apply to an imported shape besides the camera's: the shape menu (to
 /// leave the file's shape) and the mesh's own settings. The others are the contact law's, the
 /// test's or the tablet's the file replaces.
-const IMPORTED_CONTROLS: [&str; 4] = ["shape", "modes", "res", "cut"];
+const IMPORTED_CONTROLS: [&str; 4] = [key::SHAPE, key::MODES, key::RES, key::CUT];
 
 impl<'a> StateView<'a> {
     /// The view of `state` computed from `params`, with `notices`, in the language of
@@ -149,7 +150,7 @@ impl<'a> StateView<'a> {
             // a rounded number past it (it breaks there too).
             self.ui.now.play.default_max_force_n = self.outputs.0.force_max_n;
         }
-        if hide.param("F") {
+        if hide.param(key::F) {
             // The locked crush's maximum is the author's force: the session knows it, the
             // page runs the crush by positions (Session::crush). The default maximum is the
             // force itself where there is no breaking force: the slider's end instead.
