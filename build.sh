@@ -13,6 +13,8 @@
 #                         dist/tablet-crushing-lab.html, one self-contained file (README: Publishing as files),
 #                         and the SCORM packages of www/exercises/*.json
 #   ./build.sh package F.json  SCORM 1.2 and 2004 packages of an exercise: dist/<name>.scorm12.zip, .scorm2004.zip
+#   ./build.sh check F.json…   checks exercise files (every mistake by field; exit 1 if any), natively:
+#                         no wasm build, seconds once the native crate is compiled
 #
 # On a fresh machine it installs what is missing (rustup target, wasm-bindgen CLI at the exact
 # version in Cargo.lock, Debian packages, npm ci) and skips whatever is already there.
@@ -164,6 +166,13 @@ package() {
   node tools/package.mjs "$@"
 }
 
+# Exercise files checked by the player's own parser, natively (issue 32): no wasm build.
+check() {
+  [ $# -gt 0 ] || { echo "usage: $0 check EXERCISE.json…" >&2; exit 2; }
+  ensure_rust
+  cargo run --quiet --bin check-exercise -- "$@"
+}
+
 serve() {
   local port=${1:-${PORT:-8000}}
   build
@@ -227,5 +236,6 @@ case "${1:-build}" in
   bench) bench ;;
   dist) dist ;;
   package) shift; package "$@" ;;
-  *) echo "usage: $0 [build|serve [port]|test|bench|dist|package FILE.json…]" >&2; exit 2 ;;
+  check) shift; check "$@" ;;
+  *) echo "usage: $0 [build|serve [port]|test|bench|dist|package FILE.json…|check FILE.json…]" >&2; exit 2 ;;
 esac

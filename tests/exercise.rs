@@ -57,7 +57,8 @@ fn the_issue_example_reads_and_grades() {
 
 #[test]
 fn a_bad_file_names_the_field() {
-    let cases: Vec<(String, &str)> = vec![
+    let cases: Vec<(String, &str)> =
+        vec![
         ("{ nope".into(), "not JSON: line 1, column 3"),
         (
             "[1, 2]".into(),
@@ -106,7 +107,44 @@ fn a_bad_file_names_the_field() {
         ),
         (
             broken("hide=yield_force_n", "hide=nonsense"),
-            "lab: hide=: unknown output or parameter \"nonsense\"",
+            "lab: hide: unknown output or parameter \"nonsense\"",
+        ),
+        // Issue 32: what the validator let through, each costly in class.
+        (
+            broken(r#""pass": 0.75"#, r#""passs": 0.75"#),
+            "passs: unknown field; did you mean \"pass\"?",
+        ),
+        (
+            broken(r#""tolerance": "2%""#, r#""tolerence": "2%""#),
+            "tasks[0].answer.tolerence: unknown field; did you mean \"tolerance\"?",
+        ),
+        (
+            broken(r#""prompt": "Set"#, r#""promt": "x", "prompt": "Set"#),
+            "tasks[1].promt: unknown field; did you mean \"prompt\"?",
+        ),
+        (
+            broken("preset=kostrolith-sphere&", "preset=kostrolith-sphere&E=500000&"),
+            "lab: E = 500000 MPa is outside",
+        ),
+        (
+            broken("lock=E,nu,sy,r", "lock=E,nu,sy,rr"),
+            "lab: lock: unknown parameter \"rr\"",
+        ),
+        (
+            broken("preset=kostrolith-sphere&", "preset=kostrolith-sphere&Ee=5&"),
+            "lab: ignored unknown parameter(s): Ee",
+        ),
+        (
+            broken("&hide=yield_force_n", "&hide=yield_force_n#embed=0"),
+            "lab: a link's query has no '#'",
+        ),
+        (
+            broken(r#""id": "flatten""#, r#""id": "flat ten""#),
+            "tasks[1].id: expected an identifier",
+        ),
+        (
+            broken("&hide=yield_force_n", ""),
+            "tasks[0].answer.output: the page shows \"yield_force_n\"",
         ),
         (
             broken(
@@ -146,6 +184,13 @@ fn a_bad_file_names_the_field() {
             "expected {expected:?}, got {got:?}"
         );
     }
+    // A bank of questions is refused before it is read.
+    let task = r#"{ "id": "t", "prompt": "?", "choose": { "options": ["a", "b"], "correct": 0 } }"#;
+    let many = format!(
+        r#"{{ "title": "x", "tasks": [{}] }}"#,
+        vec![task; tablet_crushing_lab::exercise::MAX_TASKS + 1].join(",")
+    );
+    assert_eq!(errors(&many), vec!["tasks: 101 tasks; at most 100"]);
     // Every problem is said, not only the first.
     let two = broken(r#""tolerance": "2%""#, r#""tolerance": -1"#).replacen(
         r#""correct": 1"#,
@@ -226,4 +271,54 @@ fn the_batch_example_is_right_about_its_batch() {
     };
     // Option 0 says it meets the minimum of 200 N.
     assert_eq!(correct == 0, mean_n >= 200.0, "mean {mean_n} N");
+}
+
+/// A shipped exercise as its file says.
+fn shipped(name: &str) -> tablet_crushing_lab::exercise::Exercise {
+    let path = format!("{}/www/exercises/{name}", env!("CARGO_MANIFEST_DIR"));
+    parse(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// A readout as the page shows it: the value to its 4 significant digits, read back.
+fn read_off(v: f64) -> f64 {
+    tablet_crushing_lab::text::parse_number(&tablet_crushing_lab::text::format_number(v, 4, false))
+        .unwrap()
+}
+
+/// Issue 32, item 9: each shipped exercise solved the way a student would, from what the page
+/// shows, within the tolerance the file states (the mystery tablet opened above its own yield
+/// force, where Hertz gave E 14.7 % off; the flattening asked for needed 6.24 N on a 5 N slider).
+#[test]
+fn the_shipped_exercises_can_be_solved_from_what_the_page_shows() {
+    use tablet_crushing_lab::params::{force_max_n, parse_query};
+    // The mystery tablet: E from the opening state's force and displacement readouts by Hertz,
+    // F = (E*/3) √(2 r ω³), E* = E/(1 − ν²) (its intro), with r and ν as the intro gives them.
+    let x = shipped("mystery-tablet.json");
+    let s = Session::open(&x.lab);
+    let (f, w) = (
+        read_off(s.state().force_n),
+        read_off(s.state().displacement_mm),
+    );
+    let (r, nu) = (0.7, 0.3);
+    let e = 3.0 * f / (2.0 * r * w.powi(3)).sqrt() * (1.0 - nu * nu);
+    let truth = s.params().youngs_modulus_mpa;
+    assert!(
+        x.tasks[0].right(e, truth),
+        "Hertz from F = {f} N, ω = {w} mm gives E = {e} MPa against {truth} MPa"
+    );
+    // The Kostrolith sphere: the flattening is reached on the force slider (0 … its maximum,
+    // in the slider's steps), the task's tolerance met at some step.
+    let x = shipped("kostrolith-yield.json");
+    let (base, _) = parse_query(&x.lab);
+    let fmax = force_max_n(&base);
+    let reached = (0..=100).any(|i| {
+        let (p, _) = parse_query(&format!("{}&F={}", x.lab, fmax * i as f64 / 100.0));
+        let out = tablet_crushing_lab::model::compute(&p).unwrap();
+        x.tasks[1].right(f64::NAN, out.state.displacement_mm)
+    });
+    assert!(
+        reached,
+        "the flattening of {:?} is past the slider's {fmax} N",
+        x.tasks[1].kind
+    );
 }

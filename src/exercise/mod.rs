@@ -19,8 +19,22 @@ pub mod texts;
 
 use crate::report::OUTPUTS;
 use crate::text::parse_number;
-use crate::views::Hide;
+use crate::views::{Hide, Lock};
 use json::Json;
+
+/// The most tasks a file may hold: a page of questions, not a bank (issue 32: 5 000 tasks took
+/// a minute to load and every lab change re-graded them all).
+pub const MAX_TASKS: usize = 100;
+
+/// The fields each object of the file may have, by where it is.
+const ROOT_FIELDS: &[&str] = &["title", "intro", "lab", "tasks", "pass"];
+const TASK_FIELDS: &[&str] = &[
+    "id", "prompt", "points", "answer", "reach", "choose", "hint", "feedback",
+];
+const ANSWER_FIELDS: &[&str] = &["output", "param", "tolerance"];
+const REACH_FIELDS: &[&str] = &["output", "target", "tolerance"];
+const CHOOSE_FIELDS: &[&str] = &["options", "correct"];
+const FEEDBACK_FIELDS: &[&str] = &["right", "wrong"];
 
 /// The page's languages: the keys a per-language text may have.
 pub const LANGUAGES: &[&str] = &["en", "de", "es", "fr"];
@@ -158,10 +172,14 @@ impl Checker {
                 format!("expected an object, found {}", root.kind()),
             );
         }
+        self.fields(root, "", ROOT_FIELDS);
         let title = self.text(root.get("title"), "title");
         let intro = root.get("intro").and_then(|v| self.text(Some(v), "intro"));
         let lab = self.lab(root.get("lab"));
         let tasks = self.tasks(root.get("tasks"));
+        if let (Some(lab), Some(tasks)) = (&lab, &tasks) {
+            self.answers_hidden(lab, tasks);
+        }
         let pass = match root.get("pass") {
             None => Some(1.0),
             Some(Json::Number(p)) if (0.0..=1.0).contains(p) => Some(*p),
@@ -190,19 +208,86 @@ impl Checker {
                 )
             }
         };
-        // Names the lab would ignore with a notice are the author's mistake: said here.
-        for name in Hide::from_query(&q).unknown {
-            self.fail::<()>(
+        if q.contains('#') {
+            return self.fail(
                 "lab",
-                format!("hide=: unknown output or parameter \"{name}\""),
+                "a link's query has no '#': the player adds the page's own keys after it",
             );
         }
+        // Read as the page reads a link: every notice the student would see (a value out of
+        // its range, a misspelt key, an unknown hide= or lock= name) is the author's mistake.
+        let (_, notices) = crate::params::parse_query(&q);
+        let hide = Hide::from_query(&q);
+        let lock = Lock::from_query(&q, &hide);
+        for n in notices.iter().chain(&hide.notices()).chain(&lock.notices()) {
+            self.fail::<()>("lab", &n.message);
+        }
         Some(q)
+    }
+
+    /// Each member of object `v` at `path` is one of `known`; a misspelt one is named with the
+    /// nearest known name (`passs: did you mean "pass"?`), since it would be ignored.
+    fn fields(&mut self, v: &Json, path: &str, known: &[&str]) {
+        let Json::Object(members) = v else { return };
+        for (name, _) in members {
+            if known.contains(&name.as_str()) {
+                continue;
+            }
+            let at = if path.is_empty() {
+                shown_name(name)
+            } else {
+                format!("{path}.{}", shown_name(name))
+            };
+            let nearest = known
+                .iter()
+                .map(|k| (strsim::damerau_levenshtein(&name.to_lowercase(), k), *k))
+                .min();
+            match nearest {
+                Some((d, k)) if d <= 2 && d < k.len() => {
+                    self.fail::<()>(&at, format!("unknown field; did you mean \"{k}\"?"))
+                }
+                _ => self.fail::<()>(
+                    &at,
+                    format!("unknown field (expected one of {})", known.join(", ")),
+                ),
+            };
+        }
+    }
+
+    /// An answer asks for what the student cannot read off the page: an output or a parameter
+    /// the lab hides (`hide=`, with what is derived from it), else the task gives itself away.
+    fn answers_hidden(&mut self, lab: &str, tasks: &[Task]) {
+        let hide = Hide::from_query(lab);
+        for (i, t) in tasks.iter().enumerate() {
+            let Kind::Answer { output, param, .. } = &t.kind else {
+                continue;
+            };
+            let (field, name, hidden) = match (output, param) {
+                (Some(o), _) => ("output", o, hide.output(o)),
+                (_, Some(p)) => ("param", p, hide.param(p)),
+                _ => continue,
+            };
+            if !hidden {
+                self.fail::<()>(
+                    &format!("tasks[{i}].answer.{field}"),
+                    format!(
+                        "the page shows \"{name}\", so the answer can be read off it: add it to \
+                         the lab's hide= (hide={name})"
+                    ),
+                );
+            }
+        }
     }
 
     fn tasks(&mut self, v: Option<&Json>) -> Option<Vec<Task>> {
         let items = match v {
             None => return self.fail("tasks", "missing (a list of tasks)"),
+            Some(Json::Array(items)) if items.len() > MAX_TASKS => {
+                return self.fail(
+                    "tasks",
+                    format!("{} tasks; at most {MAX_TASKS}", items.len()),
+                )
+            }
             Some(Json::Array(items)) if !items.is_empty() => items,
             Some(Json::Array(_)) => return self.fail("tasks", "expected at least one task"),
             Some(v) => return self.fail("tasks", format!("expected an array, found {}", v.kind())),
@@ -229,11 +314,16 @@ impl Checker {
         if !matches!(t, Json::Object(_)) {
             return self.fail(path, format!("expected an object, found {}", t.kind()));
         }
+        self.fields(t, path, TASK_FIELDS);
         let id = match t.get("id") {
-            Some(Json::String(s)) if !s.trim().is_empty() && s.len() <= 64 => Some(s.clone()),
+            Some(Json::String(s)) if is_identifier(s) => Some(s.clone()),
             Some(v) => self.fail(
                 &format!("{path}.id"),
-                format!("expected a short name, found {}", shown(v)),
+                format!(
+                    "expected an identifier (a letter, then letters, digits, '-' or '_'; at \
+                     most 64), found {}",
+                    shown(v)
+                ),
             ),
             None => self.fail(&format!("{path}.id"), "missing"),
         };
@@ -265,6 +355,9 @@ impl Checker {
             |c: &mut Checker, v: Option<&Json>, p: String| v.and_then(|v| c.text(Some(v), &p));
         let hint = optional(self, t.get("hint"), format!("{path}.hint"));
         let feedback = t.get("feedback");
+        if let Some(f) = feedback {
+            self.fields(f, &format!("{path}.feedback"), FEEDBACK_FIELDS);
+        }
         if let Some(f) = feedback.filter(|f| !matches!(f, Json::Object(_))) {
             self.fail::<()>(
                 &format!("{path}.feedback"),
@@ -299,6 +392,12 @@ impl Checker {
         if !matches!(v, Json::Object(_)) {
             return self.fail(path, format!("expected an object, found {}", v.kind()));
         }
+        let known = match k {
+            "answer" => ANSWER_FIELDS,
+            "reach" => REACH_FIELDS,
+            _ => CHOOSE_FIELDS,
+        };
+        self.fields(v, path, known);
         match k {
             "answer" => {
                 let tolerance = self.tolerance(v.get("tolerance"), &format!("{path}.tolerance"));
@@ -456,6 +555,29 @@ impl Checker {
             ),
             None => self.fail(path, "missing"),
         }
+    }
+}
+
+/// Whether `s` is an id a manifest and a record can carry as it is: a letter, then letters,
+/// digits, `-` or `_`, at most 64 characters.
+fn is_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic())
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+        && s.len() <= 64
+}
+
+/// A field's name as a message quotes it: as it is when short and plain, else cut.
+fn shown_name(name: &str) -> String {
+    let plain: String = name
+        .chars()
+        .map(|c| if c.is_control() { '?' } else { c })
+        .take(32)
+        .collect();
+    if plain.chars().count() < name.chars().count() {
+        format!("{plain}…")
+    } else {
+        plain
     }
 }
 

@@ -74,7 +74,7 @@ test('a student answers right and wrong: feedback and a running score; the yield
   await page.click('#task-2-check');
   await page.waitForFunction(() => document.getElementById('task-2').dataset.result === 'right');
   assert.deepEqual((await score(page)).slice(0, 2), [3, true], '3 of 4 passes at 75 %');
-  // reach: not yet at F = 3; the student sets a force that flattens it by 0.1 mm (found by
+  // reach: not yet at F = 3; the student sets a force that flattens it by 0.06 mm (found by
   // bisection on the lab's own API, as a student would by trying), and the check is live.
   await page.click('#task-1-check');
   await page.waitForFunction(() => document.getElementById('task-1').dataset.result === 'wrong');
@@ -83,7 +83,7 @@ test('a student answers right and wrong: feedback and a running score; the yield
     for (let k = 0; k < 40; k++) {
       const mid = (lo + hi) / 2;
       const s = window.tabletSim.setParams({ F: mid });
-      if (s.outputs.displacement_mm < 0.1) lo = mid; else hi = mid;
+      if (s.outputs.displacement_mm < 0.06) lo = mid; else hi = mid;
     }
     return (lo + hi) / 2;
   });
