@@ -322,3 +322,63 @@ fn the_shipped_exercises_can_be_solved_from_what_the_page_shows() {
         x.tasks[1].kind
     );
 }
+
+/// Issue 32, item 2: a check counts only in the lab the exercise set up: its locked values, and
+/// for a reach task its test and shape.
+#[test]
+fn a_check_is_graded_only_in_the_exercises_lab() {
+    use tablet_crushing_lab::exercise::conditions::{Now, Refusal};
+    use tablet_crushing_lab::params::{spec, Value};
+    let x = shipped("kostrolith-yield.json");
+    let lab = Session::open(&x.lab);
+    // The lab's parameters as the player reads them from its state, `changed` set over them.
+    let reading = |changed: Vec<(&'static str, Now)>| {
+        let params = lab.params().clone();
+        move |k: &str| {
+            if let Some((_, v)) = changed.iter().find(|(c, _)| *c == k) {
+                return v.clone();
+            }
+            match spec(k).map(|s| s.get(&params)) {
+                Some(Value::Number(v)) => Now::Number(v),
+                Some(Value::Choice(id)) => Now::Text(id.to_string()),
+                Some(Value::Toggle(b)) => Now::Toggle(b),
+                None => Now::Missing,
+            }
+        }
+    };
+    for i in 0..x.tasks.len() {
+        assert_eq!(
+            x.refusal(i, reading(vec![])),
+            None,
+            "task {i} in its own lab"
+        );
+        // An unlocked value moved (the force): still graded.
+        assert_eq!(x.refusal(i, reading(vec![("F", Now::Number(4.0))])), None);
+    }
+    // A dropped file or a forged record moved the locked E: no task is graded.
+    let e = lab.params().youngs_modulus_mpa * 1.5;
+    for i in 0..x.tasks.len() {
+        assert_eq!(
+            x.refusal(i, reading(vec![("E", Now::Number(e))])),
+            Some(Refusal::Locked { key: "E" })
+        );
+    }
+    assert_eq!(
+        x.refusal(0, reading(vec![("E", Now::Missing)])),
+        Some(Refusal::Locked { key: "E" }),
+        "a lab that does not say E is not the exercise's"
+    );
+    // The reach task (flatten, task 1) in the diametral test: not graded, the others are.
+    let diametral = || reading(vec![("test", Now::Text("diametral".into()))]);
+    assert_eq!(
+        x.refusal(1, diametral()),
+        Some(Refusal::Setting {
+            key: "test",
+            expected: "axial"
+        })
+    );
+    assert_eq!(x.refusal(0, diametral()), None);
+    // The locked material (E, ν, s_y, r) holds its preset and shape too, as the lab's guard does.
+    let keys: Vec<&str> = x.locked_values().iter().map(|(k, _)| *k).collect();
+    assert_eq!(keys, ["E", "nu", "sy", "r", "preset", "shape"]);
+}

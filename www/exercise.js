@@ -7,7 +7,7 @@
 // <meta name="exercise-origins"> lists; any other is refused with a message.
 // Tests: tests/e2e/exercise.test.mjs.
 
-import init, { checkExercise, gradeTask, exercisePassed, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
+import init, { checkExercise, gradeTask, gradeRefusal, exerciseLocked, exercisePassed, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
 import { setNumberRule } from './format.js';
 import { connect } from './embed.js';
 import { t, pickLanguage, browserLanguages, loadCatalogue, setLanguage } from './i18n.js';
@@ -119,8 +119,16 @@ async function main() {
 
   const results = ex.tasks.map(() => null); // null: not checked; true/false: the last check
   const responses = ex.tasks.map(() => null); // what the student gave at the last check
-  const correct = ex.tasks.map(t => t.correct); // an answer's: the lab's value at its check
-  const feedbackText = ex.tasks.map(() => '');
+  const correct = ex.tasks.map(t => t.correct); // an answer's: the lab's value at its check (for the LMS)
+  // The keys the exercise locks (hidden ones included): never taken from a saved record, never saved.
+  const locked = new Set(exerciseLocked(text));
+  const unlocked = params => Object.fromEntries(Object.entries(params || {}).filter(([k]) => !locked.has(k)));
+  /** Why a check of task `i` is not graded in the lab's `state` (Rust: gradeRefusal), as a sentence; null when it is. */
+  const refusal = (i, state) => {
+    const r = gradeRefusal(text, i, state.params);
+    if (!r) return null;
+    return r.code === 'locked' ? tx('refused_locked', { key: r.key }) : tx('refused_setting', { key: r.key, expected: r.expected });
+  };
   const started = performance.now();
   // The gradebook (SCORM 1.2 or 2004), when an LMS launched the player (www/scorm.js).
   const scorm = await import('./scorm.js');
@@ -138,11 +146,13 @@ async function main() {
     window.dispatchEvent(new CustomEvent('exercise:score', { detail: { score: s, max: read.max_points, passed, results: [...results] } }));
   };
   // After each check: score, interactions, the answers and the lab's parameters (suspend_data),
-  // session time and status, committed.
+  // session time and status, committed. suspend_data keeps what the student gave and the lab's
+  // values they may change: not the results (regraded on resume), not the right values, nor any
+  // locked or hidden value (issue 32).
   const save = async () => {
     if (!lms) return;
     const state = await sim.getState();
-    const suspend = JSON.stringify({ v: 1, results, responses, correct, feedback: feedbackText, params: state.params });
+    const suspend = JSON.stringify({ v: 2, responses, params: unlocked(state.params) });
     lms.record(scorm.checkWrites({ version: lms.version, tasks: ex.tasks, results, responses, correct, score: score(), max: read.max_points, pass: ex.pass, mastery: lms.mastery, elapsedMs: performance.now() - started, suspend }));
   };
 
@@ -166,24 +176,44 @@ async function main() {
     const check = el('button', { type: 'button', id: `task-${i}-check` }, tx('check'));
     const show = (right, said) => {
       results[i] = right;
-      feedbackText[i] = said;
       feedback.textContent = said;
       feedback.className = `feedback ${right ? 'right' : 'wrong'}`;
       box.dataset.result = right ? 'right' : 'wrong';
     };
-    const record = (right, extra, response) => {
+    const judged = (right, extra, response) => {
       const file = right ? task.right : task.wrong;
       responses[i] = response;
       show(right, [extra, file ? textIn(file, lang) : ''].filter(Boolean).join(' '));
+    };
+    const record = (right, extra, response) => {
+      judged(right, extra, response);
       showScore();
       save();
     };
-    restorers.push(saved => {
-      if (saved.results?.[i] === true || saved.results?.[i] === false) {
-        responses[i] = saved.responses?.[i] ?? null;
-        if (task.type === 'answer') { correct[i] = saved.correct?.[i] ?? null; box.querySelector('input').value = String(responses[i] ?? ''); }
-        if (task.type === 'choose') { const r = box.querySelector(`input[value="${Number(responses[i])}"]`); if (r) r.checked = true; }
-        show(saved.results[i], String(saved.feedback?.[i] ?? ''));
+    /** Says why the lab's `state` cannot grade this task, if it cannot: the check is not counted. */
+    const refused = state => {
+      const why = refusal(i, state);
+      if (why) { feedback.textContent = why; feedback.className = 'feedback refused'; box.dataset.result = 'refused'; }
+      return Boolean(why);
+    };
+    // Resumed: the saved response graded again in the lab as it is now (never the saved result).
+    restorers.push((response, state) => {
+      if (response === null || response === undefined || refusal(i, state)) return;
+      if (task.type === 'answer') {
+        const typed = Number(response);
+        box.querySelector('input').value = String(response);
+        correct[i] = valueOf(task, state);
+        const right = gradeTask(text, i, typed, correct[i]);
+        judged(right, right ? tx('right') : tx('wrong'), typed);
+      } else if (task.type === 'choose') {
+        const r = box.querySelector(`input[value="${Number(response)}"]`);
+        if (!r) return;
+        r.checked = true;
+        const right = gradeTask(text, i, Number(response), NaN);
+        judged(right, right ? tx('right') : tx('wrong'), Number(response));
+      } else {
+        const right = gradeTask(text, i, NaN, valueOf(task, state));
+        judged(right, right ? tx('reached') : tx('not_reached'), valueOf(task, state));
       }
     });
     if (task.type === 'choose') {
@@ -197,9 +227,10 @@ async function main() {
         row.append(label);
         box.append(row);
       });
-      check.addEventListener('click', () => {
+      check.addEventListener('click', async () => {
         const chosen = form.querySelector(`input[name="task-${i}"]:checked`);
         if (!chosen) return;
+        if (refused(await sim.getState())) return;
         const right = gradeTask(text, i, Number(chosen.value), NaN);
         record(right, right ? tx('right') : tx('wrong'), Number(chosen.value));
       });
@@ -216,6 +247,7 @@ async function main() {
           const typed = typedNumber(input.value);
           if (!Number.isFinite(typed)) { feedback.textContent = tx('not_number', { typed: input.value }); return; }
           const state = await sim.getState();
+          if (refused(state)) return;
           const right = gradeTask(text, i, typed, valueOf(task, state));
           correct[i] = valueOf(task, state);
           record(right, right ? tx('right') : tx('wrong'), typed);
@@ -227,10 +259,11 @@ async function main() {
         const grade = state => gradeTask(text, i, NaN, valueOf(task, state));
         check.addEventListener('click', async () => {
           const state = await sim.getState();
+          if (refused(state)) return;
           const right = grade(state);
           record(right, right ? tx('reached') : tx('not_reached'), valueOf(task, state));
         });
-        live.push(state => { if (grade(state) && results[i] !== true) record(true, tx('reached'), valueOf(task, state)); });
+        live.push(state => { if (!refusal(i, state) && grade(state) && results[i] !== true) record(true, tx('reached'), valueOf(task, state)); });
         box.append(check);
       }
     }
@@ -242,11 +275,14 @@ async function main() {
     box.append(feedback);
     form.append(box);
   });
-  // Reopened with saved data: the answers, their feedback, the score and the lab's state.
+  // Reopened with saved data: the lab's values the student may change (a locked or hidden one
+  // in the record is not applied: the exercise's stands), then each saved response graded again
+  // in that lab, so a record that says "right" or carries another E counts for nothing.
   const saved = (() => { try { return lms?.resume ? JSON.parse(lms.resume) : null; } catch { return null; } })();
-  if (saved && saved.v === 1) {
-    for (const f of restorers) f(saved);
-    if (saved.params && typeof saved.params === 'object') await sim.setParams(saved.params);
+  if (saved && (saved.v === 1 || saved.v === 2) && typeof saved === 'object') {
+    if (saved.params && typeof saved.params === 'object') await sim.setParams(unlocked(saved.params));
+    const state = await sim.getState();
+    restorers.forEach((f, i) => f(Array.isArray(saved.responses) ? saved.responses[i] : null, state));
   }
   sim.on('change', state => { for (const f of live) f(state); });
   showScore();

@@ -14,6 +14,7 @@
 //! A text is a string or `{ "en": "…", "de": "…" }`; a task may add `hint` and `feedback`
 //! (`{ "right": text, "wrong": text }`).
 
+pub mod conditions;
 pub mod json;
 pub mod texts;
 

@@ -46,4 +46,12 @@ pub const PLAYER_TEXTS: &[(&str, &str)] = &[
     ),
     ("exercise.invalid", "This exercise file has mistakes:"),
     ("exercise.lab_failed", "The lab did not start: {error}"),
+    (
+        "exercise.refused_locked",
+        "Not graded: the lab's {key} is no longer the exercise's. Reload the exercise, then check again.",
+    ),
+    (
+        "exercise.refused_setting",
+        "Not graded: this task is done with {key} = {expected}. Set the lab back and check again.",
+    ),
 ];

@@ -100,6 +100,42 @@ pub fn grade_task(text: &str, index: usize, response: f64, value: f64) -> bool {
         .unwrap_or(false)
 }
 
+/// Why a check of task `index` of the exercise file `text` is not to be graded in a lab whose
+/// state's `params` (the host's copy: hidden values included) are given, as
+/// `{ code: "locked", key }` or `{ code: "setting", key, expected }`
+/// ([`crate::exercise::conditions`]); `null` when it is to be graded, or the file does not read.
+#[cfg(feature = "exercise")]
+#[wasm_bindgen(js_name = gradeRefusal)]
+pub fn grade_refusal(text: &str, index: usize, params: JsValue) -> Result<JsValue, JsError> {
+    use crate::exercise::conditions::Now;
+    let Ok(x) = crate::exercise::parse(text) else {
+        return Ok(JsValue::NULL);
+    };
+    let now = |k: &str| match Reflect::get(&params, &JsValue::from_str(k)) {
+        Ok(v) if v.as_f64().is_some() => Now::Number(v.as_f64().unwrap_or(f64::NAN)),
+        Ok(v) if v.as_string().is_some() => Now::Text(v.as_string().unwrap_or_default()),
+        Ok(v) if v.as_bool().is_some() => Now::Toggle(v.as_bool().unwrap_or(false)),
+        _ => Now::Missing,
+    };
+    to_js(&x.refusal(index, now))
+}
+
+/// The keys the exercise file `text` locks (hidden ones included): a saved record's lab values
+/// for them are not applied, nor saved (issue 32). Empty for a file that does not read.
+#[cfg(feature = "exercise")]
+#[wasm_bindgen(js_name = exerciseLocked)]
+pub fn exercise_locked(text: &str) -> Vec<String> {
+    crate::exercise::parse(text).map_or_else(
+        |_| Vec::new(),
+        |x| {
+            x.locked_values()
+                .into_iter()
+                .map(|(k, _)| k.to_string())
+                .collect()
+        },
+    )
+}
+
 /// The player's own sentences in English, `[[id, text], …]` ([`crate::exercise::texts`]): the
 /// fallback of its catalogue (www/i18n/exercise/<lang>.json).
 #[cfg(feature = "exercise")]

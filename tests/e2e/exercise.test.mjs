@@ -94,6 +94,45 @@ test('a student answers right and wrong: feedback and a running score; the yield
   await ctx.close();
 });
 
+/** Posts a host's setParams to the player's lab, as a course page or another tool would (the
+ * message API: set as the author, so lock= lets it through). */
+const hostSets = (page, params) => page.evaluate(p => document.getElementById('x-lab').contentWindow
+  .postMessage({ type: 'tablet-sim', v: 1, id: 9001, method: 'setParams', params: p }, '*'), params);
+
+test('a check is not graded in a lab that is not the exercise\'s: a locked value moved, a reach task in another test (issue 32)', async () => {
+  const { page, errors, ctx } = await player('?x=exercises/kostrolith-yield.json');
+  const frame = lab(page);
+  await frame.waitForFunction(() => document.body.dataset.ready === '1');
+  const fy = await frame.evaluate(() => window.__tabletSimApp.hostValues().outputs.yield_force_n);
+  // The locked E moved (what a dropped file did before the guard, or a forged record): the
+  // right answer for the exercise's tablet is not graded, nor the choice.
+  await hostSets(page, { E: 1000 });
+  await frame.waitForFunction(() => window.__tabletSimApp.hostValues().params.E === 1000);
+  await page.fill('#task-0-input', String(fy));
+  await page.click('#task-0-check');
+  await page.waitForFunction(() => document.getElementById('task-0').dataset.result === 'refused');
+  assert.match(await page.textContent('#task-0-feedback'), /^Not graded: the lab's E is no longer the exercise's/);
+  await page.check('#task-2-option-1');
+  await page.click('#task-2-check');
+  await page.waitForFunction(() => document.getElementById('task-2').dataset.result === 'refused');
+  assert.equal((await score(page))[0], 0);
+  // Back to the exercise's E: graded again.
+  await hostSets(page, { E: 820 });
+  await frame.waitForFunction(() => window.__tabletSimApp.hostValues().params.E === 820);
+  await page.click('#task-0-check');
+  await page.waitForFunction(() => document.getElementById('task-0').dataset.result === 'right');
+  // The reach task in the diametral test, at a force that flattens the sphere's diameter by
+  // about 0.06 mm there: neither live nor on Check is it "Reached".
+  await hostSets(page, { test: 'diametral', F: 3.6 });
+  await frame.waitForFunction(() => window.__tabletSimApp.hostValues().params.test === 'diametral');
+  await page.click('#task-1-check');
+  await page.waitForFunction(() => document.getElementById('task-1').dataset.result === 'refused');
+  assert.match(await page.textContent('#task-1-feedback'), /test = axial/);
+  assert.equal((await score(page))[0], 2);
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
 test('a mystery tablet: E within 10 % is right, 20 % off is wrong', async () => {
   const { page, ctx } = await player('?x=exercises/mystery-tablet.json');
   const field = page.getByLabel("Young's modulus E of the material (MPa)");

@@ -120,6 +120,44 @@ for (const version of ['1.2', '2004']) {
   });
 }
 
+for (const version of ['1.2', '2004']) {
+  test(`SCORM ${version}: a resumed record is graded again, its locked values are not applied, and what is saved holds no answer (issue 32)`, async () => {
+    const zip = zips.find(z => z.endsWith(version === '1.2' ? '.scorm12.zip' : '.scorm2004.zip'));
+    const url = await host(version, zip);
+    const ctx = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const page = await ctx.newPage();
+    const errors = [];
+    page.on('pageerror', e => errors.push(String(e)));
+    const v12 = version === '1.2';
+    // A record that says every task is right, with a wrong answer, a hidden E of 1000 and the
+    // earlier format's right values (as the player before issue 32 saved it, or as forged).
+    const forged = JSON.stringify({ v: 1, results: [true, true, true], responses: [99, 0.1, 0], correct: [99, 0.1, 1],
+      feedback: ['Right.', 'Reached', 'Right.'], params: { E: 1000, F: 3.2 } });
+    await page.goto(url);
+    await page.evaluate(c => sessionStorage.setItem('cmi', JSON.stringify(c)), { suspend_data: forged, ...(v12 ? { core: { entry: 'resume' } } : { entry: 'resume' }) });
+    const p = await openHost(page, url);
+    const lab = labFrame(page);
+    await lab.waitForFunction(() => window.__tabletSimApp?.hostValues().params.F === 3.2, null, { timeout: 15000 });
+    assert.equal(await lab.evaluate(() => window.__tabletSimApp.hostValues().params.E), 820, 'the exercise\'s E, not the record\'s');
+    await p.waitForFunction(() => document.getElementById('task-0').dataset.result === 'wrong');
+    assert.equal(await p.$eval('#task-2', e => e.dataset.result), 'wrong', 'option 0 is not Antonyuk');
+    assert.equal(await p.$eval('#task-1', e => e.dataset.result), 'wrong', '3.2 N does not flatten it by 0.06 mm');
+    const [s, passed, said] = await p.$eval('#x-score', e => [e.dataset.score, e.dataset.passed, e.textContent]);
+    assert.deepEqual([s, passed], ['0', 'false'], said);
+    // A check saves the student's answers and the lab's free values: no right value, no E.
+    await p.check('#task-2-option-1');
+    await p.click('#task-2-check');
+    await p.waitForFunction(() => document.getElementById('task-2').dataset.result === 'right');
+    const cmi = await page.evaluate(() => JSON.parse(JSON.stringify(window.lms.cmi)));
+    const suspend = JSON.parse(cmi.suspend_data);
+    assert.deepEqual(Object.keys(suspend).sort(), ['params', 'responses', 'v']);
+    for (const k of ['E', 'nu', 'sy', 'r', 'preset', 'shape']) assert.equal(k in suspend.params, false, `${k} saved`);
+    assert.equal(suspend.params.F, 3.2);
+    assert.deepEqual(errors, []);
+    await ctx.close();
+  });
+}
+
 test('the manifests are well formed, name a launchable SCO and list every file of their zip', async () => {
   const ctx = await env.browser.newContext();
   const page = await ctx.newPage();
