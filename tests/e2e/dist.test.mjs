@@ -14,8 +14,11 @@ import net from 'node:net';
 import { start, open, canvasStats, getState, href, ARTIFACTS } from './harness.mjs';
 import { writeDist, SINGLE } from '../../tools/dist.mjs';
 
-// README, "Publishing as files": each of the two, gzipped (level 9).
-const BUDGET = 300 * 1024;
+// README, "Publishing as files": each of the two, gzipped (level 9), within the served page's
+// budget for a whole session as issue 35 restated it (360 KB, math font included; it was 300 KB
+// before): the single file holds everything a session can load, and the site from a sub-path is
+// measured once its first screen has loaded all it asks for.
+const BUDGET = 360 * 1024;
 const SUB = 'courses/pharm/lab';
 const QUERY = '?F=2&shape=sphere';
 
