@@ -382,3 +382,32 @@ fn a_check_is_graded_only_in_the_exercises_lab() {
     let keys: Vec<&str> = x.locked_values().iter().map(|(k, _)| *k).collect();
     assert_eq!(keys, ["E", "nu", "sy", "r", "preset", "shape"]);
 }
+
+/// Issue 32, items 3 and 5: one pass mark for the page and the gradebook, range-checked; the
+/// numbers a right response lies in, for a SCORM 2004 pattern.
+#[test]
+fn one_pass_mark_and_the_right_responses_range() {
+    let x = parse(ISSUE_EXAMPLE).unwrap();
+    assert_eq!(x.pass_share(None), 0.75);
+    assert_eq!(
+        x.pass_share(Some(0.5)),
+        0.5,
+        "the LMS's mastery where it gives one"
+    );
+    for bad in [-0.5, 1.5, f64::NAN] {
+        assert_eq!(x.pass_share(Some(bad)), 0.75, "{bad}: out of range");
+    }
+    assert!(
+        !x.passed_at(0.0, Some(-0.5)),
+        "a mastery of −50 % passes nothing"
+    );
+    assert!(x.passed_at(2.0, Some(0.5)) && !x.passed(2.0));
+    // answer: 2 % around the lab's value; reach: the target's tolerance; choose: none.
+    let (lo, hi) = x.tasks[0].range(1.0).unwrap();
+    assert!((lo - 0.98).abs() < 1e-12 && (hi - 1.02).abs() < 1e-12);
+    assert_eq!(
+        x.tasks[1].range(f64::NAN),
+        Some((0.095, 0.10500000000000001))
+    );
+    assert_eq!(x.tasks[2].range(1.0), None);
+}

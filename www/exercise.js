@@ -7,7 +7,7 @@
 // <meta name="exercise-origins"> lists; any other is refused with a message.
 // Tests: tests/e2e/exercise.test.mjs.
 
-import init, { checkExercise, gradeTask, gradeRefusal, exerciseLocked, exercisePassed, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
+import init, { checkExercise, gradeTask, gradeRefusal, exerciseLocked, exercisePassed, exercisePassShare, taskRange, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
 import { setNumberRule } from './format.js';
 import { connect } from './embed.js';
 import { t, pickLanguage, browserLanguages, loadCatalogue, setLanguage } from './i18n.js';
@@ -135,12 +135,18 @@ async function main() {
   const lms = scorm.openScorm(window);
   $('x-lms').textContent = lms ? tx('recording', { version: lms.version }) : tx('not_recording');
   $('x-lms').dataset.lms = lms ? lms.version : 'none';
-  if (lms) window.addEventListener('pagehide', () => lms.finish());
+  if (lms) window.addEventListener('pagehide', () => lms.finish(performance.now() - started));
+  // One pass mark for the page and the gradebook (Rust): the LMS's mastery score where it gives
+  // one in range, else the file's.
+  const mastery = lms?.mastery ?? undefined;
+  const share = exercisePassShare(text, mastery);
+  // What the LMS refused at the last save, if anything: the page then says so and not "Passed".
+  let refusedByLms = null;
   const score = () => ex.tasks.reduce((s, t, i) => s + (results[i] ? t.points : 0), 0);
   const showScore = () => {
     const s = score();
-    const passed = exercisePassed(text, s);
-    $('x-score').textContent = `${tx('score', { score: s, max: read.max_points, pass: Math.round(ex.pass * 100) })}${passed ? ` ${tx('passed')}` : ''}`;
+    const passed = exercisePassed(text, s, mastery) && !refusedByLms;
+    $('x-score').textContent = `${tx('score', { score: s, max: read.max_points, pass: Math.round(share * 100) })}${passed ? ` ${tx('passed')}` : ''}`;
     $('x-score').dataset.score = String(s);
     $('x-score').dataset.passed = String(passed);
     window.dispatchEvent(new CustomEvent('exercise:score', { detail: { score: s, max: read.max_points, passed, results: [...results] } }));
@@ -153,7 +159,12 @@ async function main() {
     if (!lms) return;
     const state = await sim.getState();
     const suspend = JSON.stringify({ v: 2, responses, params: unlocked(state.params) });
-    lms.record(scorm.checkWrites({ version: lms.version, tasks: ex.tasks, results, responses, correct, score: score(), max: read.max_points, pass: ex.pass, mastery: lms.mastery, elapsedMs: performance.now() - started, suspend }));
+    const ranges = ex.tasks.map((t, i) => (t.type === 'choose' || results[i] === null ? null : taskRange(text, i, Number(correct[i]))));
+    const refused = lms.record(scorm.checkWrites({ version: lms.version, tasks: ex.tasks, results, responses, correct, ranges, score: score(), max: read.max_points, share, elapsedMs: performance.now() - started, suspend }));
+    refusedByLms = refused.length ? refused[0] : null;
+    $('x-lms').textContent = refusedByLms ? tx('lms_refused', refusedByLms) : tx('recording', { version: lms.version });
+    $('x-lms').dataset.lms = refusedByLms ? 'refused' : lms.version;
+    showScore();
   };
 
   // The lab: the file's query in embed mode, this page's language.

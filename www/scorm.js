@@ -36,28 +36,33 @@ const interactionType = task => (task.type === 'choose' ? 'choice' : 'numeric');
 
 /** The data-model writes of one check, in order: `[[element, value], …]`. `results[i]` is
  * null (not checked), true or false; `responses[i]` what the student gave (a number, an
- * option's index). `mastery` is the LMS's mastery score (0 … 1), or null. Pure. */
-export function checkWrites({ version, tasks, results, responses, correct, score, max, pass, mastery, elapsedMs, suspend }) {
+ * option's index); `correct[i]` the right value (an answer's at its check, a choice's index) and
+ * `ranges[i]` the numbers a right response lies in (`[low, high]`, or null); `share` the one pass
+ * mark (exercisePassShare). SCORM 1.2 scores are 0 … 100 (raw 120 of 120 is refused: error 405),
+ * so they are said in per cent; 2004's in points, with the scaled share. Pure. */
+export function checkWrites({ version, tasks, results, responses, correct, ranges = [], score, max, share, elapsedMs, suspend }) {
   const v12 = version === '1.2';
   const w = [];
-  const raw = Math.round(score * 100) / 100;
-  w.push([v12 ? 'cmi.core.score.raw' : 'cmi.score.raw', String(raw)]);
+  const round2 = x => Math.round(x * 100) / 100;
+  const percent = max > 0 ? round2((score / max) * 100) : 0;
+  w.push([v12 ? 'cmi.core.score.raw' : 'cmi.score.raw', String(v12 ? percent : round2(score))]);
   w.push([v12 ? 'cmi.core.score.min' : 'cmi.score.min', '0']);
-  w.push([v12 ? 'cmi.core.score.max' : 'cmi.score.max', String(max)]);
+  w.push([v12 ? 'cmi.core.score.max' : 'cmi.score.max', String(v12 ? 100 : max)]);
   if (!v12) w.push(['cmi.score.scaled', String(max > 0 ? Math.round((score / max) * 10000) / 10000 : 0)]);
   tasks.forEach((task, i) => {
     if (results[i] === null) return;
     const n = `cmi.interactions.${i}`;
     w.push([`${n}.id`, task.id]);
     w.push([`${n}.type`, interactionType(task)]);
-    const response = task.type === 'choose' ? String(responses[i]) : String(responses[i]);
-    w.push([v12 ? `${n}.student_response` : `${n}.learner_response`, response]);
+    w.push([v12 ? `${n}.student_response` : `${n}.learner_response`, String(responses[i])]);
     w.push([`${n}.result`, results[i] ? 'correct' : (v12 ? 'wrong' : 'incorrect')]);
-    if (correct[i] !== null && correct[i] !== undefined) w.push([`${n}.correct_responses.0.pattern`, String(correct[i])]);
+    // A numeric task's right answers are a range in 2004 (`low[:]high`); 1.2 has one number.
+    const range = ranges[i];
+    if (!v12 && task.type !== 'choose' && Array.isArray(range)) w.push([`${n}.correct_responses.0.pattern`, `${range[0]}[:]${range[1]}`]);
+    else if (correct[i] !== null && correct[i] !== undefined) w.push([`${n}.correct_responses.0.pattern`, String(correct[i])]);
   });
   w.push([v12 ? 'cmi.suspend_data' : 'cmi.suspend_data', suspend]);
   w.push([v12 ? 'cmi.core.session_time' : 'cmi.session_time', sessionTime(elapsedMs, version)]);
-  const share = mastery ?? pass;
   const passed = max > 0 && score / max >= share - 1e-9;
   const allChecked = results.every(r => r !== null);
   if (v12) {
@@ -69,8 +74,19 @@ export function checkWrites({ version, tasks, results, responses, correct, score
   return w;
 }
 
-/** Connects to the LMS of `win`, if any: `{ version, resume, mastery, record(writes), finish() }`,
- * or null without one. `resume` is the saved suspend_data ('' for none). */
+/** A mastery score as the LMS gives it (1.2: 0 … 100; 2004: a scaled share), as a share from 0
+ * to 1, or null for none or one out of range (a mastery of −50 passed 0 points). Pure. */
+export function masteryShare(text, version) {
+  if (text === '' || text === null || text === undefined) return null;
+  const n = Number(text);
+  const share = version === '1.2' ? n / 100 : n;
+  return Number.isFinite(share) && share >= 0 && share <= 1 ? share : null;
+}
+
+/** Connects to the LMS of `win`, if any: `{ version, resume, mastery, record(writes), finish(ms) }`,
+ * or null without one. `resume` is the saved suspend_data ('' for none). `record` returns what
+ * the LMS refused, `[{ element, code, message }]` (each call's return checked, the commit too);
+ * `finish(ms)` writes the session time before it ends the session. */
 export function openScorm(win) {
   const found = findApi(win);
   if (!found) return null;
@@ -83,9 +99,11 @@ export function openScorm(win) {
   const get = e => String(call('LMSGetValue', 'GetValue', e) ?? '');
   const set = (e, value) => call('LMSSetValue', 'SetValue', e, value);
   const resume = get('cmi.suspend_data');
-  const masteryText = v12 ? get('cmi.student_data.mastery_score') : get('cmi.scaled_passing_score');
-  const masteryNumber = masteryText === '' ? null : Number(masteryText);
-  const mastery = Number.isFinite(masteryNumber) ? (v12 ? masteryNumber / 100 : masteryNumber) : null;
+  const mastery = masteryShare(v12 ? get('cmi.student_data.mastery_score') : get('cmi.scaled_passing_score'), version);
+  const refusal = element => {
+    const code = String(call('LMSGetLastError', 'GetLastError') ?? '');
+    return { element, code, message: String(call('LMSGetErrorString', 'GetErrorString', code) ?? '') };
+  };
   if (v12) {
     if (get('cmi.core.lesson_status') === 'not attempted' || !resume) set('cmi.core.lesson_status', 'incomplete');
   } else if (get('cmi.completion_status') !== 'completed') {
@@ -100,12 +118,16 @@ export function openScorm(win) {
     resume,
     mastery,
     record(writes) {
-      for (const [e, value] of writes) set(e, value);
-      call('LMSCommit', 'Commit', '');
+      const refused = [];
+      for (const [e, value] of writes) if (String(set(e, value)) !== 'true') refused.push(refusal(e));
+      if (String(call('LMSCommit', 'Commit', '')) !== 'true') refused.push(refusal('commit'));
+      return refused;
     },
-    finish() {
+    finish(elapsedMs) {
       if (finished) return;
       finished = true;
+      // The session's time on every finish, a check or not (a resumed session reported 0 s).
+      if (Number.isFinite(elapsedMs)) set(v12 ? 'cmi.core.session_time' : 'cmi.session_time', sessionTime(elapsedMs, version));
       call('LMSCommit', 'Commit', '');
       call('LMSFinish', 'Terminate', '');
     },

@@ -126,7 +126,21 @@ impl Exercise {
 
     /// Whether `score` points pass.
     pub fn passed(&self, score: f64) -> bool {
-        score >= self.pass * self.max_points() - 1e-9
+        self.passed_at(score, None)
+    }
+
+    /// The one pass mark of the page and the gradebook (issue 32: the page used the file's, the
+    /// LMS its mastery score, unchecked: a mastery of −50 recorded "passed" at 0 points): the
+    /// LMS's `mastery` share where it gives one from 0 to 1, else the file's `pass`.
+    pub fn pass_share(&self, mastery: Option<f64>) -> f64 {
+        mastery
+            .filter(|m| (0.0..=1.0).contains(m))
+            .unwrap_or(self.pass)
+    }
+
+    /// Whether `score` points pass at [`Self::pass_share`] of `mastery`.
+    pub fn passed_at(&self, score: f64, mastery: Option<f64>) -> bool {
+        score >= self.pass_share(mastery) * self.max_points() - 1e-9
     }
 }
 
@@ -141,6 +155,26 @@ impl Task {
             } => tolerance.within(value, *target),
             Kind::Choose { correct, .. } => response == *correct as f64,
         }
+    }
+
+    /// The numbers a right response lies in, `(low, high)`, for a numeric task whose output or
+    /// parameter reads `value` (answer) or whose target is fixed (reach): what a SCORM 2004
+    /// numeric pattern says (`low[:]high`). `None` for a choice.
+    pub fn range(&self, value: f64) -> Option<(f64, f64)> {
+        let (centre, tolerance) = match &self.kind {
+            Kind::Answer { tolerance, .. } => (value, *tolerance),
+            Kind::Reach {
+                target, tolerance, ..
+            } => (*target, *tolerance),
+            Kind::Choose { .. } => return None,
+        };
+        let allowed = match tolerance {
+            Tolerance::Absolute(t) => t,
+            Tolerance::Relative(share) => share * centre.abs(),
+        };
+        centre
+            .is_finite()
+            .then_some((centre - allowed, centre + allowed))
     }
 }
 

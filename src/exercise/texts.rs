@@ -47,6 +47,10 @@ pub const PLAYER_TEXTS: &[(&str, &str)] = &[
     ("exercise.invalid", "This exercise file has mistakes:"),
     ("exercise.lab_failed", "The lab did not start: {error}"),
     (
+        "exercise.lms_refused",
+        "The gradebook did not take your result ({element}: error {code}, {message}): it is not recorded.",
+    ),
+    (
         "exercise.refused_locked",
         "Not graded: the lab's {key} is no longer the exercise's. Reload the exercise, then check again.",
     ),

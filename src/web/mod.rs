@@ -144,11 +144,30 @@ pub fn exercise_texts() -> Result<JsValue, JsError> {
     to_js(&crate::exercise::texts::PLAYER_TEXTS)
 }
 
-/// Whether `score` points pass the exercise file `text` (its `pass` share of the points).
+/// Whether `score` points pass the exercise file `text`, at the one pass mark of the page and
+/// the gradebook: the LMS's `mastery` share where it gives one from 0 to 1, else the file's.
 #[cfg(feature = "exercise")]
 #[wasm_bindgen(js_name = exercisePassed)]
-pub fn exercise_passed(text: &str, score: f64) -> bool {
-    crate::exercise::parse(text).is_ok_and(|x| x.passed(score))
+pub fn exercise_passed(text: &str, score: f64, mastery: Option<f64>) -> bool {
+    crate::exercise::parse(text).is_ok_and(|x| x.passed_at(score, mastery))
+}
+
+/// The pass mark (a share, 0 … 1) of the exercise file `text` with the LMS's `mastery`
+/// ([`crate::exercise::Exercise::pass_share`]); 1 for a file that does not read.
+#[cfg(feature = "exercise")]
+#[wasm_bindgen(js_name = exercisePassShare)]
+pub fn exercise_pass_share(text: &str, mastery: Option<f64>) -> f64 {
+    crate::exercise::parse(text).map_or(1.0, |x| x.pass_share(mastery))
+}
+
+/// `[low, high]`: the numbers a right response to task `index` lies in, its output or parameter
+/// reading `value` ([`crate::exercise::Task::range`]); `null` for a choice or a bad file.
+#[cfg(feature = "exercise")]
+#[wasm_bindgen(js_name = taskRange)]
+pub fn task_range(text: &str, index: usize, value: f64) -> Option<Vec<f64>> {
+    let x = crate::exercise::parse(text).ok()?;
+    let (low, high) = x.tasks.get(index)?.range(value)?;
+    Some(vec![low, high])
 }
 
 /// The simulation behind the page: a [`Session`] and, where WebGL2 works, its renderer.

@@ -91,8 +91,9 @@ for (const version of ['1.2', '2004']) {
     const cmi = await page.evaluate(() => JSON.parse(JSON.stringify(window.lms.cmi)));
     const v12 = version === '1.2';
     const score = v12 ? cmi.core.score : cmi.score;
-    assert.equal(Number(score.raw), 2);
-    assert.equal(Number(score.max), 4);
+    // 1.2 in per cent (its scores are 0 … 100), 2004 in points.
+    assert.equal(Number(score.raw), v12 ? 50 : 2);
+    assert.equal(Number(score.max), v12 ? 100 : 4);
     assert.equal(Number(score.min), 0);
     if (!v12) assert.equal(Number(score.scaled), 0.5);
     // All three checked, 2 of 4 < 75 %: failed.
