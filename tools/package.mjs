@@ -31,9 +31,19 @@ const SKIP = rel => rel === 'www/exercises' || rel === 'www/examples' || /^www\/
 
 const esc = s => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
+/** The package's name from an exercise file's name: ASCII letters, digits, '-' and '_' (accents
+ * dropped, anything else a '-'), so that it is an XML ID in the manifest, a plain href and a file
+ * name in any zip tool (issue 32: "o'brien.json" broke the launch page's script, "Übung 1
+ * (Kopie).json" gave an invalid identifier). Pure. */
+export function packageName(fileName) {
+  const ascii = fileName.replace(/\.json$/i, '').normalize('NFKD').replace(/[\u0300-\u036f]/g, '');
+  const slug = ascii.replace(/[^A-Za-z0-9_-]+/g, '-').replace(/^-+|-+$/g, '').slice(0, 64);
+  return slug || 'exercise';
+}
+
 /** imsmanifest.xml of SCORM 1.2 or 2004 (4th edition): one organization, one SCO (the launch
  * page), every file of the package listed in its resource. Pure. */
-export function manifest(version, { id, title, list }) {
+export function manifest(version, { id, title, list, pass = 1 }) {
   const fileTags = list.map(f => `      <file href="${esc(f)}"/>`).join('\n');
   if (version === '1.2') {
     return `<?xml version="1.0" encoding="UTF-8"?>
@@ -48,6 +58,7 @@ export function manifest(version, { id, title, list }) {
       <title>${esc(title)}</title>
       <item identifier="item" identifierref="sco" isvisible="true">
         <title>${esc(title)}</title>
+        <adlcp:masteryscore>${Math.round(pass * 100)}</adlcp:masteryscore>
       </item>
     </organization>
   </organizations>
@@ -74,6 +85,13 @@ ${fileTags}
       <title>${esc(title)}</title>
       <item identifier="item" identifierref="sco" isvisible="true">
         <title>${esc(title)}</title>
+        <imsss:sequencing>
+          <imsss:objectives>
+            <imsss:primaryObjective objectiveID="pass" satisfiedByMeasure="true">
+              <imsss:minNormalizedMeasure>${pass}</imsss:minNormalizedMeasure>
+            </imsss:primaryObjective>
+          </imsss:objectives>
+        </imsss:sequencing>
       </item>
     </organization>
   </organizations>
@@ -88,11 +106,23 @@ ${fileTags}
 
 /** The launch page: opens the player on the exercise in the same window (the LMS API search
  * goes from the player's window, whose parents stay the LMS's). */
-export const launchPage = name => `<!doctype html>
+export const launchPage = name => {
+  const href = `www/exercise.html?x=${encodeURIComponent(`exercises/${name}.json`)}`;
+  return `<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>Exercise</title>
-<script>location.replace('www/exercise.html?x=' + encodeURIComponent('exercises/${name}.json'));</script>
-</head><body><p><a href="www/exercise.html?x=exercises/${name}.json">Open the exercise</a></p></body></html>
+<script>location.replace(${JSON.stringify(href).replace(/</g, '\\u003c')});</script>
+</head><body><p><a href="${esc(href)}">Open the exercise</a></p></body></html>
 `;
+};
+
+/** The player as a package ships it: bound to its own exercise (a meta the player reads), so
+ * that another exercise's file on the same LMS, swapped into x=, is refused rather than recorded
+ * into this activity (issue 32). Pure. */
+export const boundPlayer = (html, name) => {
+  const meta = `<meta name="exercise-bound" content="${esc(`exercises/${name}.json`)}">`;
+  if (!html.includes('<meta name="exercise-origins"')) throw new Error('www/exercise.html: no exercise-origins meta to bind beside');
+  return html.replace('<meta name="exercise-origins"', `${meta}\n<meta name="exercise-origins"`);
+};
 
 /** Checks `text` with the Rust rule (the built wasm): its mistakes, [] for a good file. */
 async function mistakes(text) {
@@ -113,7 +143,7 @@ export async function packageExercise(path, outDir = join(ROOT, 'dist')) {
   }
   const errors = await mistakes(text);
   if (errors.length) throw new Error(`${path}:\n  ${errors.join('\n  ')}`);
-  const name = basename(path).replace(/\.json$/, '');
+  const name = packageName(basename(path));
   const json = JSON.parse(text);
   const title = typeof json.title === 'string' ? json.title : json.title.en ?? Object.values(json.title)[0];
   const lab = ['index.html', ...files('www', SKIP)];
@@ -122,9 +152,12 @@ export async function packageExercise(path, outDir = join(ROOT, 'dist')) {
   const written = [];
   for (const [version, suffix] of [['1.2', 'scorm12'], ['2004', 'scorm2004']]) {
     const zip = new JSZip();
-    zip.file('imsmanifest.xml', manifest(version, { id: `tablet-crushing-lab-${name}`, title, list }));
+    zip.file('imsmanifest.xml', manifest(version, { id: `tablet-crushing-lab-${name}`, title, list, pass: json.pass ?? 1 }));
     zip.file('scorm-launch.html', launchPage(name));
-    for (const f of lab) zip.file(f, readFileSync(join(ROOT, f.split('/').join(sep))));
+    for (const f of lab) {
+      const bytes = readFileSync(join(ROOT, f.split('/').join(sep)));
+      zip.file(f, f === 'www/exercise.html' ? boundPlayer(bytes.toString('utf8'), name) : bytes);
+    }
     zip.file(`www/exercises/${name}.json`, text);
     const out = join(outDir, `${name}.${suffix}.zip`);
     writeFileSync(out, await zip.generateAsync({ type: 'nodebuffer', compression: 'DEFLATE' }));

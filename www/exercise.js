@@ -93,6 +93,10 @@ async function main() {
   const listed = (document.querySelector('meta[name="exercise-origins"]')?.content || '')
     .split(',').map(s => s.trim()).filter(Boolean).map(s => { try { return new URL(s).origin; } catch { return null; } });
   if (!allowedOrigin(url, location.origin, listed)) return say(tx('refused', { url: url.href, origin: url.origin }));
+  // A package's player is bound to its own exercise (tools/package.mjs): another file on the
+  // same site, swapped into x=, would be recorded into this activity.
+  const bound = document.querySelector('meta[name="exercise-bound"]')?.content;
+  if (bound && new URL(bound, location.href).href !== url.href) return say(tx('not_bound', { url: url.href }));
   let text;
   try {
     const r = await fetch(url, { credentials: 'same-origin' });
@@ -155,8 +159,25 @@ async function main() {
   // session time and status, committed. suspend_data keeps what the student gave and the lab's
   // values they may change: not the results (regraded on resume), not the right values, nor any
   // locked or hidden value (issue 32).
-  const save = async () => {
+  // Saves run one after another, each whole (score, interactions and status in one commit);
+  // body[data-saving] counts those under way, so a reader (a test) knows when the record stands.
+  let saving = Promise.resolve();
+  let pendingSaves = 0;
+  const save = () => {
     if (!lms) return;
+    pendingSaves += 1;
+    document.body.dataset.saving = String(pendingSaves);
+    // A save that fails before the LMS is reached (the lab did not answer) is said as a refusal.
+    saving = saving.then(saveNow).catch(e => {
+      refusedByLms = { element: 'suspend_data', code: '-', message: String(e?.message || e) };
+      $('x-lms').textContent = tx('lms_refused', refusedByLms);
+      showScore();
+    }).then(() => {
+      pendingSaves -= 1;
+      document.body.dataset.saving = String(pendingSaves);
+    });
+  };
+  const saveNow = async () => {
     const state = await sim.getState();
     const suspend = JSON.stringify({ v: 2, responses, params: unlocked(state.params) });
     const ranges = ex.tasks.map((t, i) => (t.type === 'choose' || results[i] === null ? null : taskRange(text, i, Number(correct[i]))));

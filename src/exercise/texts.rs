@@ -47,6 +47,10 @@ pub const PLAYER_TEXTS: &[(&str, &str)] = &[
     ("exercise.invalid", "This exercise file has mistakes:"),
     ("exercise.lab_failed", "The lab did not start: {error}"),
     (
+        "exercise.not_bound",
+        "Refused: this package plays its own exercise only, not {url}.",
+    ),
+    (
         "exercise.lms_refused",
         "The gradebook did not take your result ({element}: error {code}, {message}): it is not recorded.",
     ),

@@ -6,7 +6,7 @@
 // zip; a bad exercise writes no zip. Opened without an LMS, the player says so.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync, writeFileSync, mkdirSync, existsSync, readdirSync } from 'node:fs';
+import { mkdtempSync, rmSync, writeFileSync, mkdirSync, existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import JSZip from 'jszip';
 import { start, ROOT } from './harness.mjs';
@@ -88,6 +88,9 @@ for (const version of ['1.2', '2004']) {
     await lab.evaluate(() => window.tabletSim.setParams({ F: 4.5 }));
     await p.click('#task-1-check');
     await p.waitForFunction(() => document.getElementById('task-1').dataset.result === 'wrong');
+    // The record stands once the player's saves are done (issue 32: read before, under load the
+    // status was still incomplete/unknown).
+    await p.waitForFunction(() => document.body.dataset.saving === '0');
     const cmi = await page.evaluate(() => JSON.parse(JSON.stringify(window.lms.cmi)));
     const v12 = version === '1.2';
     const score = v12 ? cmi.core.score : cmi.score;
@@ -149,15 +152,35 @@ for (const version of ['1.2', '2004']) {
     await p.check('#task-2-option-1');
     await p.click('#task-2-check');
     await p.waitForFunction(() => document.getElementById('task-2').dataset.result === 'right');
+    await p.waitForFunction(() => document.body.dataset.saving === '0');
     const cmi = await page.evaluate(() => JSON.parse(JSON.stringify(window.lms.cmi)));
     const suspend = JSON.parse(cmi.suspend_data);
-    assert.deepEqual(Object.keys(suspend).sort(), ['params', 'responses', 'v']);
+    assert.deepEqual(Object.keys(suspend).sort(), ['params', 'responses', 'v'], await p.textContent('#x-lms'));
     for (const k of ['E', 'nu', 'sy', 'r', 'preset', 'shape']) assert.equal(k in suspend.params, false, `${k} saved`);
     assert.equal(suspend.params.F, 3.2);
     assert.deepEqual(errors, []);
     await ctx.close();
   });
 }
+
+test('a package plays its own exercise only: another file on the same site swapped into x= is refused (issue 32)', async () => {
+  const url = await host('2004', zips.find(z => z.endsWith('.scorm2004.zip')));
+  const base = url.replace(/host\.html$/, '');
+  // Another activity's exercise on the same LMS origin (here: copied beside this one).
+  const rel = new URL(base).pathname.slice(1);
+  writeFileSync(join(ROOT, rel, 'www', 'exercises', 'other.json'), readFileSync(join(ROOT, 'www', 'exercises', 'mystery-tablet.json')));
+  const ctx = await env.browser.newContext();
+  const page = await ctx.newPage();
+  await page.goto(`${base}www/exercise.html?x=exercises/other.json`);
+  await page.waitForFunction(() => document.body.dataset.ready, null, { timeout: 30000 });
+  assert.equal(await page.$eval('body', b => b.dataset.ready), 'refused');
+  assert.match(await page.textContent('#x-message'), /plays its own exercise only/);
+  // Its own still plays.
+  await page.goto(`${base}www/exercise.html?x=exercises%2Fkostrolith-yield.json`);
+  await page.waitForFunction(() => document.body.dataset.ready, null, { timeout: 30000 });
+  assert.equal(await page.$eval('body', b => b.dataset.ready), '1');
+  await ctx.close();
+});
 
 test('the manifests are well formed, name a launchable SCO and list every file of their zip', async () => {
   const ctx = await env.browser.newContext();
