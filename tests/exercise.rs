@@ -139,6 +139,10 @@ fn a_bad_file_names_the_field() {
             "lab: a link's query has no '#'",
         ),
         (
+            broken("preset=kostrolith-sphere&", "preset=kostrolith-sphere&embed=0&"),
+            "lab: embed= is the player's to set",
+        ),
+        (
             broken(r#""id": "flatten""#, r#""id": "flat ten""#),
             "tasks[1].id: expected an identifier",
         ),

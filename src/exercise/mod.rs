@@ -27,6 +27,9 @@ use json::Json;
 /// a minute to load and every lab change re-graded them all).
 pub const MAX_TASKS: usize = 100;
 
+/// The link keys the player sets on the lab (www/exercise.js): not the file's.
+const PLAYER_KEYS: &[&str] = &["embed", "lang", "origin"];
+
 /// The fields each object of the file may have, by where it is.
 const ROOT_FIELDS: &[&str] = &["title", "intro", "lab", "tasks", "pass"];
 const TASK_FIELDS: &[&str] = &[
@@ -248,6 +251,17 @@ impl Checker {
                 "lab",
                 "a link's query has no '#': the player adds the page's own keys after it",
             );
+        }
+        // The player embeds the lab itself, in the page's language, and talks to it: a link of
+        // the file's own for these would be overridden or would cut the player off (an earlier
+        // embed=0 won over the player's embed=1).
+        for (k, _) in form_urlencoded::parse(q.as_bytes()) {
+            if PLAYER_KEYS.contains(&k.as_ref()) {
+                self.fail::<()>(
+                    "lab",
+                    format!("{k}= is the player's to set (it embeds the lab and talks to it); leave it out"),
+                );
+            }
         }
         // Read as the page reads a link: every notice the student would see (a value out of
         // its range, a misspelt key, an unknown hide= or lock= name) is the author's mistake.
