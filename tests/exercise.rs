@@ -415,3 +415,36 @@ fn one_pass_mark_and_the_right_responses_range() {
     );
     assert_eq!(x.tasks[2].range(1.0), None);
 }
+
+/// Issue 32, item 2: checks a task allows, its own or the exercise's default.
+#[test]
+fn attempts_are_the_tasks_else_the_exercises() {
+    let x = parse(
+        &broken(r#""pass": 0.75"#, r#""pass": 0.75, "attempts": 3"#).replacen(
+            r#""points": 2,"#,
+            r#""points": 2, "attempts": 1,"#,
+            1,
+        ),
+    )
+    .unwrap();
+    assert_eq!(
+        (0..3).map(|i| x.attempts_of(i)).collect::<Vec<_>>(),
+        [Some(1), Some(3), Some(3)]
+    );
+    assert_eq!(
+        parse(ISSUE_EXAMPLE).unwrap().attempts_of(0),
+        None,
+        "unlimited"
+    );
+    for bad in ["0", "1.5", "100", "\"3\""] {
+        let e = errors(&broken(
+            r#""pass": 0.75"#,
+            &format!(r#""pass": 0.75, "attempts": {bad}"#),
+        ));
+        assert!(
+            e.iter()
+                .any(|m| m.starts_with("attempts: expected a whole number of checks from 1 to 99")),
+            "{bad}: {e:?}"
+        );
+    }
+}

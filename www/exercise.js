@@ -124,6 +124,9 @@ async function main() {
   const results = ex.tasks.map(() => null); // null: not checked; true/false: the last check
   const responses = ex.tasks.map(() => null); // what the student gave at the last check
   const correct = ex.tasks.map(t => t.correct); // an answer's: the lab's value at its check (for the LMS)
+  // The checks each task allows (Rust: null for unlimited) and those used, saved and resumed.
+  const allowed = read.attempts;
+  const tries = ex.tasks.map(() => 0);
   // The keys the exercise locks (hidden ones included): never taken from a saved record, never saved.
   const locked = new Set(exerciseLocked(text));
   const unlocked = params => Object.fromEntries(Object.entries(params || {}).filter(([k]) => !locked.has(k)));
@@ -179,7 +182,7 @@ async function main() {
   };
   const saveNow = async () => {
     const state = await sim.getState();
-    const suspend = JSON.stringify({ v: 2, responses, params: unlocked(state.params) });
+    const suspend = JSON.stringify({ v: 2, responses, tries, params: unlocked(state.params) });
     const ranges = ex.tasks.map((t, i) => (t.type === 'choose' || results[i] === null ? null : taskRange(text, i, Number(correct[i]))));
     const refused = lms.record(scorm.checkWrites({ version: lms.version, tasks: ex.tasks, results, responses, correct, ranges, score: score(), max: read.max_points, share, elapsedMs: performance.now() - started, suspend }));
     refusedByLms = refused.length ? refused[0] : null;
@@ -206,6 +209,22 @@ async function main() {
     const box = el('fieldset', { class: `task task-${task.type}`, id: `task-${i}`, 'data-id': task.id });
     const feedback = el('p', { class: 'feedback', id: `task-${i}-feedback`, role: 'status' });
     const check = el('button', { type: 'button', id: `task-${i}-check` }, tx('check'));
+    // The attempts left, beside the button, where the file limits them.
+    const left = el('span', { class: 'attempts', id: `task-${i}-attempts` });
+    const showTries = () => {
+      if (allowed[i] === null || allowed[i] === undefined) return;
+      const rest = Math.max(0, allowed[i] - tries[i]);
+      left.textContent = rest > 0 ? tx('attempts_left', { left: rest, allowed: allowed[i] }) : tx('no_attempts');
+      const spent = rest === 0;
+      check.disabled = spent;
+      for (const f of box.querySelectorAll('input')) f.disabled = spent;
+    };
+    /** One more check of this task, if it has one left: whether it may be graded. */
+    const spend = () => {
+      if (allowed[i] !== null && allowed[i] !== undefined && tries[i] >= allowed[i]) return false;
+      tries[i] += 1;
+      return true;
+    };
     const show = (right, said) => {
       results[i] = right;
       feedback.textContent = said;
@@ -219,6 +238,7 @@ async function main() {
     };
     const record = (right, extra, response) => {
       judged(right, extra, response);
+      showTries();
       showScore();
       save();
     };
@@ -229,7 +249,10 @@ async function main() {
       return Boolean(why);
     };
     // Resumed: the saved response graded again in the lab as it is now (never the saved result).
-    restorers.push((response, state) => {
+    restorers.push((response, state, used) => {
+      // The checks used come back (a record may say fewer: only the developer tools write one).
+      if (Number.isInteger(used) && used >= 0) tries[i] = Math.min(used, allowed[i] ?? used);
+      showTries();
       if (response === null || response === undefined || refusal(i, state)) return;
       if (task.type === 'answer') {
         const typed = Number(response);
@@ -262,7 +285,7 @@ async function main() {
       check.addEventListener('click', async () => {
         const chosen = form.querySelector(`input[name="task-${i}"]:checked`);
         if (!chosen) return;
-        if (refused(await sim.getState())) return;
+        if (refused(await sim.getState()) || !spend()) return;
         const right = gradeTask(text, i, Number(chosen.value), NaN);
         record(right, right ? tx('right') : tx('wrong'), Number(chosen.value));
       });
@@ -279,7 +302,7 @@ async function main() {
           const typed = typedNumber(input.value);
           if (!Number.isFinite(typed)) { feedback.textContent = tx('not_number', { typed: input.value }); return; }
           const state = await sim.getState();
-          if (refused(state)) return;
+          if (refused(state) || !spend()) return;
           const right = gradeTask(text, i, typed, valueOf(task, state));
           correct[i] = valueOf(task, state);
           record(right, right ? tx('right') : tx('wrong'), typed);
@@ -291,11 +314,13 @@ async function main() {
         const grade = state => gradeTask(text, i, NaN, valueOf(task, state));
         check.addEventListener('click', async () => {
           const state = await sim.getState();
-          if (refused(state)) return;
+          if (refused(state) || !spend()) return;
           const right = grade(state);
           record(right, right ? tx('reached') : tx('not_reached'), valueOf(task, state));
         });
-        live.push(state => { if (!refusal(i, state) && grade(state) && results[i] !== true) record(true, tx('reached'), valueOf(task, state)); });
+        // Live: no attempt spent, but none once they are all spent.
+        const spent = () => allowed[i] !== null && allowed[i] !== undefined && tries[i] >= allowed[i];
+        live.push(state => { if (!spent() && !refusal(i, state) && grade(state) && results[i] !== true) record(true, tx('reached'), valueOf(task, state)); });
         box.append(check);
       }
     }
@@ -304,7 +329,8 @@ async function main() {
       d.append(el('summary', {}, tx('hint')), el('p', {}, textIn(task.hint, lang)));
       box.append(d);
     }
-    box.append(feedback);
+    box.append(left, feedback);
+    showTries();
     form.append(box);
   });
   // Reopened with saved data: the lab's values the student may change (a locked or hidden one
@@ -314,7 +340,7 @@ async function main() {
   if (saved && (saved.v === 1 || saved.v === 2) && typeof saved === 'object') {
     if (saved.params && typeof saved.params === 'object') await sim.setParams(unlocked(saved.params));
     const state = await sim.getState();
-    restorers.forEach((f, i) => f(Array.isArray(saved.responses) ? saved.responses[i] : null, state));
+    restorers.forEach((f, i) => f(Array.isArray(saved.responses) ? saved.responses[i] : null, state, Array.isArray(saved.tries) ? saved.tries[i] : null));
   }
   sim.on('change', state => { for (const f of live) f(state); });
   showScore();

@@ -31,10 +31,13 @@ pub const MAX_TASKS: usize = 100;
 const PLAYER_KEYS: &[&str] = &["embed", "lang", "origin"];
 
 /// The fields each object of the file may have, by where it is.
-const ROOT_FIELDS: &[&str] = &["title", "intro", "lab", "tasks", "pass"];
+const ROOT_FIELDS: &[&str] = &["title", "intro", "lab", "tasks", "pass", "attempts"];
 const TASK_FIELDS: &[&str] = &[
-    "id", "prompt", "points", "answer", "reach", "choose", "hint", "feedback",
+    "id", "prompt", "points", "answer", "reach", "choose", "hint", "feedback", "attempts",
 ];
+
+/// The most checks a task may allow: beyond it, say nothing (unlimited).
+pub const MAX_ATTEMPTS: u32 = 99;
 const ANSWER_FIELDS: &[&str] = &["output", "param", "tolerance"];
 const REACH_FIELDS: &[&str] = &["output", "target", "tolerance"];
 const CHOOSE_FIELDS: &[&str] = &["options", "correct"];
@@ -108,6 +111,9 @@ pub struct Task {
     /// Said after a right and after a wrong check.
     pub right: Option<Text>,
     pub wrong: Option<Text>,
+    /// How many checks count (issue 32: unlimited checks let E = 100·1.2ⁿ hit "Right" on the
+    /// 19th try); `None`: the exercise's default, else unlimited.
+    pub attempts: Option<u32>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -119,12 +125,22 @@ pub struct Exercise {
     pub tasks: Vec<Task>,
     /// The share of the points needed to pass, 0 … 1.
     pub pass: f64,
+    /// The tasks' checks where a task gives none; `None`: unlimited.
+    pub attempts: Option<u32>,
 }
 
 impl Exercise {
     /// The points of all tasks.
     pub fn max_points(&self) -> f64 {
         self.tasks.iter().map(|t| t.points).sum()
+    }
+
+    /// How many checks task `index` allows: its own, else the exercise's; `None`: unlimited.
+    pub fn attempts_of(&self, index: usize) -> Option<u32> {
+        self.tasks
+            .get(index)
+            .and_then(|t| t.attempts)
+            .or(self.attempts)
     }
 
     /// Whether `score` points pass.
@@ -218,6 +234,7 @@ impl Checker {
         if let (Some(lab), Some(tasks)) = (&lab, &tasks) {
             self.answers_hidden(lab, tasks);
         }
+        let attempts = self.attempts(root.get("attempts"), "attempts");
         let pass = match root.get("pass") {
             None => Some(1.0),
             Some(Json::Number(p)) if (0.0..=1.0).contains(p) => Some(*p),
@@ -232,6 +249,7 @@ impl Checker {
             lab: lab?,
             tasks: tasks?,
             pass: pass?,
+            attempts: attempts?,
         })
     }
 
@@ -434,6 +452,7 @@ impl Checker {
             hint,
             right,
             wrong,
+            attempts: self.attempts(t.get("attempts"), &format!("{path}.attempts"))?,
         })
     }
 
@@ -544,6 +563,25 @@ impl Checker {
             x => self.fail(
                 path,
                 format!("expected a parameter key, found {}", x.kind()),
+            ),
+        }
+    }
+
+    /// An optional count of checks: `Some(None)` when not given, `None` after a mistake.
+    fn attempts(&mut self, v: Option<&Json>, path: &str) -> Option<Option<u32>> {
+        match v {
+            None => Some(None),
+            Some(Json::Number(n))
+                if n.fract() == 0.0 && (1.0..=f64::from(MAX_ATTEMPTS)).contains(n) =>
+            {
+                Some(Some(*n as u32))
+            }
+            Some(x) => self.fail(
+                path,
+                format!(
+                    "expected a whole number of checks from 1 to {MAX_ATTEMPTS}, found {}",
+                    shown(x)
+                ),
             ),
         }
     }

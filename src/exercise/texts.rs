@@ -47,6 +47,11 @@ pub const PLAYER_TEXTS: &[(&str, &str)] = &[
     ("exercise.invalid", "This exercise file has mistakes:"),
     ("exercise.lab_failed", "The lab did not start: {error}"),
     (
+        "exercise.attempts_left",
+        "{left} of {allowed} checks left.",
+    ),
+    ("exercise.no_attempts", "No checks left."),
+    (
         "exercise.not_bound",
         "Refused: this package plays its own exercise only, not {url}.",
     ),

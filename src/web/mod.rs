@@ -60,7 +60,7 @@ fn install_panic_hook() {
     });
 }
 
-/// Checks an exercise file (issue 21, [`crate::exercise`]): `{ errors, points, max_points }`,
+/// Checks an exercise file (issue 21, [`crate::exercise`]): `{ errors, points, max_points, attempts }`,
 /// each error naming its field (none: the file is good, and the player reads its texts from the
 /// JSON itself), the points of each task (1 where the file gives none) and their sum. No panic
 /// crosses.
@@ -72,17 +72,21 @@ pub fn check_exercise(text: &str) -> Result<JsValue, JsError> {
         errors: Vec<String>,
         points: Vec<f64>,
         max_points: f64,
+        /// The checks each task allows (`null`: unlimited).
+        attempts: Vec<Option<u32>>,
     }
     let checked = match crate::exercise::parse(text) {
         Ok(x) => Checked {
             errors: Vec::new(),
             points: x.tasks.iter().map(|t| t.points).collect(),
             max_points: x.max_points(),
+            attempts: (0..x.tasks.len()).map(|i| x.attempts_of(i)).collect(),
         },
         Err(errors) => Checked {
             errors,
             points: Vec::new(),
             max_points: 0.0,
+            attempts: Vec::new(),
         },
     };
     to_js(&checked)

@@ -133,6 +133,23 @@ test('a check is not graded in a lab that is not the exercise\'s: a locked value
   await ctx.close();
 });
 
+test('checks are limited where the file says: E = 100·1.2ⁿ cannot be tried until it is right (issue 32)', async () => {
+  const { page, errors, ctx } = await player('?x=../tests/data/exercise-attempts.json');
+  const field = page.getByLabel("Young's modulus E of the material (MPa)");
+  assert.equal(await page.textContent('#task-0-attempts'), '2 of 2 checks left.');
+  for (const [n, left] of [[100, '1 of 2 checks left.'], [120, 'No checks left.']]) {
+    await field.fill(String(n));
+    await page.click('#task-0-check');
+    await page.waitForFunction(t => document.getElementById('task-0-attempts').textContent === t, left);
+  }
+  assert.equal(await page.$eval('#task-0-check', b => b.disabled), true);
+  assert.equal(await page.$eval('#task-0-input', f => f.disabled), true);
+  assert.equal(await page.$eval('#task-0', e => e.dataset.result), 'wrong');
+  assert.deepEqual((await score(page)).slice(0, 2), [0, false]);
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
 test('a mystery tablet: E within 10 % is right, 20 % off is wrong', async () => {
   const { page, ctx } = await player('?x=exercises/mystery-tablet.json');
   const field = page.getByLabel("Young's modulus E of the material (MPa)");

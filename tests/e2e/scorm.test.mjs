@@ -155,7 +155,7 @@ for (const version of ['1.2', '2004']) {
     await p.waitForFunction(() => document.body.dataset.saving === '0');
     const cmi = await page.evaluate(() => JSON.parse(JSON.stringify(window.lms.cmi)));
     const suspend = JSON.parse(cmi.suspend_data);
-    assert.deepEqual(Object.keys(suspend).sort(), ['params', 'responses', 'v'], await p.textContent('#x-lms'));
+    assert.deepEqual(Object.keys(suspend).sort(), ['params', 'responses', 'tries', 'v'], await p.textContent('#x-lms'));
     for (const k of ['E', 'nu', 'sy', 'r', 'preset', 'shape']) assert.equal(k in suspend.params, false, `${k} saved`);
     assert.equal(suspend.params.F, 3.2);
     assert.deepEqual(errors, []);
