@@ -1,6 +1,7 @@
 //! `./build.sh check F.json …`: checks exercise files natively, as the player and the packager
 //! do (src/exercise: the same parser), without building the wasm: every mistake by field, exit
-//! status 0 when every file is sound, 1 otherwise (2 for a file that cannot be read).
+//! status 0 when every file is sound, 1 otherwise (2 for a file that cannot be read). A tool
+//! beside the library, not one of its modules: here in tools/, as the JS tools are.
 
 use std::process::ExitCode;
 
