@@ -1,13 +1,13 @@
 // The exercise player (issue 21): www/exercise.html?x=<exercise file>[&lang=de]. It reads the
 // file (Rust checks it: parseExercise of the wasm module, src/exercise/), shows its title, intro
-// and tasks beside the lab (an iframe of index.html?embed=1&<the file's lab query>, driven through
-// www/embed.js's message API), checks answers (gradeTask: the rule is Rust's) and keeps a running
+// and tasks beside the lab (an iframe of index.html?embed=1&<the file's lab query, its hidden
+// values sent by message>, driven through www/embed.js's message API), checks answers (gradeTask: the rule is Rust's) and keeps a running
 // score. Every text of the file is set as text (textContent), never as HTML: x= is a link anyone
 // can make. Files load only from this page's origin or the origins its
 // <meta name="exercise-origins"> lists; any other is refused with a message.
 // Tests: tests/e2e/exercise.test.mjs.
 
-import init, { checkExercise, gradeTask, gradeRefusal, exerciseLocked, exercisePassed, exercisePassShare, taskRange, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
+import init, { checkExercise, gradeTask, gradeRefusal, exerciseLocked, exerciseHidden, exercisePassed, exercisePassShare, taskRange, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
 import { setNumberRule } from './format.js';
 import { connect } from './embed.js';
 import { t, pickLanguage, browserLanguages, loadCatalogue, setLanguage } from './i18n.js';
@@ -193,11 +193,24 @@ async function main() {
 
   // The lab: the file's query in embed mode, this page's language.
   const frame = $('x-lab');
-  frame.src = `../index.html?${ex.lab}&embed=1${q.get('lang') ? `&lang=${encodeURIComponent(lang)}` : ''}`;
+  // The hidden values are not in the frame's address (a browser's "open frame in a new tab"
+  // shows it): the lab opens without them and gets them by message, as the host, with the forces
+  // after them (their ranges may depend on them).
+  const link = new URLSearchParams(ex.lab);
+  const secret = {};
+  for (const k of exerciseHidden(text)) {
+    if (link.has(k)) secret[k] = link.get(k);
+    link.delete(k);
+  }
+  if (Object.keys(secret).length) for (const k of ['F', 'unload']) if (link.has(k)) secret[k] = link.get(k);
+  link.set('embed', '1');
+  if (q.get('lang')) link.set('lang', lang);
+  frame.src = `../index.html?${link}`;
   frame.hidden = false;
   let sim;
   try {
     sim = await connect(frame, { timeout: 30000 });
+    if (Object.keys(secret).length) await sim.setParams(secret);
   } catch (e) {
     return say(tx('lab_failed', { error: String(e.message || e) }));
   }

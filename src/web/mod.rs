@@ -124,6 +124,23 @@ pub fn grade_refusal(text: &str, index: usize, params: JsValue) -> Result<JsValu
     to_js(&x.refusal(index, now))
 }
 
+/// The parameter keys the exercise file `text` hides: the player sends their values to the lab
+/// by message once it has loaded, so that they are not in the frame's address (issue 32).
+#[cfg(feature = "exercise")]
+#[wasm_bindgen(js_name = exerciseHidden)]
+pub fn exercise_hidden(text: &str) -> Vec<String> {
+    crate::exercise::parse(text).map_or_else(
+        |_| Vec::new(),
+        |x| {
+            crate::views::Hide::from_query(&x.lab)
+                .params
+                .iter()
+                .map(|k| k.to_string())
+                .collect()
+        },
+    )
+}
+
 /// The keys the exercise file `text` locks (hidden ones included): a saved record's lab values
 /// for them are not applied, nor saved (issue 32). Empty for a file that does not read.
 #[cfg(feature = "exercise")]

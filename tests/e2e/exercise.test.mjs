@@ -152,6 +152,10 @@ test('checks are limited where the file says: E = 100·1.2ⁿ cannot be tried un
 
 test('a mystery tablet: E within 10 % is right, 20 % off is wrong', async () => {
   const { page, ctx } = await player('?x=exercises/mystery-tablet.json');
+  // The hidden E and s_y are not in the lab's address (issue 32): it gets them by message.
+  const src = await page.$eval('#x-lab', f => f.src);
+  assert.ok(!/2345|67\.8/.test(src) && /hide=E%2Csy|hide=E,sy/.test(src), src);
+  assert.equal(await lab(page).evaluate(() => window.__tabletSimApp.hostValues().params.E), 2345);
   const field = page.getByLabel("Young's modulus E of the material (MPa)");
   await field.fill('2700');
   await page.click('#task-0-check');
