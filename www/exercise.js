@@ -1,13 +1,14 @@
 // The exercise player (issue 21): www/exercise.html?x=<exercise file>[&lang=de]. It reads the
 // file (Rust checks it: parseExercise of the wasm module, src/exercise/), shows its title, intro
 // and tasks beside the lab (an iframe of index.html?embed=1&<the file's lab query, its hidden
-// values sent by message>, driven through www/embed.js's message API), checks answers (gradeTask: the rule is Rust's) and keeps a running
-// score. Every text of the file is set as text (textContent), never as HTML: x= is a link anyone
-// can make. Files load only from this page's origin or the origins its
+// values sent by message>, driven through www/embed.js's message API), checks answers
+// (ExerciseFile: the rule is Rust's, the file read once) and keeps a running score. Every
+// text of the file is set as text (textContent), never as HTML: x= is a link anyone can make.
+// Files load only from this page's origin or the origins its
 // <meta name="exercise-origins"> lists; any other is refused with a message.
 // Tests: tests/e2e/exercise.test.mjs.
 
-import init, { checkExercise, gradeTask, gradeRefusal, exerciseLocked, exerciseHidden, exercisePassed, exercisePassShare, taskRange, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
+import init, { checkExercise, ExerciseFile, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
 import { setNumberRule } from './format.js';
 import { connect } from './embed.js';
 import { t, pickLanguage, browserLanguages, loadCatalogue, setLanguage } from './i18n.js';
@@ -116,6 +117,8 @@ async function main() {
     return;
   }
   const ex = readExercise(JSON.parse(text), read.points);
+  // The file read once by Rust: every grade, refusal and pass mark below asks it.
+  const file = new ExerciseFile(text);
   document.documentElement.lang = ex.title[lang] ? lang : 'en';
   $('x-title').textContent = textIn(ex.title, lang);
   document.title = `${textIn(ex.title, lang)} · Tablet Crushing Lab`;
@@ -128,11 +131,11 @@ async function main() {
   const allowed = read.attempts;
   const tries = ex.tasks.map(() => 0);
   // The keys the exercise locks (hidden ones included): never taken from a saved record, never saved.
-  const locked = new Set(exerciseLocked(text));
+  const locked = new Set(file.locked());
   const unlocked = params => Object.fromEntries(Object.entries(params || {}).filter(([k]) => !locked.has(k)));
-  /** Why a check of task `i` is not graded in the lab's `state` (Rust: gradeRefusal), as a sentence; null when it is. */
+  /** Why a check of task `i` is not graded in the lab's `state` (Rust: file.refusal), as a sentence; null when it is. */
   const refusal = (i, state) => {
-    const r = gradeRefusal(text, i, state.params);
+    const r = file.refusal(i, state.params);
     if (!r) return null;
     return r.code === 'locked' ? tx('refused_locked', { key: r.key }) : tx('refused_setting', { key: r.key, expected: r.expected });
   };
@@ -146,13 +149,13 @@ async function main() {
   // One pass mark for the page and the gradebook (Rust): the LMS's mastery score where it gives
   // one in range, else the file's.
   const mastery = lms?.mastery ?? undefined;
-  const share = exercisePassShare(text, mastery);
+  const share = file.passShare(mastery);
   // What the LMS refused at the last save, if anything: the page then says so and not "Passed".
   let refusedByLms = null;
   const score = () => ex.tasks.reduce((s, t, i) => s + (results[i] ? t.points : 0), 0);
   const showScore = () => {
     const s = score();
-    const passed = exercisePassed(text, s, mastery) && !refusedByLms;
+    const passed = file.passed(s, mastery) && !refusedByLms;
     $('x-score').textContent = `${tx('score', { score: s, max: read.max_points, pass: Math.round(share * 100) })}${passed ? ` ${tx('passed')}` : ''}`;
     $('x-score').dataset.score = String(s);
     $('x-score').dataset.passed = String(passed);
@@ -183,7 +186,7 @@ async function main() {
   const saveNow = async () => {
     const state = await sim.getState();
     const suspend = JSON.stringify({ v: 2, responses, tries, params: unlocked(state.params) });
-    const ranges = ex.tasks.map((t, i) => (t.type === 'choose' || results[i] === null ? null : taskRange(text, i, Number(correct[i]))));
+    const ranges = ex.tasks.map((t, i) => (t.type === 'choose' || results[i] === null ? null : file.range(i, Number(correct[i]))));
     const refused = lms.record(scorm.checkWrites({ version: lms.version, tasks: ex.tasks, results, responses, correct, ranges, score: score(), max: read.max_points, share, elapsedMs: performance.now() - started, suspend }));
     refusedByLms = refused.length ? refused[0] : null;
     $('x-lms').textContent = refusedByLms ? tx('lms_refused', refusedByLms) : tx('recording', { version: lms.version });
@@ -198,7 +201,7 @@ async function main() {
   // after them (their ranges may depend on them).
   const link = new URLSearchParams(ex.lab);
   const secret = {};
-  for (const k of exerciseHidden(text)) {
+  for (const k of file.hidden()) {
     if (link.has(k)) secret[k] = link.get(k);
     link.delete(k);
   }
@@ -245,9 +248,9 @@ async function main() {
       box.dataset.result = right ? 'right' : 'wrong';
     };
     const judged = (right, extra, response) => {
-      const file = right ? task.right : task.wrong;
+      const own = right ? task.right : task.wrong;
       responses[i] = response;
-      show(right, [extra, file ? textIn(file, lang) : ''].filter(Boolean).join(' '));
+      show(right, [extra, own ? textIn(own, lang) : ''].filter(Boolean).join(' '));
     };
     const record = (right, extra, response) => {
       judged(right, extra, response);
@@ -271,16 +274,16 @@ async function main() {
         const typed = Number(response);
         box.querySelector('input').value = String(response);
         correct[i] = valueOf(task, state);
-        const right = gradeTask(text, i, typed, correct[i]);
+        const right = file.grade(i, typed, correct[i]);
         judged(right, right ? tx('right') : tx('wrong'), typed);
       } else if (task.type === 'choose') {
         const r = box.querySelector(`input[value="${Number(response)}"]`);
         if (!r) return;
         r.checked = true;
-        const right = gradeTask(text, i, Number(response), NaN);
+        const right = file.grade(i, Number(response), NaN);
         judged(right, right ? tx('right') : tx('wrong'), Number(response));
       } else {
-        const right = gradeTask(text, i, NaN, valueOf(task, state));
+        const right = file.grade(i, NaN, valueOf(task, state));
         judged(right, right ? tx('reached') : tx('not_reached'), valueOf(task, state));
       }
     });
@@ -299,7 +302,7 @@ async function main() {
         const chosen = form.querySelector(`input[name="task-${i}"]:checked`);
         if (!chosen) return;
         if (refused(await sim.getState()) || !spend()) return;
-        const right = gradeTask(text, i, Number(chosen.value), NaN);
+        const right = file.grade(i, Number(chosen.value), NaN);
         record(right, right ? tx('right') : tx('wrong'), Number(chosen.value));
       });
       box.append(check);
@@ -316,7 +319,7 @@ async function main() {
           if (!Number.isFinite(typed)) { feedback.textContent = tx('not_number', { typed: input.value }); return; }
           const state = await sim.getState();
           if (refused(state) || !spend()) return;
-          const right = gradeTask(text, i, typed, valueOf(task, state));
+          const right = file.grade(i, typed, valueOf(task, state));
           correct[i] = valueOf(task, state);
           record(right, right ? tx('right') : tx('wrong'), typed);
         });
@@ -324,7 +327,7 @@ async function main() {
         box.append(input, check);
       } else {
         // reach: checked live on each change of the lab, and on Check.
-        const grade = state => gradeTask(text, i, NaN, valueOf(task, state));
+        const grade = state => file.grade(i, NaN, valueOf(task, state));
         check.addEventListener('click', async () => {
           const state = await sim.getState();
           if (refused(state) || !spend()) return;

@@ -2,7 +2,7 @@
 //! still the lab's (a dropped file, a saved record or another tool may have moved one), and a
 //! reach task is met in the test and on the shape the link sets ("shorten by 0.020 mm" checked
 //! in the breaking test said "Reached"). The player asks before every check and on resume
-//! (`gradeRefusal` of src/web); the rule is here, natively tested in tests/exercise.rs.
+//! (`ExerciseFile.refusal` of src/web/exercise.rs); the rule is here, natively tested in tests/exercise.rs.
 
 use serde::Serialize;
 
@@ -32,43 +32,70 @@ pub enum Now {
     Missing,
 }
 
+/// What an exercise's lab must hold for a check to count, read from its link once (the player
+/// asks on every lab change for each live task: issue 32 had the file parsed each time).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Conditions {
+    /// The keys the link locks, hidden ones included (`hide=` locks what it hides), with their
+    /// values as the link sets it.
+    pub locked: Vec<(&'static str, Value)>,
+    /// The test and the shape a reach task is met in: the link's.
+    pub setting: Vec<(&'static str, &'static str)>,
+}
+
 impl Exercise {
-    /// The keys the exercise's link locks, hidden ones included (`hide=` locks what it hides),
-    /// each with its value as the link sets it.
-    pub fn locked_values(&self) -> Vec<(&'static str, Value)> {
+    /// The conditions of this exercise's lab ([`Conditions`]).
+    pub fn conditions(&self) -> Conditions {
         let (params, _) = parse_query(&self.lab);
         let hide = Hide::from_query(&self.lab);
-        Lock::from_query(&self.lab, &hide)
-            .keys
-            .iter()
-            .filter_map(|(k, _)| spec(k).map(|s| (*k, s.get(&params))))
-            .collect()
+        let value = |k: &str| spec(k).map(|s| (s.key, s.get(&params)));
+        Conditions {
+            locked: Lock::from_query(&self.lab, &hide)
+                .keys
+                .iter()
+                .filter_map(|(k, _)| value(k))
+                .collect(),
+            setting: [key::TEST, key::SHAPE]
+                .into_iter()
+                .filter_map(|k| match value(k)? {
+                    (key, Value::Choice(id)) => Some((key, id)),
+                    _ => None,
+                })
+                .collect(),
+        }
+    }
+
+    /// The keys the exercise's link locks, with their values ([`Conditions::locked`]).
+    pub fn locked_values(&self) -> Vec<(&'static str, Value)> {
+        self.conditions().locked
     }
 
     /// Why a check of task `index` is not to be graded in a lab whose parameters read `now`
-    /// (by key), or `None` when it is.
+    /// (by key), or `None` when it is ([`Conditions::refusal`]).
     pub fn refusal(&self, index: usize, now: impl Fn(&str) -> Now) -> Option<Refusal> {
-        if let Some((key, _)) = self
-            .locked_values()
-            .into_iter()
-            .find(|(k, v)| !same(v, &now(k)))
-        {
+        self.conditions().refusal(self, index, now)
+    }
+}
+
+impl Conditions {
+    /// Why a check of task `index` of `exercise` is not to be graded in a lab whose parameters
+    /// read `now` (by key), or `None` when it is.
+    pub fn refusal(
+        &self,
+        exercise: &Exercise,
+        index: usize,
+        now: impl Fn(&str) -> Now,
+    ) -> Option<Refusal> {
+        if let Some((key, _)) = self.locked.iter().find(|(k, v)| !same(v, &now(k))) {
             return Some(Refusal::Locked { key });
         }
-        let Kind::Reach { .. } = self.tasks.get(index)?.kind else {
+        let Kind::Reach { .. } = exercise.tasks.get(index)?.kind else {
             return None;
         };
-        let (params, _) = parse_query(&self.lab);
-        [key::TEST, key::SHAPE].into_iter().find_map(|k| {
-            let expected = spec(k)?.get(&params);
-            match expected {
-                Value::Choice(id) if !same(&expected, &now(k)) => Some(Refusal::Setting {
-                    key: spec(k)?.key,
-                    expected: id,
-                }),
-                _ => None,
-            }
-        })
+        self.setting
+            .iter()
+            .find(|(k, id)| !same(&Value::Choice(id), &now(k)))
+            .map(|&(key, expected)| Refusal::Setting { key, expected })
     }
 }
 

@@ -1,7 +1,7 @@
 //! The exercise file (issue 21): a graded activity for any LMS, in JSON (README, "Exercise
 //! files"). Validated here with messages that name the field (`tasks[2].answer.tolerance:
 //! expected a number or "N%"`), graded here too, so the player (www/exercise.js, through
-//! `checkExercise` and `gradeTask` of src/web) and native tests read one rule.
+//! `checkExercise` and `ExerciseFile` of src/web/exercise.rs) and native tests read one rule.
 //!
 //! ```json
 //! { "title": "…", "intro": "…", "lab": "preset=…&hide=yield_force_n",

@@ -6,6 +6,8 @@
 
 #[cfg(feature = "bench")]
 mod bench;
+#[cfg(feature = "exercise")]
+mod exercise;
 mod renderer;
 mod scene_material;
 
@@ -58,137 +60,6 @@ fn install_panic_hook() {
             }
         }));
     });
-}
-
-/// Checks an exercise file (issue 21, [`crate::exercise`]): `{ errors, points, max_points, attempts }`,
-/// each error naming its field (none: the file is good, and the player reads its texts from the
-/// JSON itself), the points of each task (1 where the file gives none) and their sum. No panic
-/// crosses.
-#[cfg(feature = "exercise")]
-#[wasm_bindgen(js_name = checkExercise)]
-pub fn check_exercise(text: &str) -> Result<JsValue, JsError> {
-    #[derive(serde::Serialize)]
-    struct Checked {
-        errors: Vec<String>,
-        points: Vec<f64>,
-        max_points: f64,
-        /// The checks each task allows (`null`: unlimited).
-        attempts: Vec<Option<u32>>,
-    }
-    let checked = match crate::exercise::parse(text) {
-        Ok(x) => Checked {
-            errors: Vec::new(),
-            points: x.tasks.iter().map(|t| t.points).collect(),
-            max_points: x.max_points(),
-            attempts: (0..x.tasks.len()).map(|i| x.attempts_of(i)).collect(),
-        },
-        Err(errors) => Checked {
-            errors,
-            points: Vec::new(),
-            max_points: 0.0,
-            attempts: Vec::new(),
-        },
-    };
-    to_js(&checked)
-}
-
-/// Whether task `index` of the exercise file `text` is right ([`crate::exercise::Task::right`]):
-/// `response` the typed number or the chosen option's index, `value` the lab's value of the
-/// task's output or parameter. `false` for a file that does not read or an index past its tasks.
-#[cfg(feature = "exercise")]
-#[wasm_bindgen(js_name = gradeTask)]
-pub fn grade_task(text: &str, index: usize, response: f64, value: f64) -> bool {
-    crate::exercise::parse(text)
-        .ok()
-        .and_then(|x| x.tasks.get(index).map(|t| t.right(response, value)))
-        .unwrap_or(false)
-}
-
-/// Why a check of task `index` of the exercise file `text` is not to be graded in a lab whose
-/// state's `params` (the host's copy: hidden values included) are given, as
-/// `{ code: "locked", key }` or `{ code: "setting", key, expected }`
-/// ([`crate::exercise::conditions`]); `null` when it is to be graded, or the file does not read.
-#[cfg(feature = "exercise")]
-#[wasm_bindgen(js_name = gradeRefusal)]
-pub fn grade_refusal(text: &str, index: usize, params: JsValue) -> Result<JsValue, JsError> {
-    use crate::exercise::conditions::Now;
-    let Ok(x) = crate::exercise::parse(text) else {
-        return Ok(JsValue::NULL);
-    };
-    let now = |k: &str| match Reflect::get(&params, &JsValue::from_str(k)) {
-        Ok(v) if v.as_f64().is_some() => Now::Number(v.as_f64().unwrap_or(f64::NAN)),
-        Ok(v) if v.as_string().is_some() => Now::Text(v.as_string().unwrap_or_default()),
-        Ok(v) if v.as_bool().is_some() => Now::Toggle(v.as_bool().unwrap_or(false)),
-        _ => Now::Missing,
-    };
-    to_js(&x.refusal(index, now))
-}
-
-/// The parameter keys the exercise file `text` hides: the player sends their values to the lab
-/// by message once it has loaded, so that they are not in the frame's address (issue 32).
-#[cfg(feature = "exercise")]
-#[wasm_bindgen(js_name = exerciseHidden)]
-pub fn exercise_hidden(text: &str) -> Vec<String> {
-    crate::exercise::parse(text).map_or_else(
-        |_| Vec::new(),
-        |x| {
-            crate::views::Hide::from_query(&x.lab)
-                .params
-                .iter()
-                .map(|k| k.to_string())
-                .collect()
-        },
-    )
-}
-
-/// The keys the exercise file `text` locks (hidden ones included): a saved record's lab values
-/// for them are not applied, nor saved (issue 32). Empty for a file that does not read.
-#[cfg(feature = "exercise")]
-#[wasm_bindgen(js_name = exerciseLocked)]
-pub fn exercise_locked(text: &str) -> Vec<String> {
-    crate::exercise::parse(text).map_or_else(
-        |_| Vec::new(),
-        |x| {
-            x.locked_values()
-                .into_iter()
-                .map(|(k, _)| k.to_string())
-                .collect()
-        },
-    )
-}
-
-/// The player's own sentences in English, `[[id, text], …]` ([`crate::exercise::texts`]): the
-/// fallback of its catalogue (www/i18n/exercise/<lang>.json).
-#[cfg(feature = "exercise")]
-#[wasm_bindgen(js_name = exerciseTexts)]
-pub fn exercise_texts() -> Result<JsValue, JsError> {
-    to_js(&crate::exercise::texts::PLAYER_TEXTS)
-}
-
-/// Whether `score` points pass the exercise file `text`, at the one pass mark of the page and
-/// the gradebook: the LMS's `mastery` share where it gives one from 0 to 1, else the file's.
-#[cfg(feature = "exercise")]
-#[wasm_bindgen(js_name = exercisePassed)]
-pub fn exercise_passed(text: &str, score: f64, mastery: Option<f64>) -> bool {
-    crate::exercise::parse(text).is_ok_and(|x| x.passed_at(score, mastery))
-}
-
-/// The pass mark (a share, 0 … 1) of the exercise file `text` with the LMS's `mastery`
-/// ([`crate::exercise::Exercise::pass_share`]); 1 for a file that does not read.
-#[cfg(feature = "exercise")]
-#[wasm_bindgen(js_name = exercisePassShare)]
-pub fn exercise_pass_share(text: &str, mastery: Option<f64>) -> f64 {
-    crate::exercise::parse(text).map_or(1.0, |x| x.pass_share(mastery))
-}
-
-/// `[low, high]`: the numbers a right response to task `index` lies in, its output or parameter
-/// reading `value` ([`crate::exercise::Task::range`]); `null` for a choice or a bad file.
-#[cfg(feature = "exercise")]
-#[wasm_bindgen(js_name = taskRange)]
-pub fn task_range(text: &str, index: usize, value: f64) -> Option<Vec<f64>> {
-    let x = crate::exercise::parse(text).ok()?;
-    let (low, high) = x.tasks.get(index)?.range(value)?;
-    Some(vec![low, high])
 }
 
 /// The simulation behind the page: a [`Session`] and, where WebGL2 works, its renderer.
