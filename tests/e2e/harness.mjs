@@ -107,14 +107,18 @@ export const PIXEL_STATS = async b64 => {
   let bgKey = 0, most = -1;
   for (const [k, n] of counts) if (n > most) { most = n; bgKey = k; }
   const bg = [bgKey >> 16 & 255, bgKey >> 8 & 255, bgKey & 255];
-  let differing = 0; let hash = 0;
+  // `middle`: the share of differing pixels in the middle third (where the tablet stands).
+  let differing = 0; let hash = 0; let mid = 0; let midN = 0;
   for (let i = 0; i < d.length; i += 4) {
-    if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 24) differing++;
+    const off = Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 24;
+    if (off) differing++;
     hash = (hash * 31 + d[i] + 7 * d[i + 1] + 13 * d[i + 2]) >>> 0;
+    const x = (i / 4) % img.width, y = Math.floor(i / 4 / img.width);
+    if (x > img.width / 3 && x < 2 * img.width / 3 && y > img.height / 3 && y < 2 * img.height / 3) { midN++; if (off) mid++; }
   }
   const colors = new Set();
   for (let i = 0; i < d.length; i += 4 * 97) colors.add((d[i] >> 4) << 8 | (d[i + 1] >> 4) << 4 | (d[i + 2] >> 4));
-  return { width: img.width, height: img.height, background: bg, differing, fraction: differing / (img.width * img.height), hash, distinctColors: colors.size };
+  return { width: img.width, height: img.height, background: bg, differing, fraction: differing / (img.width * img.height), middle: mid / midN, hash, distinctColors: colors.size };
 };
 
 /** Statistics of the canvas pixels: how many differ from the background, and a hash. */

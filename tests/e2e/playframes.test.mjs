@@ -8,7 +8,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { start, open, sliderPoint } from './harness.mjs';
+import { start, open, sliderPoint, PIXEL_STATS } from './harness.mjs';
 
 const ARTIFACTS = join(process.cwd(), 'test-results');
 mkdirSync(ARTIFACTS, { recursive: true });
@@ -17,36 +17,12 @@ let env;
 before(async () => { env = await start(); });
 after(async () => { await env?.stop(); });
 
-/** In the page: of a PNG (base64), the share of pixels unlike the background in all of it and in
- * its middle third (the tablet stands in the middle of the view). */
-const COVERAGE = async b64 => {
-  const img = new Image();
-  img.src = `data:image/png;base64,${b64}`;
-  await img.decode();
-  const c = new OffscreenCanvas(img.width, img.height);
-  const g = c.getContext('2d');
-  g.drawImage(img, 0, 0);
-  const d = g.getImageData(0, 0, img.width, img.height).data;
-  const counts = new Map();
-  for (let i = 0; i < d.length; i += 4) { const k = d[i] << 16 | d[i + 1] << 8 | d[i + 2]; counts.set(k, (counts.get(k) || 0) + 1); }
-  let bgKey = 0, most = -1;
-  for (const [k, n] of counts) if (n > most) { most = n; bgKey = k; }
-  const bg = [bgKey >> 16 & 255, bgKey >> 8 & 255, bgKey & 255];
-  let all = 0, mid = 0, midN = 0;
-  for (let y = 0; y < img.height; y++) {
-    for (let x = 0; x < img.width; x++) {
-      const i = 4 * (y * img.width + x);
-      const off = Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 24;
-      if (off) all++;
-      if (x > img.width / 3 && x < 2 * img.width / 3 && y > img.height / 3 && y < 2 * img.height / 3) { midN++; if (off) mid++; }
-    }
-  }
-  return { all: all / (img.width * img.height), mid: mid / midN };
-};
-
+/** The view's picture: the share of pixels unlike the background in all of it and in its
+ * middle third (harness.mjs PIXEL_STATS). */
 const shot = async page => {
   const png = await page.locator('#canvas-box').screenshot();
-  return { png, ...(await page.evaluate(COVERAGE, png.toString('base64'))) };
+  const stats = await page.evaluate(PIXEL_STATS, png.toString('base64'));
+  return { png, all: stats.fraction, mid: stats.middle };
 };
 
 for (const [scale, viewport] of [[1, { width: 1366, height: 768 }], [2, { width: 1280, height: 900 }], [3, { width: 390, height: 844 }]]) {

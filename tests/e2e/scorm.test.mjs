@@ -51,6 +51,21 @@ async function host(version, zip) {
   return `${env.base}${rel}/host.html`;
 }
 
+/** The package of `version` on its host page, in a new browser context: its url, the context,
+ * a page and the page errors it collects. */
+async function lmsSession(version) {
+  const zip = zips.find(z => z.endsWith(version === '1.2' ? '.scorm12.zip' : '.scorm2004.zip'));
+  const url = await host(version, zip);
+  const ctx = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await ctx.newPage();
+  const errors = [];
+  page.on('pageerror', e => errors.push(String(e)));
+  return { url, ctx, page, errors };
+}
+
+/** A runtime's saved cmi that resumes with `suspend_data` (1.2 and 2004 name entry apart). */
+const resumeCmi = (suspend_data, version) => ({ suspend_data, ...(version === '1.2' ? { core: { entry: 'resume' } } : { entry: 'resume' }) });
+
 const player = page => page.frame({ url: /exercise\.html/ });
 const labFrame = page => page.frame({ url: /index\.html/ });
 
@@ -62,12 +77,7 @@ async function openHost(page, url) {
 
 for (const version of ['1.2', '2004']) {
   test(`SCORM ${version}: score, status, interactions and suspend_data in scorm-again; resumed after reload`, async () => {
-    const zip = zips.find(z => z.endsWith(version === '1.2' ? '.scorm12.zip' : '.scorm2004.zip'));
-    const url = await host(version, zip);
-    const ctx = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
-    const page = await ctx.newPage();
-    const errors = [];
-    page.on('pageerror', e => errors.push(String(e)));
+    const { url, ctx, page, errors } = await lmsSession(version);
     const p = await openHost(page, url);
     assert.equal(await p.$eval('#x-lms', e => e.dataset.lms), version);
     const lab = labFrame(page);
@@ -111,7 +121,7 @@ for (const version of ['1.2', '2004']) {
     const suspend = JSON.parse(cmi.suspend_data);
     assert.equal(suspend.params.F, 4.5);
     // Reload with the runtime's data: answers, feedback, score and the lab's force come back.
-    await page.evaluate(c => sessionStorage.setItem('cmi', JSON.stringify(c)), { suspend_data: cmi.suspend_data, ...(v12 ? { core: { entry: 'resume' } } : { entry: 'resume' }) });
+    await page.evaluate(c => sessionStorage.setItem('cmi', JSON.stringify(c)), resumeCmi(cmi.suspend_data, version));
     const q = await openHost(page, url);
     await q.waitForFunction(() => document.getElementById('task-0').dataset.result === 'right');
     assert.equal(await q.$eval('#task-2', e => e.dataset.result), 'wrong');
@@ -126,19 +136,14 @@ for (const version of ['1.2', '2004']) {
 
 for (const version of ['1.2', '2004']) {
   test(`SCORM ${version}: a resumed record is graded again, its locked values are not applied, and what is saved holds no answer (issue 32)`, async () => {
-    const zip = zips.find(z => z.endsWith(version === '1.2' ? '.scorm12.zip' : '.scorm2004.zip'));
-    const url = await host(version, zip);
-    const ctx = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
-    const page = await ctx.newPage();
-    const errors = [];
-    page.on('pageerror', e => errors.push(String(e)));
+    const { url, ctx, page, errors } = await lmsSession(version);
     const v12 = version === '1.2';
     // A record that says every task is right, with a wrong answer, a hidden E of 1000 and the
     // earlier format's right values (as the player before issue 32 saved it, or as forged).
     const forged = JSON.stringify({ v: 1, results: [true, true, true], responses: [99, 0.1, 0], correct: [99, 0.1, 1],
       feedback: ['Right.', 'Reached', 'Right.'], params: { E: 1000, F: 3.2 } });
     await page.goto(url);
-    await page.evaluate(c => sessionStorage.setItem('cmi', JSON.stringify(c)), { suspend_data: forged, ...(v12 ? { core: { entry: 'resume' } } : { entry: 'resume' }) });
+    await page.evaluate(c => sessionStorage.setItem('cmi', JSON.stringify(c)), resumeCmi(forged, version));
     const p = await openHost(page, url);
     const lab = labFrame(page);
     await lab.waitForFunction(() => window.__tabletSimApp?.hostValues().params.F === 3.2, null, { timeout: 15000 });
