@@ -47,6 +47,28 @@ apt_install() {
 }
 
 ensure_rust() {
+  # rustup, then the toolchain rust-toolchain.toml names (with its components and the wasm target).
+  if ! command -v rustup >/dev/null 2>&1; then
+    [ -x "$HOME/.cargo/bin/rustup" ] || {
+      apt_install curl ca-certificates
+      # rustup-init itself, as https://sh.rustup.rs would fetch it (that host may be unreachable
+      # where the Rust dist server is not); no default toolchain: rust-toolchain.toml names it.
+      local init="${RUSTUP_UPDATE_ROOT:-https://static.rust-lang.org/rustup}/dist/$(uname -m)-unknown-linux-gnu/rustup-init"
+      log "installing rustup ($init)"
+      curl --proto '=https' --tlsv1.2 -sSfL "$init" -o /tmp/rustup-init.$$ ||
+        { log "could not download $init: install rustup from https://rustup.rs, then run this again"; exit 1; }
+      chmod +x /tmp/rustup-init.$$
+      /tmp/rustup-init.$$ -y --no-modify-path --profile minimal --default-toolchain none
+      rm -f /tmp/rustup-init.$$
+    }
+    export PATH="$HOME/.cargo/bin:$PATH"
+  fi
+  local channel
+  channel=$(sed -n 's/^channel = "\(.*\)"$/\1/p' rust-toolchain.toml)
+  rustup toolchain list | grep -q "^$channel-" || {
+    log "rustup toolchain install $channel (rust-toolchain.toml)"
+    rustup toolchain install "$channel" --profile minimal --component rustfmt,clippy --target "$WASM_TARGET"
+  }
   rustup target list --installed | grep -qx "$WASM_TARGET" || {
     log "rustup target add $WASM_TARGET"
     rustup target add "$WASM_TARGET"
@@ -67,9 +89,13 @@ ensure_wasm_bindgen() {
   [ -n "$want" ] || { log "no wasm-bindgen in Cargo.lock"; exit 1; }
   command -v wasm-bindgen >/dev/null 2>&1 && have=$(wasm-bindgen --version | awk '{print $2}')
   if [ "$have" != "$want" ]; then
-    log "cargo install wasm-bindgen-cli --version $want (a few minutes on 2 cores)"
-    # Not --locked: one of its pinned dependencies may be missing from the registry mirror.
-    cargo install wasm-bindgen-cli --version "$want" --force
+    log "cargo install --locked wasm-bindgen-cli --version $want (a few minutes on 2 cores)"
+    # --locked: the CLI's own Cargo.lock, as its release was tested. A registry mirror may lack
+    # one of its pinned crates; then, said so, the newest compatible ones.
+    cargo install --locked wasm-bindgen-cli --version "$want" --force || {
+      log "cargo install --locked failed; installing wasm-bindgen-cli $want with resolved dependencies"
+      cargo install wasm-bindgen-cli --version "$want" --force
+    }
   fi
 }
 
@@ -81,8 +107,22 @@ wasm_opt() {
   fi
 }
 
+ensure_node() {
+  # The Node package.json's "engines" asks for (its dev dependencies' floor); said, not guessed at.
+  command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || apt_install nodejs npm
+  local want have
+  want=$(sed -n 's/.*"node": ">=\([0-9.]*\)".*/\1/p' package.json)
+  have=$(node --version | tr -d v)
+  if [ "$(printf '%s\n%s\n' "$want" "$have" | sort -V | head -1)" != "$want" ]; then
+    log "Node.js $have is too old: package.json asks for >= $want (playwright-core, scorm-again)."
+    log "Install a newer one, e.g. 'nvm install 20' (https://github.com/nvm-sh/nvm) or NodeSource's"
+    log "nodejs 20 (https://github.com/nodesource/distributions), then run this again."
+    exit 1
+  fi
+}
+
 ensure_npm() {
-  command -v npm >/dev/null 2>&1 || apt_install nodejs npm
+  ensure_node
   if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
     log "npm ci"
     npm ci --no-audit --no-fund --loglevel=error
@@ -141,8 +181,10 @@ build() {
   # The explanation's math font (www/mathfont.js loads it when the explanation opens), cut to
   # the characters its MathML can show, MATH table kept (tools/mathfont.mjs: 270 → 28 KB).
   node tools/mathfont.mjs
-  # The shell and the stylesheets as the page loads them: bundled and minified (tools/bundle.mjs).
-  node tools/bundle.mjs
+  # The shell and the stylesheets as the page loads them: bundled and minified (tools/bundle.mjs),
+  # which also keeps index.html's modulepreload block; under `test` it only checks that block
+  # (BUNDLE_CHECK): the tests never rewrite a tracked file.
+  node tools/bundle.mjs ${BUNDLE_CHECK:+--check}
   log "built: $(du -b "$PKG_DIR/${CRATE}_bg.wasm" | cut -f1) bytes of wasm"
 }
 
@@ -198,7 +240,7 @@ test_all() {
   [ -z "$leak" ] || { log "web crates in the native tree: $leak"; exit 1; }
   log "cargo test"
   cargo test
-  build
+  BUNDLE_CHECK=1 build
   log "wasm-bindgen-test in headless Chromium"
   CHROMEDRIVER=/usr/bin/chromedriver \
     CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \

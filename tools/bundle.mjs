@@ -21,7 +21,10 @@ const WWW = join(ROOT, 'www');
 /** What a bundle's file name ends with: ignored by git, removed before each build. */
 export const BUNDLE = /\.bundle\.(?:js|css)$/;
 
-export async function bundle({ www = WWW } = {}) {
+/** `check`: index.html is not written; a stale preload block is an error (./build.sh test: a
+ * build leaves the tracked tree as it was, and a stale index.html fails rather than being fixed
+ * on the machine that tests it). */
+export async function bundle({ www = WWW, check = false } = {}) {
   for (const f of readdirSync(www)) if (BUNDLE.test(f)) rmSync(join(www, f));
   const common = { bundle: true, minify: true, charset: 'utf8', logLevel: 'warning', absWorkingDir: www, outdir: www };
   const js = await build({
@@ -39,7 +42,7 @@ export async function bundle({ www = WWW } = {}) {
   });
   const css = await build({ ...common, entryPoints: ['page.css'], entryNames: '[name].bundle', metafile: true });
   const index = join(www, '..', 'index.html');
-  if (existsSync(index)) writePreloads(index, firstFrameChunks(js.metafile.outputs));
+  if (existsSync(index)) writePreloads(index, firstFrameChunks(js.metafile.outputs), check);
   return { js: Object.keys(js.metafile.outputs), css: Object.keys(css.metafile.outputs) };
 }
 
@@ -64,15 +67,21 @@ const PRELOADS = /(<!-- modulepreload:begin[^>]*-->\r?\n)[\s\S]*?(<!-- modulepre
 
 /** index.html's modulepreload links between its two marks, one per chunk: fetched with
  * main.bundle.js rather than after it is parsed, when each waited for the parser's inline
- * scripts (tests/bench: ~20 ms of the first frame). Written only when they change. */
-function writePreloads(index, chunks) {
+ * scripts (tests/bench: ~20 ms of the first frame). Written only when they change; with `check`,
+ * a change is thrown instead, naming what differs. */
+function writePreloads(index, chunks, check) {
   const html = readFileSync(index, 'utf8');
   if (!PRELOADS.test(html)) throw new Error(`${index}: no <!-- modulepreload:begin … --> … <!-- modulepreload:end --> block`);
   const links = chunks.map(c => `<link rel="modulepreload" href="www/${c}">\n`).join('');
   const next = html.replace(PRELOADS, (_, begin, end) => `${begin}${links}${end}`);
-  if (next !== html) writeFileSync(index, next);
+  if (next === html) return;
+  if (check) {
+    const had = html.match(PRELOADS)[0].split('\n').filter(l => l.startsWith('<link'));
+    throw new Error(`index.html's modulepreload block is stale (the shell's chunks changed): run ./build.sh and commit index.html.\n  committed: ${had.join(' ') || '(none)'}\n  built:     ${links.trim().split('\n').join(' ')}`);
+  }
+  writeFileSync(index, next);
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  bundle().catch(e => { process.stderr.write(`bundle: ${e.message}\n`); process.exit(1); });
+  bundle({ check: process.argv.includes('--check') }).catch(e => { process.stderr.write(`bundle: ${e.message}\n`); process.exit(1); });
 }

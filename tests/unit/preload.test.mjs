@@ -1,13 +1,14 @@
-// index.html's modulepreload block (written by tools/bundle.mjs in every ./build.sh): the chunks
+// index.html's modulepreload block (written by tools/bundle.mjs in ./build.sh, checked in ./build.sh test): the chunks
 // www/main.bundle.js imports, and theirs, so that the browser fetches them with it instead of
 // after parsing it. Checked on the built tree: a stale block would preload files that are gone
 // and leave the real ones to the waterfall.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, existsSync } from 'node:fs';
+import { readFileSync, writeFileSync, existsSync, cpSync, mkdtempSync, rmSync } from 'node:fs';
 import { join, dirname } from 'node:path';
+import { tmpdir } from 'node:os';
 import { fileURLToPath } from 'node:url';
-import { firstFrameChunks } from '../../tools/bundle.mjs';
+import { bundle, firstFrameChunks } from '../../tools/bundle.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const www = join(root, 'www');
@@ -47,4 +48,22 @@ test('firstFrameChunks follows static imports only, each once, without the exter
   };
   assert.deepEqual(firstFrameChunks(outputs), ['chunk-A.bundle.js', 'chunk-C.bundle.js', 'chunk-B.bundle.js']);
   assert.throws(() => firstFrameChunks({}), /no output of main\.js/);
+});
+
+test('the check mode of the bundle never writes index.html and refuses a stale preload block', { skip: !existsSync(join(www, 'vendor')) && 'not built' }, async () => {
+  // A copy of the page: the bundle rewrites www/*.bundle.js, which other tests may be reading.
+  const tmp = mkdtempSync(join(tmpdir(), 'tcl-preload-'));
+  try {
+    cpSync(www, join(tmp, 'www'), { recursive: true, filter: f => !f.includes('/pkg-exercise') });
+    const index = join(tmp, 'index.html');
+    cpSync(join(root, 'index.html'), index);
+    await bundle({ www: join(tmp, 'www') }); // writes the block as ./build.sh does
+    const fresh = readFileSync(index, 'utf8');
+    await bundle({ www: join(tmp, 'www'), check: true }); // a fresh block passes
+    const stale = fresh.replace(/(<!-- modulepreload:begin[^>]*-->\r?\n)<link[^>]*>\n/, '$1');
+    assert.notEqual(stale, fresh, 'one preload link taken out');
+    writeFileSync(index, stale);
+    await assert.rejects(bundle({ www: join(tmp, 'www'), check: true }), /modulepreload block is stale[^]*run \.\/build\.sh and commit index\.html/);
+    assert.equal(readFileSync(index, 'utf8'), stale, 'the check left index.html as it was');
+  } finally { rmSync(tmp, { recursive: true, force: true }); }
 });
