@@ -19,6 +19,8 @@ import { readFileSync, writeFileSync, existsSync, rmSync, mkdirSync, cpSync, rea
 import { join, dirname, relative, extname, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync, constants } from 'node:zlib';
+import { createHash } from 'node:crypto';
+import { POLICY, META, singlePolicy } from './csp.mjs';
 
 export const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 export const SINGLE = 'tablet-crushing-lab.html';
@@ -140,6 +142,32 @@ async function wasmBoot(bytes) {
 `;
 }
 
+const CSP_META = /<meta http-equiv="Content-Security-Policy" content="[^"]*">/i;
+const sha256 = text => `'sha256-${createHash('sha256').update(text, 'utf8').digest('base64')}'`;
+
+/** The single file under its own policy: the site's (tools/csp.mjs) allows no inline script, and
+ * the single file is nothing else, so it allows exactly its own scripts and styles by hash. Under
+ * a host's stricter policy (a header without those hashes, issue 35) nothing would run and the
+ * page would stay blank: a message, shown first and removed by a script of its own, says why. */
+function withOwnPolicy(html) {
+  const site = POLICY.match(/script-src [^;]*/)[0];
+  let single = html.replace(/<body\b[^>]*>/i, body => `${body}
+<div id="csp-blocked" class="fatal" role="alert">
+<p>Tablet Crushing Lab could not start: the server that sent this page does not let its scripts
+run (its Content-Security-Policy). This single-file version is made of inline scripts. Ask for the
+site version (a folder of files, which needs only <code>${site}</code>), or for a policy that
+allows this file's own scripts.</p>
+<details><summary>For the site's administrator</summary><p><code>@POLICY@</code></p></details>
+</div>
+<script>document.getElementById('csp-blocked').remove()</script>`);
+  // The elements' text as the browser hashes it; HTML comments skipped (they may name tags).
+  const bodies = el => [...single.matchAll(new RegExp(`<!--[\\s\\S]*?-->|<${el}\\b[^>]*>([\\s\\S]*?)</${el}\\s*>`, 'gi'))]
+    .filter(m => !m[0].startsWith('<!--')).map(m => m[1]);
+  const policy = singlePolicy({ scripts: [...new Set(bodies('script').map(sha256))], styles: [...new Set(bodies('style').map(sha256))] });
+  single = single.replace(CSP_META, () => META(policy)).replace('@POLICY@', () => policy.replace(/&/g, '&amp;').replace(/</g, '&lt;'));
+  return single;
+}
+
 const gz = buf => gzipSync(buf, { level: constants.Z_BEST_COMPRESSION }).length;
 
 function walk(dir) {
@@ -175,6 +203,12 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist'), quiet =
         inputs.forEach(i => needed.add(rel(i)));
         const media = t.attrs.get('media');
         replacements.push([t.match, `${tagWith('style', media ? [['media', media]] : [])}${inlineSafe(code.trim(), 'style')}</style>`]);
+      } else if (r.includes('icon')) {
+        // The icon as a data: address (the single file's policy allows data: images).
+        if (!existsSync(join(root, href))) { problems.push(`index.html: icon ${href} is missing`); continue; }
+        const type = t.attrs.get('type') || ({ '.svg': 'image/svg+xml', '.png': 'image/png', '.ico': 'image/x-icon' })[extname(href)] || 'application/octet-stream';
+        const data = `data:${type};base64,${readFileSync(join(root, href)).toString('base64')}`;
+        replacements.push([t.match, t.match[0].replace(/href\s*=\s*("[^"]*"|'[^']*'|[^\s>]+)/i, `href="${data}"`)]);
       } else if (r.some(x => ['modulepreload', 'preload', 'prefetch'].includes(x))) {
         replacements.push([t.match, '']); // everything it would fetch is inline
       } else {
@@ -188,6 +222,16 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist'), quiet =
         needed.add(rel(src));
         if (!existsSync(join(root, src))) { problems.push(`index.html: script ${src} is missing`); continue; }
         const module = type === 'module';
+        const classic = readFileSync(join(root, src), 'utf8');
+        const wasm = !module && wasmOf(classic);
+        if (wasm && classic.includes('__tabletSimWasm')) {
+          // The script that compiles the wasm early: in the single file, the module's bytes.
+          needed.add(rel(wasm));
+          if (!existsSync(join(root, wasm))) { problems.push(`index.html: ${wasm} is missing (run ./build.sh first)`); continue; }
+          replacements.push([t.match, `<script>${await wasmBoot(readFileSync(join(root, wasm)))}</script>`]);
+          wasmFound = true;
+          continue;
+        }
         if (!module && (t.attrs.has('defer') || t.attrs.has('async'))) {
           problems.push(`index.html: classic script ${src} with defer/async cannot be inlined as is`);
           continue;
@@ -196,18 +240,14 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist'), quiet =
         inputs.forEach(i => needed.add(rel(i)));
         const attrs = [...t.attrs].filter(([k]) => !['src', 'integrity', 'crossorigin', 'async', 'defer'].includes(k));
         replacements.push([t.match, `${tagWith('script', attrs)}${inlineSafe(code.trim(), 'script')}</script>`]);
-      } else if (!type || type === 'text/javascript') {
-        const wasm = wasmOf(t.body);
-        if (!wasm) continue; // kept as it is
-        if (!t.body.includes('__tabletSimWasm')) problems.push(`index.html: an inline script names ${wasm} but does not set window.__tabletSimWasm`);
-        needed.add(rel(wasm));
-        if (!existsSync(join(root, wasm))) { problems.push(`index.html: ${wasm} is missing (run ./build.sh first)`); continue; }
-        replacements.push([t.match, `<script>${await wasmBoot(readFileSync(join(root, wasm)))}</script>`]);
-        wasmFound = true;
+      } else {
+        // The page's policy allows no inline script (tools/csp.mjs): one here is a mistake.
+        problems.push(`index.html: an inline <script>: the page's Content-Security-Policy (tools/csp.mjs) forbids it; make it a file`);
       }
     }
   }
-  if (!wasmFound) problems.push('index.html: no inline script compiles the wasm (window.__tabletSimWasm)');
+  if (!wasmFound) problems.push('index.html: no script compiles the wasm early (window.__tabletSimWasm, www/boot-wasm.js)');
+  if (!CSP_META.test(html)) problems.push(`index.html: no <meta http-equiv="Content-Security-Policy"> (tools/csp.mjs)`);
   for (const p of needed) {
     if (p.startsWith('..')) problems.push(`the page uses ${p}, outside the site`);
     else if (!existsSync(join(root, p))) problems.push(`the page uses ${p}, which is missing (run ./build.sh first)`);
@@ -229,6 +269,7 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist'), quiet =
   // --- (b) The single file. ---
   let single = html;
   for (const [m, text] of replacements) single = single.replace(m[0], () => text);
+  single = withOwnPolicy(single);
   // Whatever still refers to a file would be missing beside an uploaded file.
   const markup = single.replace(/<!--[\s\S]*?-->|(<(script|style)\b[^>]*>)[\s\S]*?<\/\2\s*>/gi, '$1');
   for (const m of markup.matchAll(/<(\w+)\b([^>]*)>/g)) {
@@ -250,6 +291,7 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist'), quiet =
   const kb = n => `${(n / 1024).toFixed(1)} KB`;
   say(`dist/: ${siteFiles.length} files the page loads, ${kb(site.bytes)} (${kb(site.gzip)} gzipped)`);
   say(`dist/${SINGLE}: ${kb(one.length)} (${kb(gz(one))} gzipped)`);
+  say(`dist/${SINGLE}: its Content-Security-Policy (for a host that sends one): ${single.match(CSP_META)[0].match(/content="([^"]*)"/)[1]}`);
   return { site: { files: siteFiles, ...site }, single: { bytes: one.length, gzip: gz(one) } };
 }
 

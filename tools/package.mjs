@@ -10,6 +10,7 @@ import { readFileSync, readdirSync, statSync, mkdirSync, writeFileSync, existsSy
 import { join, relative, basename, dirname, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import JSZip from 'jszip';
+import { POLICY, META } from './csp.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 
@@ -105,12 +106,16 @@ ${fileTags}
 }
 
 /** The launch page: opens the player on the exercise in the same window (the LMS API search
- * goes from the player's window, whose parents stay the LMS's). */
+ * goes from the player's window, whose parents stay the LMS's). A refresh, not a script: the
+ * page declares the site's Content-Security-Policy (tools/csp.mjs), and a refresh navigates
+ * replacing this page in the history, as location.replace did. */
 export const launchPage = name => {
   const href = `www/exercise.html?x=${encodeURIComponent(`exercises/${name}.json`)}`;
   return `<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><title>Exercise</title>
-<script>location.replace(${JSON.stringify(href).replace(/</g, '\\u003c')});</script>
+<html lang="en"><head><meta charset="utf-8">
+${META(POLICY)}
+<meta http-equiv="refresh" content="0; url=${esc(href)}">
+<title>Exercise</title>
 </head><body><p><a href="${esc(href)}">Open the exercise</a></p></body></html>
 `;
 };

@@ -51,6 +51,9 @@ export class Controls {
    * and the rest in their groups under "Advanced" (`#advanced`), placed by `setScreen`. */
   constructor(form, schema, onChange, { embed = false } = {}) {
     this.form = form;
+    // Enter in a field never submits (reloads) the page; here, not in an inline onsubmit,
+    // which the page's Content-Security-Policy forbids.
+    form.addEventListener('submit', e => e.preventDefault());
     this.onChange = onChange;
     this.rows = new Map();
     this.ranges = new Map();

@@ -5,12 +5,12 @@
 // tables never move the 3D view, and axe-core finds nothing.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, writeFileSync } from 'node:fs';
+import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { ARTIFACTS, ROOT } from './harness.mjs';
+import { ARTIFACTS } from './harness.mjs';
+import { axeViolations } from './axe.mjs';
 import { engines, launch, openPage, gotoPage, getState, notices, href, download } from './engines.mjs';
 
-const AXE = readFileSync(join(ROOT, 'node_modules', 'axe-core', 'axe.min.js'), 'utf8');
 const MCC = '?preset=mcc-typical&test=diametral&seed=7';
 /** At most ~6 s at 1× (issue 23), with a margin for a loaded machine's frames. */
 const MAX_RUN_SECONDS = 6.5;
@@ -31,11 +31,7 @@ const batchDone = page => page.waitForFunction(() => !window.tabletSim.batch.run
 
 // axe-core's violations on the page, or within `selector` (the batch panel's own).
 async function axe(page, selector = null) {
-  await page.evaluate(src => { if (!window.axe) (0, eval)(src); }, AXE);
-  return page.evaluate(async sel => {
-    const r = await window.axe.run(sel ? document.querySelector(sel) : document, { resultTypes: ['violations'] });
-    return r.violations.map(v => `${v.id}: ${v.nodes.slice(0, 3).map(n => n.target.join(' ')).join(', ')}`);
-  }, selector);
+  return (await axeViolations(page, { within: selector })).map(v => `${v.id}: ${v.nodes.slice(0, 3).map(n => n.split(' :: ')[0]).join(', ')}`);
 }
 
 for (const engine of engines()) {

@@ -7,9 +7,9 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { start, open, href, canvasStats, getState, waitForFrameAfter, frames, shown, ROOT, ARTIFACTS } from './harness.mjs';
+import { start, open, href, canvasStats, getState, waitForFrameAfter, frames, shown, ARTIFACTS } from './harness.mjs';
+import { audit } from './axe.mjs';
 
-const AXE = join(ROOT, 'node_modules', 'axe-core', 'axe.min.js');
 // A flat-faced lactose tablet on its edge, viewed along its axis for the pixel checks.
 const DIAMETRAL = '?preset=lactose-cylinder-4mm&test=diametral';
 
@@ -45,9 +45,9 @@ function parseCsv(text) {
 async function gapAcrossTheMiddle(page) {
   const shot = await page.locator('#view').screenshot();
   return page.evaluate(async b64 => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
+    // A bitmap from the bytes, not an <img> of a data: address: the page's Content-Security-Policy
+    // allows images from its own origin only (tools/csp.mjs).
+    const img = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), ch => ch.charCodeAt(0))], { type: 'image/png' }));
     const c = new OffscreenCanvas(img.width, img.height);
     const g = c.getContext('2d');
     g.drawImage(img, 0, 0);
@@ -337,13 +337,6 @@ test('the exports carry the new columns: state CSV and the batch CSV', async () 
   await context.close();
 });
 
-async function audit(page) {
-  await page.addScriptTag({ path: AXE });
-  return page.evaluate(async () => {
-    const r = await window.axe.run(document, { resultTypes: ['violations'] });
-    return r.violations.map(v => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.slice(0, 4).map(n => n.target.join(' ') + ' :: ' + n.failureSummary) }));
-  });
-}
 
 test('axe-core finds no violations: a broken tablet, its batch, the explanation open', async () => {
   const { page, errors, context } = await open(env, `${DIAMETRAL}&batch=10&seed=2&explain=1`);

@@ -57,6 +57,8 @@ const HOOK = `(() => {
   console.error = (...a) => { errors.push(text(a)); error(...a); };
   addEventListener('error', e => errors.push(e.target === window || !e.target ? String(e.error || e.message) : 'failed to load ' + (e.target.src || e.target.href)), true);
   addEventListener('unhandledrejection', e => errors.push('unhandled rejection: ' + String(e.reason)));
+  // A refusal by the page's Content-Security-Policy (Chromium and Firefox log it as an error).
+  addEventListener('securitypolicyviolation', e => errors.push('Content-Security-Policy: ' + e.effectiveDirective + ' refused ' + (e.blockedURI || 'inline')), true);
 })();`;
 
 // A page of the given size in a frame (?w=&h=&src=), for a viewport narrower than a window can be.
@@ -298,13 +300,25 @@ export async function gotoPage(browser, page, query) {
 async function installDownloadCapture(page) {
   await page.evaluate(() => {
     window.__e2eDownloads = [];
+    // The bytes from the Blob the page made, or from its data: address: a fetch of either would
+    // be refused by the page's Content-Security-Policy (connect-src 'self', tools/csp.mjs).
+    const blobs = new Map();
+    const createObjectURL = URL.createObjectURL;
+    URL.createObjectURL = o => { const u = createObjectURL.call(URL, o); blobs.set(u, o); return u; };
+    const bytesOf = href => {
+      if (blobs.has(href)) return blobs.get(href).arrayBuffer();
+      const m = href.match(/^data:[^,]*?(;base64)?,(.*)$/s);
+      if (!m) return Promise.reject(new Error(`a download from ${href.slice(0, 40)}`));
+      const text = m[1] ? atob(m[2]) : unescape(m[2]);
+      return Promise.resolve(Uint8Array.from(text, ch => ch.charCodeAt(0)).buffer);
+    };
     document.addEventListener('click', e => {
       const a = e.target.closest?.('a[download]');
       if (!a) return;
       e.preventDefault();
       const rec = { name: a.download, done: false };
       window.__e2eDownloads.push(rec);
-      fetch(a.href).then(r => r.arrayBuffer()).then(b => {
+      bytesOf(a.href).then(b => {
         const u8 = new Uint8Array(b);
         let s = '';
         for (let i = 0; i < u8.length; i += 0x8000) s += String.fromCharCode.apply(null, u8.subarray(i, i + 0x8000));

@@ -3,13 +3,13 @@
 // (tests/e2e/run.mjs counts the passes per engine). One browser per engine for the file.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, writeFileSync } from 'node:fs';
+import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { ARTIFACTS, ROOT } from './harness.mjs';
+import { ARTIFACTS } from './harness.mjs';
+import { axeViolations } from './axe.mjs';
 import { engines, launch, openPage, gotoPage, canvasStats, download, box, getState, readouts, notices, href } from './engines.mjs';
 import { neededHeight } from '../../www/builder.js';
 
-const AXE = readFileSync(join(ROOT, 'node_modules', 'axe-core', 'axe.min.js'), 'utf8');
 
 const waitForceChange = (page, f) => page.waitForFunction(x => window.tabletSim.getState().params.F !== x, f);
 const overflow = page => page.evaluate(() => {
@@ -201,11 +201,7 @@ for (const engine of engines()) {
 
     t('axe-core finds no violations (normal and explained)', async open => {
       const page = await open('?explain=1');
-      await page.evaluate(src => { const s = document.createElement('script'); s.textContent = src; document.head.append(s); }, AXE);
-      const violations = await page.evaluate(async () => {
-        const r = await window.axe.run(document, { resultTypes: ['violations'] });
-        return r.violations.map(v => ({ id: v.id, impact: v.impact, nodes: v.nodes.slice(0, 4).map(n => n.target.join(' ') + ' :: ' + n.failureSummary) }));
-      });
+      const violations = await axeViolations(page);
       assert.deepEqual(violations, [], JSON.stringify(violations, null, 2));
       assert.deepEqual(await page.errors(), []);
     });

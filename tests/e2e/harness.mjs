@@ -93,9 +93,9 @@ export async function readout(page, key) {
 /** In the page: statistics of a PNG (base64): how many pixels differ from the background, and a
  * hash. A function to pass to `evaluate` (tests/e2e/engines.mjs uses it in every engine). */
 export const PIXEL_STATS = async b64 => {
-  const img = new Image();
-  img.src = `data:image/png;base64,${b64}`;
-  await img.decode();
+  // A bitmap from the bytes, not an <img> of a data: address: the page's Content-Security-Policy
+  // allows images from its own origin only (tools/csp.mjs).
+  const img = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), ch => ch.charCodeAt(0))], { type: 'image/png' }));
   const c = new OffscreenCanvas(img.width, img.height);
   const g = c.getContext('2d');
   g.drawImage(img, 0, 0);

@@ -9,13 +9,13 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { start, open, getState, notices, query, href, ROOT, ARTIFACTS } from './harness.mjs';
+import { start, open, getState, notices, query, href, ARTIFACTS } from './harness.mjs';
+import { axeViolations } from './axe.mjs';
 
 let env;
 before(async () => { env = await start(); });
 after(async () => { await env?.stop(); });
 
-const AXE = join(ROOT, 'node_modules', 'axe-core', 'axe.min.js');
 const F = async page => (await getState(page)).params.F;
 const settle = page => page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
 
@@ -182,13 +182,7 @@ test('axe-core finds no violations in embed mode with the link builder open (the
   await page.screenshot({ path: join(ARTIFACTS, 'lock-builder-embed-800x600.png') });
   // Each document on its own: the preview is this page again, and axe would count its landmarks
   // against the page's (landmark-unique), which the modal dialog makes inert meanwhile.
-  const audit = async f => {
-    await f.addScriptTag({ path: AXE });
-    return f.evaluate(async () => {
-      const r = await window.axe.run(document, { resultTypes: ['violations'], iframes: false });
-      return r.violations.map(v => ({ id: v.id, help: v.help, nodes: v.nodes.slice(0, 4).map(n => n.target.join(' ') + ' :: ' + n.failureSummary) }));
-    });
-  };
+  const audit = f => axeViolations(f, { iframes: false });
   const violations = [...await audit(page), ...(await audit(frame)).map(v => ({ ...v, in: 'preview' }))];
   assert.deepEqual(violations, [], JSON.stringify(violations, null, 2));
   assert.deepEqual(errors, []);

@@ -4,12 +4,12 @@
 // bar, screen= and adv= in links, old links on their own screen, axe-core on each screen.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, writeFileSync } from 'node:fs';
+import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { ARTIFACTS, ROOT } from './harness.mjs';
+import { ARTIFACTS } from './harness.mjs';
+import { axeViolations } from './axe.mjs';
 import { engines, launch, openPage, getState, href } from './engines.mjs';
 
-const AXE = readFileSync(join(ROOT, 'node_modules', 'axe-core', 'axe.min.js'), 'utf8');
 const LAPTOP = { width: 1366, height: 768 };
 const PHONE = { width: 390, height: 844 };
 // The key readouts of each screen's task (issue 23: displacement, contact radius, regime or
@@ -176,11 +176,7 @@ for (const engine of engines()) {
     t('axe-core finds nothing on each screen, Advanced open and closed', async open => {
       for (const query of ['', '?screen=breaking', '?screen=lab&adv=1']) {
         const page = await open(query, LAPTOP);
-        await page.evaluate(src => { const s = document.createElement('script'); s.textContent = src; document.head.append(s); }, AXE);
-        const violations = await page.evaluate(async () => {
-          const r = await window.axe.run(document, { resultTypes: ['violations'] });
-          return r.violations.map(v => ({ id: v.id, nodes: v.nodes.slice(0, 4).map(n => n.target.join(' ') + ' :: ' + n.failureSummary) }));
-        });
+        const violations = await axeViolations(page);
         assert.deepEqual(violations, [], `${query}: ${JSON.stringify(violations, null, 2)}`);
         await page.close();
       }

@@ -6,6 +6,7 @@ import { mkdtempSync, mkdirSync, writeFileSync, readFileSync, existsSync, rmSync
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { gunzipSync } from 'node:zlib';
+import { createHash } from 'node:crypto';
 import { writeDist, SINGLE } from '../../tools/dist.mjs';
 
 // The smallest valid wasm module: magic and version.
@@ -20,6 +21,7 @@ function fakePage(index, files = {}) {
     'www/style.css': 'body { color: red; }\n',
     'www/examples/course.html': '<iframe src="../../index.html"></iframe>\n',
     'www/.hidden': 'not published\n',
+    'www/boot.js': "window.__tabletSimWasm = WebAssembly.compileStreaming(fetch('www/pkg/x_bg.wasm')).catch(() => null);\n",
     ...files,
   };
   for (const [p, text] of Object.entries(all)) {
@@ -33,8 +35,9 @@ function fakePage(index, files = {}) {
 }
 
 const INDEX = `<!doctype html><html><head>
+<meta http-equiv="Content-Security-Policy" content="default-src 'self'">
 <link rel="icon" href="data:,">
-<script>window.__tabletSimWasm = WebAssembly.compileStreaming(fetch('www/pkg/x_bg.wasm')).catch(() => null);</script>
+<script src="www/boot.js"></script>
 <link rel="stylesheet" href="www/style.css">
 <script type="module" src="www/main.js"></script>
 <link rel="modulepreload" href="www/a.js">
@@ -54,14 +57,25 @@ test('the single file inlines modules (dynamic imports too), styles and the wasm
     assert.deepEqual(gunzipSync(Buffer.from(b64, 'base64')), WASM, 'the inlined bytes are the gzipped module');
     assert.ok(html.includes("DecompressionStream('gzip')") && html.includes('WebAssembly.compile(b)'), 'decompressed and compiled from bytes');
     assert.doesNotMatch(html.replace(/<!--[^]*?-->/g, ''), /compileStreaming|fetch\(|modulepreload|rel="stylesheet"|src="www/);
-    // Two inline scripts and the one in the comment: the '</script>' in main.js's code is escaped.
-    assert.equal(html.match(/<\/script/gi).length, 3);
+    // Three inline scripts (the wasm, the module, the blocked-message remover) and the one in the
+    // comment: the '</script>' in main.js's code is escaped.
+    assert.equal(html.match(/<\/script/gi).length, 4);
+    // Its own policy allows exactly its inline scripts and styles, by hash (tools/csp.mjs).
+    const policy = html.match(/<meta http-equiv="Content-Security-Policy" content="([^"]*)">/)[1];
+    const hash = t => `'sha256-${createHash('sha256').update(t).digest('base64')}'`;
+    const text = el => [...html.replace(/<!--[^]*?-->/g, '').matchAll(new RegExp(`<${el}[^>]*>([^]*?)</${el}>`, 'g'))].map(m => m[1]);
+    assert.equal(text('script').length, 3);
+    assert.deepEqual(policy.match(/script-src ([^;]*)/)[1].split(' ').sort(), [...text('script').map(hash), "'wasm-unsafe-eval'"].sort());
+    assert.deepEqual(policy.match(/style-src ([^;]*)/)[1].split(' '), text('style').map(hash));
+    assert.doesNotMatch(policy, /unsafe-inline/);
+    // Under a host's policy that blocks them, a message says why; its script removes it.
+    assert.match(html, /<div id="csp-blocked" class="fatal" role="alert">[^]*Content-Security-Policy[^]*<\/div>\n<script>document\.getElementById\('csp-blocked'\)\.remove\(\)<\/script>/);
     assert.ok(html.includes('<\\/script>'), 'escaped in the string');
     assert.match(html, /<link rel="icon" href="data:,">/);
     assert.ok(existsSync(join(out, 'index.html')) && existsSync(join(out, 'www/examples/course.html')));
     assert.ok(existsSync(join(out, 'www/pkg/x_bg.wasm')));
     assert.ok(!existsSync(join(out, 'www/.hidden')), 'dotfiles are not published');
-    assert.deepEqual(r.site.files.sort(), ['index.html', 'www/a.js', 'www/late.js', 'www/main.js', 'www/pkg/x_bg.wasm', 'www/style.css']);
+    assert.deepEqual(r.site.files.sort(), ['index.html', 'www/a.js', 'www/boot.js', 'www/late.js', 'www/main.js', 'www/pkg/x_bg.wasm', 'www/style.css']);
   } finally { rmSync(root, { recursive: true, force: true }); }
 });
 
@@ -85,4 +99,12 @@ test('a missing file or a file left outside the single file fails the build', as
   try {
     await assert.rejects(writeDist({ root: root2, out: join(root2, 'dist'), quiet: true }), /<img src="www\/logo\.png"> still refers to a file/);
   } finally { rmSync(root2, { recursive: true, force: true }); }
+});
+
+test('an inline script or a page without its policy fails the build (tools/csp.mjs)', async () => {
+  const root = fakePage(INDEX.replace('<p>Hi</p>', '<p>Hi</p><script>window.y = 1;</script>').replace(/<meta http-equiv[^>]*>\n/, ''));
+  try {
+    await assert.rejects(writeDist({ root, out: join(root, 'dist'), quiet: true }),
+      e => /an inline <script>: the page's Content-Security-Policy/.test(e.message) && /no <meta http-equiv="Content-Security-Policy">/.test(e.message));
+  } finally { rmSync(root, { recursive: true, force: true }); }
 });

@@ -8,6 +8,7 @@ import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import JSZip from 'jszip';
+import { POLICY, META } from '../../tools/csp.mjs';
 import { packageExercise, packageName } from '../../tools/package.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
@@ -38,11 +39,12 @@ test("o'brien.json and Übung 1 (Kopie).json package into zips a validator and a
         // The pass mark (0.75) is the LMS's too: 1.2's masteryscore, 2004's minimum measure.
         if (zip.endsWith('.scorm12.zip')) assert.match(xml, /<adlcp:masteryscore>75<\/adlcp:masteryscore>/);
         else assert.match(xml, /<imsss:minNormalizedMeasure>0.75<\/imsss:minNormalizedMeasure>/);
-        // The launch page's script runs and names the exercise file the zip holds.
+        // The launch page refreshes to the player on the exercise file the zip holds, with no
+        // script (the site's Content-Security-Policy, tools/csp.mjs).
         const launch = await z.file('scorm-launch.html').async('string');
-        const script = launch.match(/<script>([\s\S]*?)<\/script>/)[1];
-        let target = null;
-        new Function('location', script)({ replace: u => { target = u; } });
+        assert.doesNotMatch(launch, /<script/i);
+        assert.ok(launch.includes(META(POLICY)), `${file}: the launch page declares the policy`);
+        const target = launch.match(/<meta http-equiv="refresh" content="0; url=([^"]*)">/)[1].replace(/&amp;/g, '&');
         const x = new URL(target, 'https://lms.example/pkg/').searchParams.get('x');
         assert.ok(z.file(`www/${x}`), `${file}: the launch page opens www/${x}, which the zip holds`);
         // The player is bound to that file.
