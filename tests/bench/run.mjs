@@ -3,20 +3,25 @@
 //
 //   core, native   criterion (benches/core.rs); its JSON estimates under target/criterion
 //   core, wasm     the same workloads (src/web/bench.rs) in headless Chromium, timed from JS
-//   page           gzipped bytes of every file the page loads; navigation → first tablet frame,
-//                  against the floor (bench/floor: one three-d mesh, same build steps)
+//   page           gzipped bytes of every file the page loads, per language, and of a whole
+//                  session; the page's own wasm (built here without the bench's exports);
+//                  navigation → first tablet frame, against the floor (bench/floor: one three-d
+//                  mesh, same build steps), on loopback and over an emulated slow link
 //   interaction    a scripted 2 s drag of the force slider: pointer event → next painted frame
 //   memory         wasm linear memory after warm-up and after 10 000 setParams calls
 //
 // Progress goes to stderr, the table to stdout; the figures also go to bench-results/bench.json.
+// It ends with one table of the budgets (issue 35's restatement, tests/bench/bytes.mjs), each
+// figure beside its budget, PASS or OVER. Timings are printed, never asserted: the bench exits 0
+// whatever they are; the bytes are asserted by tests/e2e/size.test.mjs.
 
 import { spawnSync } from 'node:child_process';
-import { readFileSync, rmSync, mkdirSync, writeFileSync, existsSync } from 'node:fs';
+import { readFileSync, rmSync, mkdirSync, writeFileSync, existsSync, renameSync } from 'node:fs';
 import { join } from 'node:path';
-import { gzipSync } from 'node:zlib';
 import os from 'node:os';
 import { start, ROOT } from '../e2e/harness.mjs';
-import { loadedBeforeFirstFrame, sessionFiles } from './bytes.mjs';
+import { BUDGETS, SLOW_LINK, LANGS, languageBytes, sessionFiles, gz, kb } from './bytes.mjs';
+import { gzipServer } from './serve.mjs';
 
 const log = (...a) => console.error('[bench]', ...a);
 const median = xs => { const s = [...xs].sort((a, b) => a - b); const n = s.length; return n ? (n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2) : NaN; };
@@ -97,26 +102,88 @@ async function wasmCore(env) {
 }
 
 // ---------------------------------------------------------------- page: bytes and first frame
+/** The page opened in each language (tests/bench/bytes.mjs, as tests/e2e/size.test.mjs does):
+ * its files, what loaded before the first frame, and the whole session's files; the English
+ * page's files and canvas box as the figures of the page. */
 async function pageBytes(env) {
-  const { page, context } = await newPage(env);
-  const files = new Map();
-  page.on('response', async r => {
-    const url = new URL(r.url());
-    if (url.protocol !== 'http:') return;
-    try { const body = await r.body(); files.set(url.pathname, { raw: body.length, gzip: gzipSync(body, { level: 9 }).length }); } catch { /* redirect */ }
-  });
-  await page.goto(`${env.base}index.html`);
-  await page.waitForFunction(() => performance.getEntriesByName('tablet-first-frame').length > 0, null, { timeout: 60000 });
-  await page.waitForLoadState('networkidle');
-  const early = new Set(await loadedBeforeFirstFrame(page));
-  const box = await page.locator('#canvas-box').boundingBox();
-  await context.close();
-  const list = [...files.entries()].map(([path, s]) => ({ path, ...s, early: early.has(path) })).sort((a, b) => b.gzip - a.gzip);
-  const wasm = list.find(f => f.path.endsWith('_bg.wasm'));
+  const langs = [];
+  for (const lang of LANGS) {
+    const b = await languageBytes(env.browser, env.base, lang);
+    if (b.errors.length) throw new Error(`the page in ${lang}: ${b.errors.join('; ')}`);
+    langs.push({ ...b, session: sessionFiles(ROOT, lang) });
+  }
+  const en = langs.find(l => l.lang === 'en');
   return {
-    files: list, total_gzip: list.reduce((a, f) => a + f.gzip, 0), total_raw: list.reduce((a, f) => a + f.raw, 0), canvas: box,
-    first_frame_gzip: list.filter(f => f.early).reduce((a, f) => a + f.gzip, 0), wasm_raw: wasm?.raw ?? NaN,
-    session: sessionFiles(ROOT),
+    files: en.files, total_gzip: en.loaded_gzip, total_raw: en.loaded_raw, canvas: en.canvas,
+    first_frame_gzip: en.first_frame_gzip, wasm_raw: en.wasm_raw, langs,
+  };
+}
+
+// ---------------------------------------------------------------- the page's own wasm
+// `./build.sh bench` builds the page with the bench's exports (src/web/bench.rs: the in-page
+// timings need them), which the page does not ship; the wasm budget is the page's build. It is
+// built here as build.sh builds it, without them: cargo in a target directory of its own
+// (target/bench-page, so that no output is shared with a ./build.sh running beside it; the first
+// time a few minutes, then only the crate), wasm-bindgen, and wasm-opt with build.sh's own flags
+// (read from build.sh, so that the two cannot drift) into bench-results/page-pkg.
+function wasmOpt() {
+  const sh = readFileSync(join(ROOT, 'build.sh'), 'utf8');
+  const m = sh.match(/"\$opt" (-Oz[^"]*?)"\$out\/\$\{name\}_bg\.wasm" -o/);
+  if (!m) throw new Error("build.sh's wasm-opt call no longer matches tests/bench/run.mjs (wasmOpt): read its flags again");
+  const flags = m[1].replace(/\\\n/g, ' ').trim().split(/\s+/);
+  const local = join(ROOT, 'node_modules', '.bin', 'wasm-opt');
+  const found = spawnSync('sh', ['-c', 'command -v wasm-opt'], { encoding: 'utf8' }).stdout.trim();
+  const bin = existsSync(local) ? local : found || null;
+  return bin ? { bin, flags } : null;
+}
+
+function pageWasmBuild() {
+  const target = join(ROOT, 'target', 'bench-page');
+  const out = join(ROOT, 'bench-results', 'page-pkg');
+  const run = (cmd, args) => {
+    const r = spawnSync(cmd, args, { cwd: ROOT, stdio: ['ignore', 2, 2] });
+    if (r.status !== 0) throw new Error(`${cmd} ${args.join(' ')} failed (${r.status ?? r.error})`);
+  };
+  log("the page's own wasm, without the bench's exports (target/bench-page)");
+  run('cargo', ['build', '--lib', '--release', '--target', 'wasm32-unknown-unknown', '--target-dir', target]);
+  rmSync(out, { recursive: true, force: true });
+  run('wasm-bindgen', ['--target', 'web', '--no-typescript', '--out-dir', out, join(target, 'wasm32-unknown-unknown', 'release', 'tablet_crushing_lab.wasm')]);
+  const wasm = join(out, 'tablet_crushing_lab_bg.wasm');
+  const opt = wasmOpt();
+  if (opt) {
+    run(opt.bin, [...opt.flags, wasm, '-o', `${wasm}.opt`]);
+    renameSync(`${wasm}.opt`, wasm);
+  }
+  // The glue minified as build.sh minifies it.
+  const glue = join(out, 'tablet_crushing_lab.js');
+  run(join(ROOT, 'node_modules', '.bin', 'esbuild'), [glue, '--minify', '--format=esm', '--log-level=warning', `--outfile=${glue}.min.js`]);
+  renameSync(`${glue}.min.js`, glue);
+  const b = readFileSync(wasm);
+  const g = readFileSync(glue);
+  return { raw: b.length, gzip: gz(b), wasm_opt: Boolean(opt), glue: { raw: g.length, gzip: gz(g) } };
+}
+
+/** `bytes` (pageBytes: measured on the page the bench runs, with the bench's build in www/pkg)
+ * with the page's own wasm and glue (`pageWasm`) in place of the bench's, in every language's
+ * files before the first frame, loaded and in a session: the page's bytes, as
+ * tests/e2e/size.test.mjs counts them on ./build.sh's build. */
+function pageBuildBytes(bytes, pageWasm) {
+  const own = path => (/(?:^|\/)www\/pkg\/tablet_crushing_lab_bg\.wasm$/.test(path) ? pageWasm
+    : /(?:^|\/)www\/pkg\/tablet_crushing_lab\.js$/.test(path) ? pageWasm.glue : null);
+  const swap = files => files.map(f => { const o = own(f.path); return o ? { ...f, raw: o.raw, gzip: o.gzip } : f; });
+  const sum = (list, k = 'gzip') => list.reduce((a, f) => a + f[k], 0);
+  const langs = bytes.langs.map(l => {
+    const files = swap(l.files);
+    const session = swap(l.session.files);
+    return {
+      ...l, files, first_frame_gzip: sum(files.filter(f => f.early)), loaded_gzip: sum(files), loaded_raw: sum(files, 'raw'),
+      wasm_raw: pageWasm.raw, session: { ...l.session, files: session, gzip: sum(session) },
+    };
+  });
+  const en = langs.find(l => l.lang === 'en');
+  return {
+    files: [...en.files].sort((a, b) => b.gzip - a.gzip), total_gzip: en.loaded_gzip, total_raw: en.loaded_raw,
+    first_frame_gzip: en.first_frame_gzip, langs, bench_wasm_raw: bytes.wasm_raw,
   };
 }
 
@@ -125,20 +192,69 @@ async function pageBytes(env) {
 // window settle: what is timed is a navigation, with a cold cache (a fresh context each run).
 const SETTLE_MS = 500;
 
-async function firstFrame(env, url, mark, runs) {
+/** `runs` first frames of `url` (navigation → the performance mark `mark`); over `link` (a
+ * SLOW_LINK, emulated by Chromium's network conditions) when given, which then also gives the
+ * bytes that crossed the link before the mark (resource timing's transferSize: headers and the
+ * encoded bodies). */
+async function firstFrame(env, url, mark, runs, link = null) {
   const times = [];
+  const transfer = [];
   for (let i = 0; i < runs; i++) {
     const { page, context, errors } = await newPage(env); // fresh context: cold cache each time
     await page.goto('about:blank');
     await page.waitForTimeout(SETTLE_MS);
+    if (link) {
+      const cdp = await context.newCDPSession(page);
+      await cdp.send('Network.enable');
+      await cdp.send('Network.emulateNetworkConditions', {
+        offline: false, latency: link.latency_ms,
+        downloadThroughput: link.down_kbit * 1000 / 8, uploadThroughput: link.up_kbit * 1000 / 8,
+      });
+    }
     await page.goto(url);
-    await page.waitForFunction(m => performance.getEntriesByName(m).length > 0, mark, { timeout: 60000 });
-    times.push(await page.evaluate(m => performance.getEntriesByName(m)[0].startTime, mark));
+    await page.waitForFunction(m => performance.getEntriesByName(m).length > 0, mark, { timeout: link ? 120000 : 60000 })
+      .catch(e => { throw new Error(`${url}: no ${mark} (${errors.join('; ') || e.message})`); });
+    const t = await page.evaluate(m => {
+      const at = performance.getEntriesByName(m)[0].startTime;
+      const entries = [...performance.getEntriesByType('navigation'), ...performance.getEntriesByType('resource').filter(e => e.responseEnd <= at)];
+      return { at, bytes: entries.reduce((a, e) => a + e.transferSize, 0) };
+    }, mark);
+    times.push(t.at);
+    transfer.push(t.bytes);
     if (errors.length) throw new Error(`${url}: ${errors.join('; ')}`);
     await context.close();
   }
-  return { median_ms: median(times), mad_ms: mad(times), runs: times };
+  return { median_ms: median(times), mad_ms: mad(times), runs: times, transfer_bytes: median(transfer) };
 }
+
+// The slow link (issue 35): the page and the floor, alternating, each load in a fresh context
+// over SLOW_LINK, from a server that sends gzip as a host would (tests/bench/serve.mjs; the
+// harness's python server sends every file raw). A load takes seconds: fewer runs than above.
+const SLOW_RUNS = 5;
+
+async function slowFirstFrames(env, box) {
+  const size = `w=${Math.round(box.width)}&h=${Math.round(box.height)}`;
+  const server = await gzipServer(ROOT);
+  const variants = {
+    page: ['index.html', 'tablet-first-frame'],
+    floor: [`bench/floor/index.html?${size}`, 'floor-first-frame'],
+  };
+  const runs = { page: [], floor: [] };
+  try {
+    for (let i = 0; i < SLOW_RUNS; i++) {
+      for (const [k, [url, mark]] of Object.entries(variants)) runs[k].push(await firstFrame(env, `${server.base}${url}`, mark, 1, SLOW_LINK));
+    }
+  } finally {
+    await server.close();
+  }
+  return Object.fromEntries(Object.entries(runs).map(([k, v]) => {
+    const times = v.flatMap(x => x.runs);
+    return [k, { median_ms: median(times), mad_ms: mad(times), runs: times, transfer_bytes: median(v.map(x => x.transfer_bytes)) }];
+  }));
+}
+
+/** The slow link, as the bench says it. */
+const linkText = l => `${l.down_kbit / 1000} Mbit/s down, ${l.up_kbit} kbit/s up, ${l.latency_ms} ms`;
 
 // Decomposition of the first-frame ratio, three pages generated at each run from the page and
 // the floor, so they follow them: the floor's code inside the page's HTML and CSS (what the
@@ -159,15 +275,17 @@ function variant(source, name, steps) {
 }
 
 function floorInPage() {
-  const floorScript = `<script type="module">
-  import init, { draw } from '/bench/floor/pkg/floor.js';
-  await init();
-  const box = document.getElementById('canvas-box'), canvas = document.getElementById('view');
-  const b = box.getBoundingClientRect(), cs = getComputedStyle(box);
-  canvas.width = Math.round((b.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth)) * devicePixelRatio);
-  canvas.height = Math.round((b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth)) * devicePixelRatio);
-  requestAnimationFrame(() => { draw(canvas); performance.mark('floor-first-frame'); });
-</script>`;
+  // A module file beside the floor's build, not an inline script: the page's own
+  // Content-Security-Policy (kept: it is part of its document) allows only its site's scripts.
+  writeFileSync(join(ROOT, 'bench', 'floor', 'pkg', 'in-page.js'), `import init, { draw } from './floor.js';
+await init();
+const box = document.getElementById('canvas-box'), canvas = document.getElementById('view');
+const b = box.getBoundingClientRect(), cs = getComputedStyle(box);
+canvas.width = Math.round((b.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth)) * devicePixelRatio);
+canvas.height = Math.round((b.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth)) * devicePixelRatio);
+requestAnimationFrame(() => { draw(canvas); performance.mark('floor-first-frame'); });
+`);
+  const floorScript = '<script type="module" src="/bench/floor/pkg/in-page.js"></script>';
   // None of the page's own scripts (inline or not) stay: only its markup and styles.
   const { path, html } = variant('index.html', 'in-page.html', [
     [/<head>/, '<head>\n<base href="/">'],
@@ -200,9 +318,10 @@ function pageWasmAsFloor() {
 // frame (its view-only path, no recompute; fast changes, so at its interactive scale) and the
 // floor redrawn. And the GPU time of one full-resolution frame (render + readPixels, which
 // waits for the GPU): the page's own calibration (www/resolution.js) and the same timing of the floor.
-async function frameCost(page, redraw) {
-  return page.evaluate(async redraw => {
-    const step = new Function('i', redraw);
+async function frameCost(page, which) {
+  return page.evaluate(async which => {
+    // No `new Function`: the page's Content-Security-Policy has no 'unsafe-eval'.
+    const step = which === 'page' ? i => window.tabletSim.setParams({ az: 30 + (i % 60) }) : () => window.floorRedraw();
     const ts = [];
     await new Promise(done => {
       let i = 0;
@@ -211,7 +330,7 @@ async function frameCost(page, redraw) {
     });
     const iv = ts.slice(2).map((t, i) => t - ts[i + 1]).sort((a, b) => a - b);
     return iv[iv.length >> 1];
-  }, redraw);
+  }, which);
 }
 
 async function floorGpuFrame(page) {
@@ -495,9 +614,13 @@ async function memory(env) {
 }
 
 // ---------------------------------------------------------------- table
-const fmt = (x, d = 3) => (x === undefined || Number.isNaN(x)) ? '–' : Number(x).toPrecision(d);
+// Three significant digits; a figure of more digits (a slow link's 3 270 ms) whole, not as 3.27e+3.
+const fmt = (x, d = 3) => {
+  if (x === undefined || Number.isNaN(x)) return '–';
+  const p = Number(x).toPrecision(d);
+  return p.includes('e+') ? String(Math.round(x)) : p;
+};
 const ms = (x, dev) => `${fmt(x)} ms${dev !== undefined ? ` ± ${fmt(dev, 2)}` : ''}`;
-const kb = b => `${(b / 1024).toFixed(1)} KB`;
 
 function table(r) {
   const rows = [];
@@ -514,12 +637,14 @@ function table(r) {
     row(`compute, res=${c.res} (${c.cells} cells)`, `${ms(w.median_ms, w.mad_ms)}   ×${fmt(w.median_ms / c.median_ms)}`);
   });
   row('update: compute_state + mesh, res=10', `${ms(r.wasm.update.median_ms, r.wasm.update.mad_ms)}   ×${fmt(r.wasm.update.median_ms / r.native.update['state+mesh'].median_ms)}`);
-  sec('Page (gzip -9 of each file loaded)');
-  for (const f of r.bytes.files) row(`${f.path}${f.early ? ' (before the first frame)' : ''}`, `${kb(f.gzip)} (raw ${kb(f.raw)})`);
-  row('total', `${kb(r.bytes.total_gzip)} (raw ${kb(r.bytes.total_raw)})`);
-  row('  of which before the first frame', kb(r.bytes.first_frame_gzip));
-  row(`everything a session can load (${r.bytes.session.files.length} files: all chunks, the ${r.bytes.session.lang} texts)`, kb(r.bytes.session.total_gzip));
-  row('  and the explanation\'s math font', kb(r.bytes.session.font.gzip));
+  const bytes = pageBuildBytes(r.bytes, r.page_wasm);
+  sec('Page (gzip -9 of each file the English page loads; the wasm and its glue the page\'s own build)');
+  for (const f of bytes.files) row(`${f.path}${f.early ? ' (before the first frame)' : ''}`, `${kb(f.gzip)} (raw ${kb(f.raw)})`);
+  row('total', `${kb(bytes.total_gzip)} (raw ${kb(bytes.total_raw)})`);
+  row('  of which before the first frame', kb(bytes.first_frame_gzip));
+  languageRows(row, bytes.langs);
+  row('the page\'s own wasm (its build, without the bench\'s exports)', `${kb(r.page_wasm.raw)} raw, ${kb(r.page_wasm.gzip)} gzipped${r.page_wasm.wasm_opt ? '' : ' (no wasm-opt found: unoptimised)'}`);
+  row('  the bench\'s build, which the timings here run', `${kb(bytes.bench_wasm_raw)} raw`);
   row(`first tablet frame (median of ${r.first.page.runs.length}, cold cache, settled window)`, ms(r.first.page.median_ms, r.first.page.mad_ms));
   row(`floor: one three-d mesh (median of ${r.first.floor.runs.length}, same)`, ms(r.first.floor.median_ms, r.first.floor.mad_ms));
   row('ratio page / floor', `×${fmt(r.first.page.median_ms / r.first.floor.median_ms)}`);
@@ -527,6 +652,7 @@ function table(r) {
   row('  the floor inside the page\'s HTML and CSS', `${ms(r.first.floor_in_page.median_ms, r.first.floor_in_page.mad_ms)}   ×${fmt(r.first.floor_in_page.median_ms / r.first.floor.median_ms)} of the floor`);
   row('  the page\'s wasm (Lab) set up as the floor, on a bare page', `${ms(r.first.page_code.median_ms, r.first.page_code.mad_ms)}   ×${fmt(r.first.page_code.median_ms / r.first.floor.median_ms)} of the floor`);
   row('  control, the compositor in software (WebGL still SwiftShader)', `floor ${ms(r.first_sw.floor.median_ms, r.first_sw.floor.mad_ms)}; ${ratiosToFloor(r.first_sw)}`);
+  slowRows(row, r.slow);
   row(`full frame GPU time, page (canvas ${r.frame.canvas.join(' × ')})`, `${ms(r.frame.calibration.full_ms)} (of which fixed ${ms(r.frame.calibration.fixed_ms)}) → interactive scale ${fmt(r.frame.calibration.scale)}`);
   row('full frame GPU time, floor', `${ms(r.frame.floor_gpu_ms)}   ratio ×${fmt(r.frame.calibration.full_ms / r.frame.floor_gpu_ms)}`);
   row('frame interval, page turned 1° a frame (interactive scale)', ms(r.frame.page_ms));
@@ -544,11 +670,33 @@ function table(r) {
   row('after warm-up (500 changes)', kb(r.memory.warm));
   row(`after ${CHANGES} more setParams({F})`, `${kb(r.memory.after)} (${fmt(r.memory.ms_per_change)} ms per change)`);
 
-  const b = r.budgets;
-  sec('Budgets');
-  for (const x of b) row(`${x.ok ? 'PASS' : 'MISS'}  ${x.name}`, x.value);
   const w = Math.max(...rows.filter(([k]) => !k.startsWith('## ')).map(([k]) => k.length));
-  return rows.map(([k, v]) => (k.startsWith('## ') || !k ? k : `${k.padEnd(w)}  ${v}`)).join('\n').trim();
+  const figures = rows.map(([k, v]) => (k.startsWith('## ') || !k ? k : `${k.padEnd(w)}  ${v}`)).join('\n').trim();
+  return `${figures}\n\n${budgetTable(r.budgets)}`;
+}
+
+/** The bytes per language: before the first frame, what the page loaded, a whole session. */
+function languageRows(row, langs) {
+  for (const l of langs) {
+    row(`${l.lang}: before the first frame / loaded with the page (${l.files.length} files)`, `${kb(l.first_frame_gzip)} / ${kb(l.loaded_gzip)}`);
+    row(`${l.lang}: everything a session can load (${l.session.files.length} files: every chunk, the ${l.lang} texts, the math font)`, `${kb(l.session.gzip)} (of which the math font ${kb(l.session.font)})`);
+  }
+}
+
+/** The first frames over the slow link. */
+function slowRows(row, slow) {
+  row(`slow link (${linkText(SLOW_LINK)}; gzip; median of ${slow.page.runs.length}): page`, `${ms(slow.page.median_ms, slow.page.mad_ms)} (${kb(slow.page.transfer_bytes)} over the link before it)`);
+  row('  the floor, over the same link', `${ms(slow.floor.median_ms, slow.floor.mad_ms)} (${kb(slow.floor.transfer_bytes)})   page ×${fmt(slow.page.median_ms / slow.floor.median_ms)} of the floor`);
+}
+
+/** The budgets as one table: what, the figure, the budget, PASS or OVER (– where a figure is
+ * printed without a budget). */
+function budgetTable(budgets) {
+  const head = ['measure (the budgets as issue 35 restates them; timings printed, never asserted)', 'figure', 'budget', 'mark'];
+  const lines = [head, ...budgets.map(x => [x.name, x.value, x.budget, x.ok === null ? '–' : x.ok ? 'PASS' : 'OVER'])];
+  const w = head.map((_, i) => Math.max(...lines.map(l => l[i].length)));
+  const line = l => l.map((c, i) => c.padEnd(w[i])).join('  ').trimEnd();
+  return ['## Budgets', line(head), w.map(n => '-'.repeat(n)).join('  '), ...lines.slice(1).map(line)].join('\n');
 }
 
 /** The cost of a change (changeCost): the split of one change by stage, the loop, the drag. */
@@ -567,14 +715,26 @@ function changeSection(sec, row, c) {
   row('  per displayed frame, at most (drag and burst)', `${c.drag.max_conversions} conversions, ${c.drag.max_passes} views' passes`);
 }
 
-/** The budgets of the cost of a change (issue 20). */
+/** The budgets of the cost of a change: the drag's (issue 35 keeps them) and issue 20's two
+ * others, which stand. */
 function changeBudgets(c) {
   const ratio = c.loop.ratio;
   return [
-    { name: 'median page cost per change ≤ ×2.5 the core\'s update in wasm', ok: ratio <= 2.5, value: `×${fmt(ratio)} (${ms(c.loop.median_ms)} / ${ms(c.loop.core_ms)})` },
-    { name: 'p95 of setParams in a tight loop ≤ 2 ms', ok: c.loop.p95_ms <= 2, value: ms(c.loop.p95_ms) },
-    { name: 'a drag: ≤ 1 state conversion per displayed frame', ok: c.drag.max_conversions <= 1, value: `at most ${c.drag.max_conversions}` },
-    { name: 'a drag: ≤ 1 views\' pass (DOM writes) per displayed frame', ok: c.drag.max_passes <= 1, value: `at most ${c.drag.max_passes}` },
+    { name: 'a drag: state conversions per displayed frame', ok: c.drag.max_conversions <= BUDGETS.drag_conversions, value: `at most ${c.drag.max_conversions}`, budget: `≤ ${BUDGETS.drag_conversions}` },
+    { name: 'a drag: views\' passes (DOM writes) per displayed frame', ok: c.drag.max_passes <= BUDGETS.drag_passes, value: `at most ${c.drag.max_passes}`, budget: `≤ ${BUDGETS.drag_passes}` },
+    { name: 'median page cost per change / the core\'s update in wasm (issue 20)', ok: ratio <= 2.5, value: `×${fmt(ratio)} (${ms(c.loop.median_ms)} / ${ms(c.loop.core_ms)})`, budget: '≤ ×2.5' },
+    { name: 'p95 of setParams in a tight loop (issue 20)', ok: c.loop.p95_ms <= 2, value: ms(c.loop.p95_ms), budget: '≤ 2 ms' },
+  ];
+}
+
+/** The bytes' budgets, per language, and the page's own wasm. */
+function byteBudgets(langs, pageWasm) {
+  return [
+    ...langs.flatMap(l => [
+      { name: `${l.lang}: gzipped before the first frame`, ok: l.first_frame_gzip <= BUDGETS.first_frame_gzip, value: kb(l.first_frame_gzip), budget: `≤ ${BUDGETS.first_frame_gzip / 1024} KB` },
+      { name: `${l.lang}: a whole session, the math font included`, ok: l.session.gzip <= BUDGETS.session_gzip, value: kb(l.session.gzip), budget: `≤ ${BUDGETS.session_gzip / 1024} KB` },
+    ]),
+    { name: 'the page\'s wasm, raw (its own build, not the bench\'s)', ok: pageWasm.raw <= BUDGETS.wasm_raw, value: `${kb(pageWasm.raw)} (${pageWasm.raw} bytes)`, budget: `≤ ${BUDGETS.wasm_raw / 1024} KB` },
   ];
 }
 
@@ -583,16 +743,14 @@ function budgets(r) {
   const ratios = [...r.native.compute.map((c, i) => r.wasm.compute[i].median_ms / c.median_ms), r.wasm.update.median_ms / upd];
   const dflt = r.drag[0];
   return [
-    { name: 'default-resolution update < 0.2 ms native', ok: upd < 0.2, value: ms(upd) },
-    { name: 'wasm within 1.5× of native', ok: Math.max(...ratios) <= 1.5, value: `worst ×${fmt(Math.max(...ratios))}` },
-    { name: 'no dropped frame in the default drag', ok: dflt.dropped === 0, value: `${dflt.dropped} dropped` },
-    { name: `no memory growth over ${CHANGES} changes`, ok: r.memory.after <= r.memory.warm, value: `${kb(r.memory.warm)} → ${kb(r.memory.after)}` },
-    { name: 'total gzipped transfer < 300 KB', ok: r.bytes.total_gzip < 300 * 1024, value: kb(r.bytes.total_gzip) },
-    { name: 'gzipped before the first frame ≤ 200 KB (English)', ok: r.bytes.first_frame_gzip <= 200 * 1024, value: kb(r.bytes.first_frame_gzip) },
-    { name: 'everything a session can load ≤ 300 KB (the math font included)', ok: r.bytes.session.total_gzip + r.bytes.session.font.gzip <= 300 * 1024, value: kb(r.bytes.session.total_gzip + r.bytes.session.font.gzip) },
-    { name: 'wasm raw ≤ 340 KB', ok: r.bytes.wasm_raw <= 340 * 1024, value: kb(r.bytes.wasm_raw) },
     ...firstFrameBudgets(r.first),
+    ...slowBudgets(r.slow),
+    ...byteBudgets(pageBuildBytes(r.bytes, r.page_wasm).langs, r.page_wasm),
     ...changeBudgets(r.change),
+    { name: 'frames dropped in the default drag (a GPU figure: SwiftShader here)', ok: null, value: `${dflt.dropped} (WebGL off: ${r.drag_without_webgl.dropped})`, budget: 'printed' },
+    { name: 'default-resolution update, native (issue 6)', ok: upd < 0.2, value: ms(upd), budget: '< 0.2 ms' },
+    { name: 'wasm / native, worst of the four workloads (issue 6)', ok: Math.max(...ratios) <= 1.5, value: `×${fmt(Math.max(...ratios))}`, budget: '≤ ×1.5' },
+    { name: `memory over ${CHANGES} changes (issue 6)`, ok: r.memory.after <= r.memory.warm, value: `${kb(r.memory.warm)} → ${kb(r.memory.after)}`, budget: 'no growth' },
   ];
 }
 
@@ -632,44 +790,73 @@ async function firstFramesSoftwareCompositing(box) {
 /** `first`'s ratios to its floor, as the bench prints them. */
 const ratiosToFloor = first => Object.entries(first).filter(([k]) => k !== 'floor').map(([k, v]) => `${k} ×${fmt(v.median_ms / first.floor.median_ms)}`).join(', ');
 
-/** The first frame's budgets (issue 20), from `first` as firstFrames gives it. */
+/** The first frame's budget (issue 35: the page within ×1.25 of the floor inside the page's
+ * own HTML and CSS, same run), and the other ratios, printed. */
 function firstFrameBudgets(first) {
-  const ff = first.page.median_ms / first.floor.median_ms;
-  const fip = first.floor_in_page.median_ms / first.floor.median_ms;
+  const r = k => first[k].median_ms / first.floor.median_ms;
+  const ff = first.page.median_ms / first.floor_in_page.median_ms;
+  const printed = (name, k) => ({ name, ok: null, value: `×${fmt(r(k))}`, budget: 'printed' });
   return [
-    { name: 'first frame within 1.3× of the floor', ok: ff <= 1.3, value: `×${fmt(ff)}` },
-    { name: 'the floor inside the page\'s HTML and CSS within 1.15× of the floor', ok: fip <= 1.15, value: `×${fmt(fip)}` },
+    { name: 'first frame: the page / the floor inside the page\'s HTML and CSS', ok: ff <= BUDGETS.first_frame_ratio, value: `×${fmt(ff)} (${ms(first.page.median_ms)} / ${ms(first.floor_in_page.median_ms)})`, budget: `≤ ×${BUDGETS.first_frame_ratio}` },
+    printed('  the page / the floor', 'page'),
+    printed('  the floor inside the page\'s HTML and CSS / the floor', 'floor_in_page'),
+    printed('  the floor with one heading / the floor', 'floor_heading'),
+    printed('  the page\'s wasm set up as the floor / the floor', 'page_code'),
+  ];
+}
+
+/** The slow link's first frames: printed, beside the link. */
+function slowBudgets(slow) {
+  return [
+    { name: 'slow link: first frame, the page', ok: null, value: ms(slow.page.median_ms), budget: `printed (${linkText(SLOW_LINK)})` },
+    { name: 'slow link: first frame, the floor', ok: null, value: `${ms(slow.floor.median_ms)} (page ×${fmt(slow.page.median_ms / slow.floor.median_ms)})`, budget: 'printed' },
   ];
 }
 
 // ---------------------------------------------------------------- main
-// BENCH_ONLY=first|bytes|change: one part alone, in a browser of its own, then exit. A part may
-// return what is left to run after that browser has closed.
+// BENCH_ONLY=first|slow|bytes|change: one part alone, in a browser of its own, then exit. A part
+// may return what is left to run after that browser has closed. BENCH_ONLY=table prints the
+// table of the last whole run again, from bench-results/bench.json, measuring nothing.
 const machine = () => `${new Date().toISOString()}, ${os.cpus()[0]?.model} (${os.cpus().length} cores), load ${os.loadavg().map(x => x.toFixed(1)).join(' ')}`;
 const floorBuilt = () => {
   if (!existsSync(join(ROOT, 'bench', 'floor', 'pkg', 'floor.js'))) throw new Error('bench/floor is not built: run ./build.sh bench');
 };
+/** The English page's canvas box, which the floor draws at. */
+const canvasBox = async env => (await languageBytes(env.browser, env.base, 'en')).canvas;
 const PARTS = {
   // The first frames (page, floor and the pages between; a few minutes).
   async first(env) {
     floorBuilt();
-    const { canvas } = await pageBytes(env);
+    const canvas = await canvasBox(env);
     const first = await firstFrames(env, canvas);
     console.log(`Tablet Crushing Lab: first frames, ${machine()}`);
     for (const [k, v] of Object.entries(first)) console.log(`${k.padEnd(16)} ${ms(v.median_ms, v.mad_ms)}  ×${fmt(v.median_ms / first.floor.median_ms)} of the floor`);
-    for (const x of firstFrameBudgets(first)) console.log(`${x.ok ? 'PASS' : 'MISS'}  ${x.name}  ${x.value}`);
+    console.log(budgetTable(firstFrameBudgets(first)));
     // The control's browser once this one has closed, so that an idle browser does not share the CPU with it.
     return async () => {
       const sw = await firstFramesSoftwareCompositing(canvas);
       console.log(`control, the compositor in software: floor ${ms(sw.floor.median_ms, sw.floor.mad_ms)}; ${ratiosToFloor(sw)}`);
     };
   },
-  // The page's bytes (seconds).
+  // The first frames of the page and the floor over the slow link (a minute).
+  async slow(env) {
+    floorBuilt();
+    const slow = await slowFirstFrames(env, await canvasBox(env));
+    const rows = [];
+    slowRows((k, v) => rows.push([k, v]), slow);
+    console.log(`Tablet Crushing Lab: the slow link, ${machine()}`);
+    console.log(rows.map(([k, v]) => `${k}  ${v}`).join('\n'));
+  },
+  // The page's bytes in each language, and the page's own wasm (built: a few minutes the first time).
   async bytes(env) {
-    const b = await pageBytes(env);
-    console.log(`Tablet Crushing Lab: bytes, ${new Date().toISOString()}`);
+    const pageWasm = pageWasmBuild();
+    const b = pageBuildBytes(await pageBytes(env), pageWasm);
+    console.log(`Tablet Crushing Lab: bytes (the page's own wasm and glue), ${new Date().toISOString()}`);
     for (const f of b.files) console.log(`${f.path.padEnd(44)} ${kb(f.gzip).padStart(9)}${f.early ? '  before the first frame' : ''}`);
-    console.log(`total ${kb(b.total_gzip)}; before the first frame ${kb(b.first_frame_gzip)}; everything a session can load ${kb(b.session.total_gzip)} (${b.session.lang}), math font ${kb(b.session.font.gzip)}; wasm raw ${kb(b.wasm_raw)}`);
+    const rows = [];
+    languageRows((k, v) => rows.push([k, v]), b.langs);
+    console.log(rows.map(([k, v]) => `${k}  ${v}`).join('\n'));
+    console.log(budgetTable(byteBudgets(b.langs, pageWasm)));
   },
   // The cost of a change (a minute, not the whole run's ten).
   async change(env) {
@@ -677,15 +864,22 @@ const PARTS = {
     const c = await changeCost(env);
     const rows = [];
     changeSection(() => {}, (k, v) => rows.push([k, v]), c);
-    for (const x of changeBudgets(c)) rows.push([`${x.ok ? 'PASS' : 'MISS'}  ${x.name}`, x.value]);
     const w = Math.max(...rows.map(([k]) => k.length));
     console.log(`Tablet Crushing Lab: the cost of a change, ${machine()}`);
     console.log(rows.map(([k, v]) => `${k.padEnd(w)}  ${v}`).join('\n'));
+    console.log(budgetTable(changeBudgets(c)));
   },
 };
 const only = process.env.BENCH_ONLY;
+if (only === 'table') {
+  const last = JSON.parse(readFileSync(join(ROOT, 'bench-results', 'bench.json'), 'utf8'));
+  last.budgets = budgets(last);
+  console.log(`Tablet Crushing Lab: performance, ${last.machine.date}, ${last.machine.cpu} (${last.machine.cores} cores), Chromium ${last.machine.chromium}, load average at start ${last.load_start}, at end ${last.machine.load}`);
+  console.log(table(last));
+  process.exit(0);
+}
 if (only) {
-  if (!PARTS[only]) throw new Error(`BENCH_ONLY=${only}: one of ${Object.keys(PARTS).join(', ')}`);
+  if (!PARTS[only]) throw new Error(`BENCH_ONLY=${only}: one of ${[...Object.keys(PARTS), 'table'].join(', ')}`);
   const env = await start();
   let after;
   try {
@@ -699,6 +893,7 @@ if (only) {
 const r = { load_start: os.loadavg()[0].toFixed(1) };
 floorBuilt();
 r.native = nativeCore();
+r.page_wasm = pageWasmBuild();
 const env = await start();
 try {
   r.browser = env.browser.version();
@@ -707,16 +902,18 @@ try {
   const c = r.bytes.canvas;
   log('first frame: page and floor, alternating');
   r.first = await firstFrames(env, c);
+  log(`first frame over a slow link (${linkText(SLOW_LINK)}): page and floor, alternating`);
+  r.slow = await slowFirstFrames(env, c);
   log('frame cost: page and floor');
   {
     const { page: p1, context: c1 } = await openLab(env);
     const cal = await calibration(p1);
-    const pageFrame = await frameCost(p1, 'window.tabletSim.setParams({ az: 30 + (i % 60) })');
+    const pageFrame = await frameCost(p1, 'page');
     await c1.close();
     const { page: p2, context: c2 } = await newPage(env);
     await p2.goto(`${env.base}bench/floor/index.html?w=${Math.round(c.width)}&h=${Math.round(c.height)}`);
     await p2.waitForFunction(() => performance.getEntriesByName('floor-first-frame').length > 0, null, { timeout: 60000 });
-    const floorFrame = await frameCost(p2, 'window.floorRedraw()');
+    const floorFrame = await frameCost(p2, 'floor');
     const floorGpu = await floorGpuFrame(p2);
     await c2.close();
     r.frame = { page_ms: pageFrame, floor_ms: floorFrame, calibration: cal, floor_gpu_ms: floorGpu, canvas: [Math.round(c.width), Math.round(c.height)] };
