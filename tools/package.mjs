@@ -2,9 +2,12 @@
 // packages of an exercise (issue 21), dist/<name>.scorm12.zip and dist/<name>.scorm2004.zip.
 // Each zip holds imsmanifest.xml, a launch page, the player (www/exercise.*, www/scorm.js,
 // www/embed.js), the exercise and the lab (index.html and the www/ it loads): static files, no
-// server. The exercise is checked first by the Rust rule (checkExercise of the built wasm): a bad
-// file prints its mistakes, each naming its field, exits 1 and writes no zip.
-// Tests: tests/e2e/scorm.test.mjs (the packages against scorm-again).
+// server, and at its root the ADL/IMS schema files (XSD) the manifest names in xsi:schemaLocation
+// (tools/scorm-xsd/, README.txt there says where they come from). The exercise is checked first by
+// the Rust rule (checkExercise of the built wasm): a bad file prints its mistakes, each naming its
+// field, exits 1 and writes no zip.
+// Tests: tests/unit/package.test.mjs (names, the manifests validated against those schemas),
+// tests/e2e/scorm.test.mjs (the packages against scorm-again).
 
 import { readFileSync, readdirSync, statSync, mkdirSync, writeFileSync, existsSync } from 'node:fs';
 import { join, relative, basename, dirname, sep } from 'node:path';
@@ -42,23 +45,63 @@ export function packageName(fileName) {
   return slug || 'exercise';
 }
 
+/** The schema files of each version's manifest, as ADL ships them with a package: the folder
+ * under tools/scorm-xsd/ whose files (subfolders kept: 2004's LOM has common/, extend/, unique/,
+ * vocab/) go to the zip's root, where xsi:schemaLocation points. */
+export const SCHEMA_DIRS = { '1.2': 'tools/scorm-xsd/scorm12', '2004': 'tools/scorm-xsd/scorm2004' };
+
+/** The schema files of `version`'s manifest: their paths in the zip (relative to its root). */
+export function schemaFiles(version) {
+  const dir = SCHEMA_DIRS[version];
+  return files(dir, () => false).map(f => f.slice(dir.length + 1));
+}
+
+/** The exercise's title in each language it gives, `{ lang: text }` (a plain string is English,
+ * as the player reads it). Pure. */
+export const titles = json => (typeof json.title === 'string' ? { en: json.title } : { ...json.title });
+
+/** The title the LMS lists: English, else the first language given (the player's default, Rust's
+ * Text::get). Pure. */
+export const defaultTitle = t => (typeof t === 'string' ? t : t.en ?? Object.values(t)[0] ?? '');
+
 /** imsmanifest.xml of SCORM 1.2 or 2004 (4th edition): one organization, one SCO (the launch
- * page), every file of the package listed in its resource. Pure. */
+ * page), every file of the package listed in its resource; the title (a string or
+ * `{ lang: text }`) in its default language as the organization's and item's, and in every
+ * language (with the list of those languages) as the package's LOM metadata (1.2: IMS metadata
+ * 1.2.1's langstrings with xml:lang; 2004: IEEE LOM's strings with language), valid against the
+ * schemas in tools/scorm-xsd/. Pure. */
 export function manifest(version, { id, title, list, pass = 1 }) {
   const fileTags = list.map(f => `      <file href="${esc(f)}"/>`).join('\n');
+  const all = typeof title === 'string' ? { en: title } : title;
+  const langs = Object.keys(all);
+  const shown = esc(defaultTitle(all));
   if (version === '1.2') {
+    const strings = langs.map(l => `          <imsmd:langstring xml:lang="${esc(l)}">${esc(all[l])}</imsmd:langstring>`).join('\n');
+    const languages = langs.map(l => `        <imsmd:language>${esc(l)}</imsmd:language>`).join('\n');
     return `<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="${esc(id)}" version="1"
   xmlns="http://www.imsproject.org/xsd/imscp_rootv1p1p2"
   xmlns:adlcp="http://www.adlnet.org/xsd/adlcp_rootv1p2"
+  xmlns:imsmd="http://www.imsglobal.org/xsd/imsmd_rootv1p2p1"
   xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
   xsi:schemaLocation="http://www.imsproject.org/xsd/imscp_rootv1p1p2 imscp_rootv1p1p2.xsd http://www.imsglobal.org/xsd/imsmd_rootv1p2p1 imsmd_rootv1p2p1.xsd http://www.adlnet.org/xsd/adlcp_rootv1p2 adlcp_rootv1p2.xsd">
-  <metadata><schema>ADL SCORM</schema><schemaversion>1.2</schemaversion></metadata>
+  <metadata>
+    <schema>ADL SCORM</schema>
+    <schemaversion>1.2</schemaversion>
+    <imsmd:lom>
+      <imsmd:general>
+        <imsmd:title>
+${strings}
+        </imsmd:title>
+${languages}
+      </imsmd:general>
+    </imsmd:lom>
+  </metadata>
   <organizations default="org">
     <organization identifier="org">
-      <title>${esc(title)}</title>
+      <title>${shown}</title>
       <item identifier="item" identifierref="sco" isvisible="true">
-        <title>${esc(title)}</title>
+        <title>${shown}</title>
         <adlcp:masteryscore>${Math.round(pass * 100)}</adlcp:masteryscore>
       </item>
     </organization>
@@ -71,6 +114,8 @@ ${fileTags}
 </manifest>
 `;
   }
+  const strings = langs.map(l => `          <string language="${esc(l)}">${esc(all[l])}</string>`).join('\n');
+  const languages = langs.map(l => `        <language>${esc(l)}</language>`).join('\n');
   return `<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="${esc(id)}" version="1"
   xmlns="http://www.imsglobal.org/xsd/imscp_v1p1"
@@ -79,13 +124,24 @@ ${fileTags}
   xmlns:adlnav="http://www.adlnet.org/xsd/adlnav_v1p3"
   xmlns:imsss="http://www.imsglobal.org/xsd/imsss"
   xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-  xsi:schemaLocation="http://www.imsglobal.org/xsd/imscp_v1p1 imscp_v1p1.xsd http://www.adlnet.org/xsd/adlcp_v1p3 adlcp_v1p3.xsd http://www.adlnet.org/xsd/adlseq_v1p3 adlseq_v1p3.xsd http://www.adlnet.org/xsd/adlnav_v1p3 adlnav_v1p3.xsd http://www.imsglobal.org/xsd/imsss imsss_v1p0.xsd">
-  <metadata><schema>ADL SCORM</schema><schemaversion>2004 4th Edition</schemaversion></metadata>
+  xsi:schemaLocation="http://www.imsglobal.org/xsd/imscp_v1p1 imscp_v1p1.xsd http://www.adlnet.org/xsd/adlcp_v1p3 adlcp_v1p3.xsd http://www.adlnet.org/xsd/adlseq_v1p3 adlseq_v1p3.xsd http://www.adlnet.org/xsd/adlnav_v1p3 adlnav_v1p3.xsd http://www.imsglobal.org/xsd/imsss imsss_v1p0.xsd http://ltsc.ieee.org/xsd/LOM lom.xsd">
+  <metadata>
+    <schema>ADL SCORM</schema>
+    <schemaversion>2004 4th Edition</schemaversion>
+    <lom xmlns="http://ltsc.ieee.org/xsd/LOM">
+      <general>
+        <title>
+${strings}
+        </title>
+${languages}
+      </general>
+    </lom>
+  </metadata>
   <organizations default="org">
     <organization identifier="org">
-      <title>${esc(title)}</title>
+      <title>${shown}</title>
       <item identifier="item" identifierref="sco" isvisible="true">
-        <title>${esc(title)}</title>
+        <title>${shown}</title>
         <imsss:sequencing>
           <imsss:objectives>
             <imsss:primaryObjective objectiveID="pass" satisfiedByMeasure="true">
@@ -150,7 +206,7 @@ export async function packageExercise(path, outDir = join(ROOT, 'dist')) {
   if (errors.length) throw new Error(`${path}:\n  ${errors.join('\n  ')}`);
   const name = packageName(basename(path));
   const json = JSON.parse(text);
-  const title = typeof json.title === 'string' ? json.title : json.title.en ?? Object.values(json.title)[0];
+  const title = titles(json);
   const lab = ['index.html', ...files('www', SKIP)];
   const list = ['scorm-launch.html', ...lab, `www/exercises/${name}.json`];
   mkdirSync(outDir, { recursive: true });
@@ -159,6 +215,7 @@ export async function packageExercise(path, outDir = join(ROOT, 'dist')) {
     const zip = new JSZip();
     zip.file('imsmanifest.xml', manifest(version, { id: `tablet-crushing-lab-${name}`, title, list, pass: json.pass ?? 1 }));
     zip.file('scorm-launch.html', launchPage(name));
+    for (const f of schemaFiles(version)) zip.file(f, readFileSync(join(ROOT, SCHEMA_DIRS[version], ...f.split('/'))));
     for (const f of lab) {
       const bytes = readFileSync(join(ROOT, f.split('/').join(sep)));
       zip.file(f, f === 'www/exercise.html' ? boundPlayer(bytes.toString('utf8'), name) : bytes);
