@@ -364,12 +364,18 @@ fn a_check_is_graded_only_in_the_exercises_lab() {
     for i in 0..x.tasks.len() {
         assert_eq!(
             x.refusal(i, reading(vec![("E", Now::Number(e))])),
-            Some(Refusal::Locked { key: "E" })
+            Some(Refusal::Locked {
+                key: "E",
+                label: "Young's modulus E"
+            })
         );
     }
     assert_eq!(
         x.refusal(0, reading(vec![("E", Now::Missing)])),
-        Some(Refusal::Locked { key: "E" }),
+        Some(Refusal::Locked {
+            key: "E",
+            label: "Young's modulus E"
+        }),
         "a lab that does not say E is not the exercise's"
     );
     // The reach task (flatten, task 1) in the diametral test: not graded, the others are.
@@ -378,7 +384,9 @@ fn a_check_is_graded_only_in_the_exercises_lab() {
         x.refusal(1, diametral()),
         Some(Refusal::Setting {
             key: "test",
-            expected: "axial"
+            label: "Test",
+            expected: "axial",
+            expected_label: "Axial (along the axis)"
         })
     );
     assert_eq!(x.refusal(0, diametral()), None);

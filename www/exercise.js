@@ -83,6 +83,9 @@ async function main() {
   setNumberRule({ number: formatNumber, fixed: formatFixed });
   english = Object.fromEntries(exerciseTexts());
   setLanguage(lang, (await loadCatalogue(lang, 'exercise/')).texts);
+  // The lab's own labels in this language (the lab in the frame loads the same file), for a
+  // refusal that names a control; English from Rust.
+  const labCatalogue = lang === 'en' ? Promise.resolve({}) : loadCatalogue(lang).then(c => c.texts);
   const x = q.get('x');
   if (!x) return say(tx('no_file'));
   let url;
@@ -133,11 +136,14 @@ async function main() {
   // The keys the exercise locks (hidden ones included): never taken from a saved record, never saved.
   const locked = new Set(file.locked());
   const unlocked = params => Object.fromEntries(Object.entries(params || {}).filter(([k]) => !locked.has(k)));
-  /** Why a check of task `i` is not graded in the lab's `state` (Rust: file.refusal), as a sentence; null when it is. */
+  /** Why a check of task `i` is not graded in the lab's `state` (Rust: file.refusal), as a sentence naming the control by its label; null when it is. */
+  const labTexts = await labCatalogue;
   const refusal = (i, state) => {
     const r = file.refusal(i, state.params);
     if (!r) return null;
-    return r.code === 'locked' ? tx('refused_locked', { key: r.key }) : tx('refused_setting', { key: r.key, expected: r.expected });
+    const label = labTexts[`param.${r.key}.label`] ?? r.label;
+    return r.code === 'locked' ? tx('refused_locked', { label })
+      : tx('refused_setting', { label, expected: labTexts[`param.${r.key}.choice.${r.expected}`] ?? r.expected_label });
   };
   const started = performance.now();
   // The gradebook (SCORM 1.2 or 2004), when an LMS launched the player (www/scorm.js).

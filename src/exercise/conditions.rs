@@ -7,20 +7,52 @@
 use serde::Serialize;
 
 use super::{Exercise, Kind};
-use crate::params::{key, parse_query, spec, Value};
+use crate::params::{key, parse_query, spec, Kind as ParamKind, Value};
 use crate::views::{Hide, Lock};
 
-/// Why a check is not graded.
+/// Why a check is not graded. The student reads it by the control's label (the parameter
+/// table's English; the player shows the lab's catalogue's where it has one), not by its key.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(tag = "code", rename_all = "snake_case")]
 pub enum Refusal {
     /// A value the exercise locks (or hides) is not the exercise's.
-    Locked { key: &'static str },
+    Locked {
+        key: &'static str,
+        label: &'static str,
+    },
     /// A reach task checked in another test, or on another shape, than the exercise's.
     Setting {
         key: &'static str,
+        label: &'static str,
         expected: &'static str,
+        expected_label: &'static str,
     },
+}
+
+impl Refusal {
+    fn locked(key: &'static str) -> Refusal {
+        Refusal::Locked {
+            key,
+            label: spec(key).map_or(key, |s| s.label),
+        }
+    }
+
+    fn setting(key: &'static str, expected: &'static str) -> Refusal {
+        let s = spec(key);
+        let expected_label = match s.map(|s| &s.kind) {
+            Some(ParamKind::Choice(choices)) => choices
+                .iter()
+                .find(|(id, _)| *id == expected)
+                .map_or(expected, |(_, l)| *l),
+            _ => expected,
+        };
+        Refusal::Setting {
+            key,
+            label: s.map_or(key, |s| s.label),
+            expected,
+            expected_label,
+        }
+    }
 }
 
 /// A lab parameter as the player reads it from the lab's state.
@@ -87,7 +119,7 @@ impl Conditions {
         now: impl Fn(&str) -> Now,
     ) -> Option<Refusal> {
         if let Some((key, _)) = self.locked.iter().find(|(k, v)| !same(v, &now(k))) {
-            return Some(Refusal::Locked { key });
+            return Some(Refusal::locked(key));
         }
         let Kind::Reach { .. } = exercise.tasks.get(index)?.kind else {
             return None;
@@ -95,7 +127,7 @@ impl Conditions {
         self.setting
             .iter()
             .find(|(k, id)| !same(&Value::Choice(id), &now(k)))
-            .map(|&(key, expected)| Refusal::Setting { key, expected })
+            .map(|&(key, expected)| Refusal::setting(key, expected))
     }
 }
 

@@ -61,10 +61,10 @@ pub const PLAYER_TEXTS: &[(&str, &str)] = &[
     ),
     (
         "exercise.refused_locked",
-        "Not graded: the lab's {key} is no longer the exercise's. Reload the exercise, then check again.",
+        "Not graded: the lab's {label} is no longer the exercise's. Reload the exercise, then check again.",
     ),
     (
         "exercise.refused_setting",
-        "Not graded: this task is done with {key} = {expected}. Set the lab back and check again.",
+        "Not graded: this task is done with {label}: {expected}. Set the lab back and check again.",
     ),
 ];

@@ -30,6 +30,13 @@ test('the player speaks the page\'s languages: its own sentences from its catalo
   await page.fill('#task-0-input', 'abc');
   await page.click('#task-0-check');
   assert.equal(await page.textContent('#task-0-feedback'), '„abc“ ist keine Zahl.');
+  // A refusal names the control as the German lab labels it.
+  await lab(page).waitForFunction(() => document.body.dataset.ready === '1');
+  await hostSets(page, { E: 1000 });
+  await page.fill('#task-0-input', '1');
+  await page.click('#task-0-check');
+  await page.waitForFunction(() => document.getElementById('task-0').dataset.result === 'refused');
+  assert.match(await page.textContent('#task-0-feedback'), /^Nicht bewertet: Elastizitätsmodul E im Labor/);
   const fr = await player('?x=exercises/kostrolith-yield.json&lang=fr');
   assert.equal(await fr.page.textContent('#task-0-check'), 'Vérifier');
   assert.deepEqual([...errors, ...fr.errors], []);
@@ -111,7 +118,8 @@ test('a check is not graded in a lab that is not the exercise\'s: a locked value
   await page.fill('#task-0-input', String(fy));
   await page.click('#task-0-check');
   await page.waitForFunction(() => document.getElementById('task-0').dataset.result === 'refused');
-  assert.match(await page.textContent('#task-0-feedback'), /^Not graded: the lab's E is no longer the exercise's/);
+  // Named as the student sees the control (its label), not by its link key.
+  assert.match(await page.textContent('#task-0-feedback'), /^Not graded: the lab's Young's modulus E is no longer the exercise's/);
   await page.check('#task-2-option-1');
   await page.click('#task-2-check');
   await page.waitForFunction(() => document.getElementById('task-2').dataset.result === 'refused');
@@ -127,7 +135,7 @@ test('a check is not graded in a lab that is not the exercise\'s: a locked value
   await frame.waitForFunction(() => window.__tabletSimApp.hostValues().params.test === 'diametral');
   await page.click('#task-1-check');
   await page.waitForFunction(() => document.getElementById('task-1').dataset.result === 'refused');
-  assert.match(await page.textContent('#task-1-feedback'), /test = axial/);
+  assert.match(await page.textContent('#task-1-feedback'), /done with Test: Axial \(along the axis\)\./);
   assert.equal((await score(page))[0], 2);
   assert.deepEqual(errors, []);
   await ctx.close();
