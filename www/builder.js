@@ -103,9 +103,28 @@ function buildChoices(app) {
   select.value = app.keys.get('lang') ?? '';
   const groups = new Set(app.schema.groups.filter(g => g.controls).map(g => g.id));
   const locked = new Set(initial.lock || []);
-  for (const spec of app.schema.params.filter(s => groups.has(s.group))) {
+  const hidden = new Set(initial.hide || []);
+  const settings = app.schema.params.filter(s => groups.has(s.group));
+  for (const spec of settings) {
     $('builder-locks').append(checkbox('lock', spec.key, `${spec.label} (${spec.key})`, locked.has(spec.key)));
   }
+  // What hide= may name (src/views/hide.rs): the settings, then the readouts by their API keys.
+  const readouts = app.schema.outputs.filter(o => o.section === 'readouts' || o.section === 'coefficients');
+  for (const { key, label } of [...settings, ...readouts.map(o => ({ key: o.key, label: o.label_sphere }))]) {
+    $('builder-hides').append(checkbox('hide', key, `${label} (${key})`, hidden.has(key)));
+  }
+  $('builder-hides').append(el('p', { class: 'builder-hides-note', id: 'builder-hides-note', role: 'status', hidden: '' }));
+}
+
+/** What the preview's lab hides, by the labels it shows them with: the names hide= gave and
+ * what hides with them (one number said twice, src/views/hide.rs), as the student will find it. */
+function previewHides(frame) {
+  let doc;
+  try { doc = frame.contentDocument; } catch { return null; }
+  if (!doc?.body || doc.body.dataset.ready !== '1') return null;
+  const settings = [...doc.querySelectorAll('.param.value-hidden > label')].map(l => l.textContent.trim());
+  const readouts = [...doc.querySelectorAll('dd.value-hidden')].map(dd => dd.previousElementSibling?.textContent.trim()).filter(Boolean);
+  return [...settings, ...readouts];
 }
 
 const checked = name => [...document.querySelectorAll(`#embed-dialog input[name="${name}"]:checked`)].map(b => b.value);
@@ -179,6 +198,9 @@ export function attachBuilder(app, getQuery) {
     content = { link: frame.getAttribute('src'), height: h };
     frame.dataset.contentHeight = String(h);
     showHeight();
+    // The preview's lab has started (it reports its height once ready): what it hides.
+    const hides = previewHides(frame);
+    if (hides) say($('builder-hides-note'), hides.length ? t('ui.builder_hides_note', { names: hides.join(', ') }) : '');
   });
   $('builder-use-height').addEventListener('click', e => {
     const h = Number(e.currentTarget.dataset.height);
@@ -192,7 +214,7 @@ export function attachBuilder(app, getQuery) {
     const height = frameSize($('embed-height').value, 'height');
     // The origins allowed to script this page (origin=) stay allowed in the frame.
     const link = embedLink(pageBase(location.href), getQuery(),
-      { origin: app.keys.initial.origin, show: showList(checked('panel')), lock: checked('lock'), hide: app.keys.initial.hide, lang: $('embed-lang').value || null, screen: screenKey($('embed-screen').value, app.getState()) });
+      { origin: app.keys.initial.origin, show: showList(checked('panel')), lock: checked('lock'), hide: checked('hide'), lang: $('embed-lang').value || null, screen: screenKey($('embed-screen').value, app.getState()) });
     built = { link, width, height };
     const note = playNote(showList(checked('panel')), resolveLock(checked('lock'), app.schema.params), app.getState().ui.play);
     say($('builder-play-note'), note && t(note.id, { ...note.args, ...(note.args.fmax ? { fmax: formatValue(note.args.fmax, 'N') } : {}) }));

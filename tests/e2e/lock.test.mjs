@@ -176,6 +176,33 @@ test('the Embed dialog builds a link: panels, locks and size; preview, snippet w
   await context.close();
 });
 
+test('the builder hides settings and readouts (hide=): the link says so, the preview shows them hidden, and the note names what hides with them', async () => {
+  const { page, errors, context } = await open(env, '?preset=kostrolith-sphere&F=0.5');
+  await openBuilder(page);
+  await page.check('#builder-hide-E');
+  await page.check('#builder-hide-yield_force_n');
+  await page.waitForFunction(() => /[?&]hide=E,yield_force_n(&|$)/.test(document.getElementById('embed-link').value));
+  const frame = await previewOf(page);
+  await frame.waitForFunction(() => document.body.dataset.ready === '1');
+  // The student's view: E's value is not shown, its controls are gone, the yield force says hidden.
+  assert.equal(await frame.evaluate(() => document.getElementById('param-E').hidden), true);
+  assert.match(await frame.textContent('#out-yield_force_n'), /^hidden/);
+  // The note reads the preview: the plastic onset is the same number, so it hides with the yield force.
+  await page.waitForFunction(() => !document.getElementById('builder-hides-note').hidden);
+  const note = await page.textContent('#builder-hides-note');
+  assert.match(note, /^In the preview, the student does not see: .*Young's modulus E/);
+  for (const label of [await frame.textContent('dt:has(+ #out-yield_force_n)'), await frame.textContent('dt:has(+ #out-plastic_onset_force_n)')]) {
+    assert.ok(note.includes(label.trim()), `${label} in ${note}`);
+  }
+  // Unchecked again: nothing hidden, no note.
+  await page.uncheck('#builder-hide-E');
+  await page.uncheck('#builder-hide-yield_force_n');
+  await page.waitForFunction(() => !/[?&]hide=/.test(document.getElementById('embed-link').value));
+  await page.waitForFunction(() => document.getElementById('builder-hides-note').hidden);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('axe-core finds no violations in embed mode with the link builder open (the preview too)', async () => {
   const { page, errors, context } = await open(env, '?embed=1&lock=F', { viewport: { width: 800, height: 600 } });
   const frame = await openBuilder(page);

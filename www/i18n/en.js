@@ -71,6 +71,7 @@ export const EN = {
   'ui.builder_needs_height': "The content needs about {height} px of height in this frame, in every browser; at {frame} px it may scroll.",
   'ui.builder_use_height': "Use {height} px",
   'ui.builder_lang_page': 'the reader’s browser',
+  'ui.builder_hides_note': 'In the preview, the student does not see: {names}.',
   'ui.not_applicable_test': 'not used in this test',
   'ui.breaking_force': 'breaking force',
   // The yield marker's label on the first chart: its force in the page's format.
