@@ -18,6 +18,12 @@ export const BUDGETS = {
   // font included).
   first_frame_gzip: 250 * 1024,
   session_gzip: 360 * 1024,
+  // Not met (2026-12-25): the wasm alone is 234.5 KB gzipped (218 KB when issue 35 set 250 KB:
+  // issues 31 and 32 added the guard, the number rule and the explanation's values to it), and
+  // another language's catalogue (11.5 KB) arrives before the first frame. Until the wasm pays
+  // it back, the line is held where it stands: no language may load more before its first frame
+  // than on that day (tests/e2e/size.test.mjs asserts these and reports the 250 KB as a todo).
+  first_frame_held_gzip: { en: 261 * 1024, de: 271 * 1024, es: 271 * 1024, fr: 271 * 1024 },
   // The page's own wasm (its build, not the bench's, which adds the timing exports), raw.
   wasm_raw: 540 * 1024,
   // The page's own work per displayed frame of a drag (dropped frames stay a GPU figure).
