@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { start, open, ARTIFACTS } from './harness.mjs';
+import { start, open, until, ARTIFACTS } from './harness.mjs';
 
 let env, labBase, hostBase;
 before(async () => {
@@ -21,7 +21,6 @@ after(async () => { await env?.stop(); });
 
 const LAB_QUERY = '?embed=1&preset=kostrolith-sphere';
 const labLink = (extra = '') => `${labBase}index.html${LAB_QUERY}${extra}`;
-const sleep = ms => new Promise(r => setTimeout(r, ms));
 
 /** A minimal course page on the host origin: the lab's iframe (src: its ?lab=), a second iframe
  * that is not the lab's parent, window.msgs (every message from the lab) and window.connect
@@ -123,14 +122,13 @@ test('a student\'s slider move in the frame reaches the host as a change event; 
 
   // resize events arrive and the iframe's height settles at the lab's content height.
   await page.waitForFunction(() => window.msgs.some(m => m.data?.event === 'resize'));
+  // Two documents on two origins: read both until they agree (the last resize message set it).
   let labHeight, frameHeight;
-  for (let i = 0; i < 50; i++) {
+  await until(async () => {
     labHeight = await lab.evaluate(() => Math.ceil(document.documentElement.getBoundingClientRect().height));
     frameHeight = await page.$eval('#lab', f => f.clientHeight);
-    if (labHeight === frameHeight) break;
-    await sleep(100);
-  }
-  assert.equal(frameHeight, labHeight, 'the iframe is as tall as the lab\'s content');
+    return labHeight === frameHeight;
+  }, { timeout: 15000, what: () => `the iframe (${frameHeight} px) to be as tall as the lab's content (${labHeight} px)` });
   assert.ok(frameHeight > 600, `taller than the snippet's 600 px: ${frameHeight}`);
   const lastResize = await page.evaluate(() => window.msgs.filter(m => m.data?.event === 'resize').at(-1).data.height);
   assert.equal(lastResize, labHeight);
@@ -195,6 +193,13 @@ test('with origin=http://example.org the course page on localhost gets no replie
   const err = await denied.page.evaluate(() => window.connect(document.getElementById('lab'), { timeout: 2000 }).then(() => 'connected', e => e.message));
   assert.match(err, /did not answer within 2 s/);
   assert.ok(Date.now() - t0 < 6000, 'rejects within its timeout');
+  // Not one reply, however late: the lab answers H5P's 'ready' (www/autoheight.js, whatever its
+  // origin=) after it has handled every hello posted before it, and a reply to one of them
+  // would have been posted, so would have arrived, first.
+  const h5pHellos = () => denied.page.evaluate(() => window.msgs.filter(m => m.data?.context === 'h5p' && m.data.action === 'hello').length);
+  const hellos = await until(h5pHellos, { timeout: 10000, what: 'the lab\'s H5P hello (its resizer listening)' });
+  await denied.page.evaluate(() => document.getElementById('lab').contentWindow.postMessage({ context: 'h5p', action: 'ready' }, '*'));
+  await until(async () => await h5pHellos() > hellos, { timeout: 10000, what: 'the lab\'s answer to H5P\'s ready, posted after the hellos' });
   const ours = await denied.page.evaluate(() => window.msgs.filter(m => m.data && m.data.type === 'tablet-sim'));
   assert.deepEqual(ours, [], 'not one reply or event');
   await denied.context.close();

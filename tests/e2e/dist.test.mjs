@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { gzipSync, constants } from 'node:zlib';
 import net from 'node:net';
-import { start, open, canvasStats, getState, href, ARTIFACTS } from './harness.mjs';
+import { start, open, canvasStats, getState, href, until, ARTIFACTS } from './harness.mjs';
 import { writeDist, SINGLE } from '../../tools/dist.mjs';
 
 // README, "Publishing as files": each of the two, gzipped (level 9), within the served page's
@@ -39,11 +39,8 @@ before(async () => {
   const port = await freePort();
   server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1'], { cwd: tmp, stdio: 'ignore' });
   subBase = `http://127.0.0.1:${port}/${SUB}/`;
-  for (let i = 0; ; i++) {
-    try { if ((await fetch(subBase)).ok) break; } catch { /* not yet */ }
-    if (i > 150) throw new Error('the sub-path server did not start');
-    await new Promise(r => setTimeout(r, 100));
-  }
+  // Up once it serves the site's page (not after a time: python starts slowly on a loaded machine).
+  await until(async () => { try { return (await fetch(subBase)).ok; } catch { return false; } }, { timeout: 30000, every: 100, what: `the sub-path server at ${subBase}` });
   env = await start();
   // What the page served from the repository root says for the same link.
   const { page, errors, context } = await open(env, QUERY);

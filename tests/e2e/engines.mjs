@@ -293,6 +293,32 @@ export async function gotoPage(browser, page, query) {
   await page.waitForFunction(() => document.body?.dataset.ready === '1' || document.getElementById('fatal')?.hidden === false, null, 30000);
   await page.waitForFunction(() => Number(document.getElementById('view').dataset.frames || 0) > 0 || document.getElementById('view').hidden, null, 30000);
   await installDownloadCapture(page);
+  await watchBatchPanel(page);
+}
+
+/** Notes in the page whether a state shown since it opened asked for the batch panel, whose
+ * module loads with the first such state (www/teach.js): see `batchPanel`. */
+async function watchBatchPanel(page) {
+  await page.evaluate(() => {
+    const app = window.__tabletSimApp;
+    if (!app) return;
+    // The state shown now (its views' pass asked for the module if it applies), then each later
+    // one: a listener added after the page's own runs after it, so the load has been asked for.
+    window.__e2eBatchAsked = Boolean(app.getState().ui?.batch_panel);
+    app.onShown(state => { if (state.ui?.batch_panel) window.__e2eBatchAsked = true; });
+  });
+}
+
+/** Waits until the batch panel's module has come in where a state shown asked for it (its
+ * panel built and shown with the last state: www/teach.js), or fails saying what #batch shows. */
+export async function batchPanel(page, timeout = 15000) {
+  const ready = () => !window.__e2eBatchAsked || Boolean(document.getElementById('batch-run'));
+  try {
+    await page.waitForFunction(ready, null, timeout);
+  } catch (e) {
+    const said = await page.evaluate(() => document.getElementById('batch')?.textContent.trim().slice(0, 200) ?? '(no #batch)');
+    throw new Error(`the batch panel's module did not come in within ${timeout} ms of a state that shows it; #batch says: ${JSON.stringify(said)} (${e.message.split('\n')[0]})`);
+  }
 }
 
 /** Every link download the page starts is kept in the page (name and bytes) instead of saved:

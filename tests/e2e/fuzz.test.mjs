@@ -16,7 +16,7 @@
 // a garbage collection within 2 MB (Chromium: performance.memory; the others do not expose one).
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { engines, launch, openPage, gotoPage, getState, href, box } from './engines.mjs';
+import { engines, launch, openPage, gotoPage, getState, href, box, batchPanel } from './engines.mjs';
 
 const SEED = Number(process.env.FUZZ_SEED || 13);
 const STEPS = Number(process.env.FUZZ_STEPS || 60);
@@ -291,8 +291,8 @@ for (const engine of engines()) {
           await page.evaluate(() => new Promise(res => requestAnimationFrame(() => res())));
           times.push({ ms: Date.now() - t0, what });
           // The batch panel's module loads with the first state that shows it (www/teach.js): once
-          // it is loaded here too, the page's own import has shown its state (its reaction first).
-          await page.evaluate(() => import('/www/teach/batch.js').then(() => new Promise(res => requestAnimationFrame(() => res())), () => null));
+          // it has come in, the panel has shown the last state (its own import, not a second one).
+          await batchPanel(page);
           const c = await page.evaluate(CHECK, diametralOnly);
           const errors = await page.errors();
           if (errors.length) fail(`errors: ${errors.join(' | ').slice(0, 1000)}`);

@@ -11,7 +11,7 @@
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fc from 'fast-check';
-import { engines, launch, openPage, getState } from './engines.mjs';
+import { engines, launch, openPage, getState, batchPanel } from './engines.mjs';
 
 const SEED = Number(process.env.GUARD_E2E_SEED ?? 31);
 const RUNS = Number(process.env.GUARD_E2E_RUNS ?? 3);
@@ -67,8 +67,17 @@ const LEAKS = async values => {
 };
 
 /** In the page: a file of another tablet's curves (a cylinder the page would recognise), dropped
- * on the 3D view as a user drops one. */
+ * on the 3D view as a user drops one. Returns how many files the page had opened before: it reads
+ * a dropped file in a task of its own (www/import.js), then opens it (app.openCurves, counted
+ * here), or says why it opens none, on the same path. */
 const DROP = () => {
+  const app = window.__tabletSimApp;
+  if (!app.e2eOpened) {
+    const own = app.openCurves;
+    app.e2eOpened = { n: 0 };
+    app.openCurves = function (...args) { try { return own.apply(this, args); } finally { app.e2eOpened.n++; } };
+  }
+  const opened = app.e2eOpened.n;
   const lab = window.__tabletSimApp.newLab('shape=cylinder&preset=mcc-typical&r=4.321&h=2.5&F=0');
   const text = lab.exportCurvesObj();
   lab.free();
@@ -77,6 +86,7 @@ const DROP = () => {
   const box = document.getElementById('canvas-box');
   box.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
   box.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  return opened;
 };
 
 // Each command acts through the DOM where a student would (a field typed into and left, a menu
@@ -128,8 +138,10 @@ class Click {
       b.click();
       return true;
     }, this.id);
-    // A batch or a file takes a task or two to come in.
-    await new Promise(res => setTimeout(res, 150));
+    // What a click starts runs on the next frames (a batch's crush ramps frame by frame): two of
+    // them drawn, the page's callbacks run before this one's. (The batch panel's module, which a
+    // click into the diametral test loads, is waited for with every step: invariants.)
+    await r.page.evaluate(() => new Promise(res => requestAnimationFrame(() => requestAnimationFrame(() => res()))));
     await invariants(m, r, this);
   }
   toString() { return `click #${this.id}`; }
@@ -138,8 +150,8 @@ class Click {
 class Drop {
   check() { return true; }
   async run(m, r) {
-    await act(r.page, DROP);
-    await new Promise(res => setTimeout(res, 300));
+    const opened = await act(r.page, DROP);
+    await r.page.waitForFunction(n => window.__tabletSimApp.e2eOpened.n > n, opened, 15000);
     await invariants(m, r, this);
   }
   toString() { return 'drop a file on the view'; }
@@ -185,6 +197,8 @@ class Key {
 async function invariants(m, r, cmd) {
   const { page } = r;
   await page.waitForFunction(() => !document.body.dataset.viewsPending, null, 5000);
+  // The batch panel (its module loads with the first state that shows it) is read too.
+  await batchPanel(page);
   const now = await page.evaluate(() => window.__tabletSimApp.hostValues().params);
   // A crush under way may hold a locked force elsewhere: its end, or any change, brings it back.
   const crushing = await page.evaluate(() => { const p = window.tabletSim.crush.position; return p > 0 && p < window.tabletSim.crush.steps; });

@@ -37,6 +37,21 @@ async function waitForServer(url, ms = 15000) {
   throw new Error(`server at ${url} did not start`);
 }
 
+/** Waits until `check()` (sync or async) returns something truthy, asking again every `every`
+ * ms, and returns it; after `timeout` ms throws an error that names `what` (a text, or a function
+ * giving one then: what was last seen) and the last value. For a condition the page offers no
+ * event or attribute for (a server coming up, two frames' heights agreeing), instead of a sleep. */
+export async function until(check, { timeout = 15000, every = 50, what = 'a condition' } = {}) {
+  const end = Date.now() + timeout;
+  let last;
+  for (;;) {
+    last = await check();
+    if (last) return last;
+    if (Date.now() > end) throw new Error(`timed out after ${timeout} ms waiting for ${typeof what === 'function' ? what() : what} (last: ${JSON.stringify(last)})`);
+    await new Promise(r => setTimeout(r, every));
+  }
+}
+
 /** Starts the server and the browser; `extraFlags` e.g. ['--disable-webgl']. */
 export async function start({ extraFlags = [] } = {}) {
   const port = await freePort();
