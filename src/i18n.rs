@@ -259,7 +259,7 @@ pub const UI_TEXTS: &[(&str, &str)] = &[
     ),
     (
         "ui.model_diametral_cylinder",
-        "Diametral test: Hertz line contact (approach after Johnson §5.6), tensile stress by \
+        "Diametral test: Hertz line contact (approach after Johnson 1985), tensile stress by \
          Fell & Newton.",
     ),
     (

@@ -27,7 +27,9 @@
 //! Validity: ω ≥ ω' only (below yield Eq. 3 returns a meaningless extrapolation, root ω'/27 at
 //! F = 0); small strain ω/d ≲ 0.1; perfectly plastic micro-contact, no adhesion.
 //!
-//! References: Antonyuk, Heinrich, Tomas, Deen, van Buijtenen, Kuipers, Powder Technol. (2010);
+//! References: Antonyuk, Heinrich, Tomas, Deen, van Buijtenen, Kuipers, "Energy absorption
+//! during compression and impact of dry elastic-plastic spherical granules", Granular Matter 12
+//! (2010) 15–47, doi:10.1007/s10035-009-0161-3 (issue 34: not Powder Technology);
 //! Tomas (2001); Ahmat et al. (≈2011) Eqs. (3)–(5); reference/science.md §§3.2–3.6.
 
 use std::f64::consts::PI;

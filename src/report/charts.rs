@@ -88,7 +88,7 @@ pub const CHARTS: &[ChartSpec] = &[
         series: &[
             SeriesSpec {
                 label: ("ω, Eqs. 2–3 (mm)", "stroke, Eq. 1 (mm)"),
-                diametral: Some("approach Δ, Johnson §5.6 (mm)"),
+                diametral: Some("approach Δ, Johnson 1985 (mm)"),
                 ..series("displacement_mm", "", Role::Model)
             },
             SeriesSpec {
