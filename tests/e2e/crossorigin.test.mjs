@@ -7,6 +7,7 @@ import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { start, open, until, ARTIFACTS } from './harness.mjs';
+import { TARGET_MM } from '../../www/examples/exercise.js';
 
 let env, labBase, hostBase;
 before(async () => {
@@ -261,23 +262,24 @@ test('the example course page checks both answers', async () => {
   await page.waitForFunction(() => document.getElementById('yield-feedback').dataset.result === 'right');
   assert.match(await page.textContent('#yield-feedback'), /Right/);
 
-  // Task 2: the force of 0.1 mm (found by bisection with the lab's own API), typed in the lab.
-  const F = await lab.evaluate(() => {
-    // Up to the law's limit: 0.1 mm lies past the slider's range (4 × the plastic onset, 5 N).
-    let lo = 0, hi = window.tabletSim.getState().outputs.force_limit_n;
+  // Task 2: the force of TARGET_MM (found by bisection with the lab's own API), typed in the lab.
+  const F = await lab.evaluate(target => {
+    // Within the slider's range (up to force_max_n), as a student would find it.
+    let lo = 0, hi = window.tabletSim.getState().outputs.force_max_n;
     for (let i = 0; i < 40; i++) {
       const mid = (lo + hi) / 2;
-      if (window.tabletSim.setParams({ F: mid }).outputs.displacement_mm < 0.1) lo = mid; else hi = mid;
+      if (window.tabletSim.setParams({ F: mid }).outputs.displacement_mm < target) lo = mid; else hi = mid;
     }
     window.tabletSim.setParams({ F: 0 });
     return (lo + hi) / 2;
-  });
-  // On the way the bisection passed 0.1 mm (right), then F = 0 (wrong again).
+  }, TARGET_MM);
+  assert.ok(F < await lab.evaluate(() => window.tabletSim.getState().outputs.force_max_n), 'the slider reaches the target');
+  // On the way the bisection passed the target (right), then F = 0 (wrong again).
   await page.waitForFunction(() => document.getElementById('flat-feedback').dataset.result === 'wrong');
   await lab.fill('#param-F-field', F.toPrecision(6));
   await lab.press('#param-F-field', 'Enter');
   await page.waitForFunction(() => document.getElementById('flat-feedback').dataset.result === 'right');
-  assert.match(await page.textContent('#flat-now'), /0\.1000 mm|0\.0999 mm/);
+  assert.match(await page.textContent('#flat-now'), new RegExp(`flattens the sphere by (${TARGET_MM.toFixed(4)}|${(TARGET_MM - 1e-4).toFixed(4)}) mm`));
   // The student moves the slider away: wrong again, live.
   await lab.locator('#param-F').focus();
   await lab.press('#param-F', 'Home');

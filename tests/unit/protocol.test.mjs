@@ -91,14 +91,15 @@ test('the example exercise reads typed forces', () => {
   assert.ok(Number.isNaN(parseAnswer('abc')));
 });
 
-test('the example exercise: 2 % on the yield force, 0.1 ± 0.005 mm on the flattening', () => {
+test('the example exercise: 2 % on the yield force, 0.06 ± 0.005 mm on the flattening', () => {
   const state = (F, d) => ({ params: { preset: 'kostrolith-sphere', F }, outputs: { yield_force_n: 2, displacement_mm: d } });
   assert.equal(checkYield(state(1, 0), 2.039)[1], 'right');
   assert.equal(checkYield(state(1, 0), 1.961)[1], 'right');
   assert.equal(checkYield(state(1, 0), 2.05)[1], 'wrong');
   assert.equal(checkYield(state(1, 0), NaN)[1], 'wrong');
   assert.equal(checkYield({ ...state(1, 0), params: { preset: 'custom' } }, 2)[1], 'wrong');
-  assert.equal(isFlattened(state(1, 0.1049)), true);
-  assert.equal(isFlattened(state(1, 0.0951)), true);
-  assert.equal(isFlattened(state(1, 0.106)), false);
+  assert.equal(isFlattened(state(1, 0.0649)), true);
+  assert.equal(isFlattened(state(1, 0.0551)), true);
+  assert.equal(isFlattened(state(1, 0.066)), false);
+  assert.equal(isFlattened(state(1, 0.1)), false);
 });

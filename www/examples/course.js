@@ -1,7 +1,7 @@
 // The example exercise of www/examples/course.html: it reads the lab's state through
 // ../embed.js and checks the student's answers. Feedback is set as text only.
 import { connect } from '../embed.js';
-import { PRESET, parseAnswer, checkYield, isFlattened } from './exercise.js';
+import { PRESET, TARGET_MM, TOLERANCE_MM, parseAnswer, checkYield, isFlattened } from './exercise.js';
 
 const $ = id => document.getElementById(id);
 /** The lab's link: ?lab=<url> if it is http(s), else the lab next to this example. */
@@ -29,12 +29,15 @@ function showFlattening(state, last) {
   // The live region changes only when the answer turns right or wrong, not on every step.
   if (done !== last) {
     if (done) say('flat-feedback', `Right: ${state.params.F.toPrecision(3)} N flattens it by ${d.toFixed(3)} mm.`, 'right');
-    else say('flat-feedback', 'Not yet: the flattening is not 0.1 mm.', 'wrong');
+    else say('flat-feedback', `Not yet: the flattening is not ${TARGET_MM} mm.`, 'wrong');
   }
   return done;
 }
 
 async function main() {
+  // The task's numbers, stated once (./exercise.js).
+  for (const el of document.querySelectorAll('.flat-target')) el.textContent = String(TARGET_MM);
+  $('flat-tolerance').textContent = String(TOLERANCE_MM);
   const iframe = $('lab');
   iframe.src = labUrl();
   let sim = null;

@@ -1,7 +1,9 @@
 // The checks of the example exercise (www/examples/course.html): pure, tests/unit/protocol.test.mjs.
 
 export const PRESET = 'kostrolith-sphere';
-export const TARGET_MM = 0.1;
+// 0.06 mm, as www/exercises/kostrolith-yield.json asks: the slider reaches it (its 5 N end
+// flattens the sphere by about 0.09 mm; 0.1 mm needed 6.24 N, past it: issue 32).
+export const TARGET_MM = 0.06;
 export const TOLERANCE_MM = 0.005;
 
 /** A number typed by a student: '12.5', '12,5', ' 12.5 N ' → 12.5; NaN for anything else. */
@@ -19,6 +21,6 @@ export function checkYield(state, answer) {
   return [`Not yet: ${answer} N is ${answer < truth ? 'below' : 'above'} the yield force. Watch where the regime changes from elastic.`, 'wrong'];
 }
 
-/** Task 2: is the state's flattening 0.1 mm (± 0.005 mm) on the Kostrolith sphere? */
+/** Task 2: is the state's flattening TARGET_MM (± TOLERANCE_MM) on the Kostrolith sphere? */
 export const isFlattened = state => state.params.preset === PRESET
   && Math.abs(state.outputs.displacement_mm - TARGET_MM) <= TOLERANCE_MM;
