@@ -251,7 +251,13 @@ for (const engine of engines()) {
             const res = await page.evaluate(a => {
               const before = JSON.stringify(window.tabletSim.getState());
               let s, threw = null;
-              try { s = window.tabletSim.setParams((0, eval)(`(${a})`)); } catch (e) { threw = String(e); }
+              // Built from a table, not by eval: the page's Content-Security-Policy forbids eval
+              // (tools/csp.mjs), and WebKit applies it to the driver's scripts too.
+              const VALUES = {
+                null: () => null, undefined: () => undefined, 42: () => 42, '"F=3"': () => 'F=3', '[1,2]': () => [1, 2],
+                true: () => true, NaN: () => NaN, '() => 1': () => () => 1, 'Symbol("s")': () => Symbol('s'), 'new Map([["F", 3]])': () => new Map([['F', 3]]),
+              };
+              try { s = window.tabletSim.setParams(VALUES[a]()); } catch (e) { threw = String(e); }
               return { threw, notices: s ? s.notices.length : 0, same: before === JSON.stringify(window.tabletSim.getState()) };
             }, arg);
             if (res.threw) fail(`setParams threw: ${res.threw}`);
