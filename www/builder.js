@@ -1,7 +1,7 @@
 // The Embed dialog as a link builder: the panels shown (show=), the keys locked (lock=), the
 // frame's size; a live preview, the iframe snippet and the link, each with a Copy button.
 import { $, el } from './dom.js';
-import { PANELS, DEFAULT_PANELS, showList, embedPanels } from './panels.js';
+import { PANELS, CHARTS, DEFAULT_PANELS, showList, embedPanels } from './panels.js';
 import { t, LANGUAGES } from './i18n.js';
 import { resolveLock } from './lock.js';
 import { formatValue } from './format.js';
@@ -95,7 +95,10 @@ function checkbox(name, value, text, checked) {
 function buildChoices(app) {
   const { initial } = app.keys;
   const shown = initial.show ?? DEFAULT_PANELS;
-  for (const p of PANELS) $('builder-panels').append(checkbox('panel', p, `${t(`ui.panel.${p}`)} (${p})`, shown.includes(p)));
+  // A chart alone by its caption, as the page shows it (the chart tables' text, in its language).
+  const caption = p => document.getElementById(p)?.closest('figure')?.querySelector('figcaption')?.textContent.trim();
+  const label = p => (CHARTS.includes(p) ? t('ui.panel.one_chart', { caption: caption(p) || p }) : t(`ui.panel.${p}`));
+  for (const p of PANELS) $('builder-panels').append(checkbox('panel', p, `${label(p)} (${p})`, shown.includes(p)));
   // The language: the page's when its link or menu chose one, else the reader's browser's.
   const select = $('embed-lang');
   select.append(el('option', { value: '' }, t('ui.builder_lang_page')));

@@ -4,8 +4,11 @@
 // for applyPanels: tests/unit/panels.test.mjs.
 import { shellNotice } from './i18n.js';
 
-/** The panels show= may name, in the order the link builder offers them. */
-export const PANELS = ['play', 'compare', 'export', 'explain', 'material', 'model', 'view', 'readouts', 'charts'];
+/** The panels show= may name, in the order the link builder offers them: `charts` is the three
+ * charts, `chart-<id>` one of them alone (the id of its plot's element in index.html), for a small
+ * frame (issue 32: an 800 × 600 frame fits Play and one chart). */
+export const CHARTS = ['chart-displacement', 'chart-radius', 'chart-height'];
+export const PANELS = ['play', 'compare', 'export', 'explain', 'material', 'model', 'view', 'readouts', 'charts', ...CHARTS];
 /** What embed mode shows without show= (explain only with explain=1). */
 export const DEFAULT_PANELS = ['material', 'model', 'view', 'readouts', 'charts'];
 
@@ -32,5 +35,9 @@ export function showList(checked) {
  * without show= the body gets no mark and the default embed layout applies. */
 export function applyPanels(body, initial) {
   const { shown, explicit } = embedPanels(initial);
-  if (explicit) body.dataset.show = shown.join(' ');
+  if (!explicit) return;
+  body.dataset.show = shown.join(' ');
+  // Which charts: all with `charts`, else those named alone (teach.css hides the others).
+  const charts = shown.includes('charts') ? CHARTS : CHARTS.filter(c => shown.includes(c));
+  if (charts.length) body.dataset.charts = charts.join(' ');
 }

@@ -292,11 +292,16 @@ test('lock=F at F = 0: Play is off and looks it (also in high contrast); the bui
 // F locked and not. Each is previewed at 800 × 600: it fits, or the builder proposes a height,
 // and at that height it fits (the stated size: the snippet's).
 const COMBINATIONS = [
-  ...['play', 'compare', 'export', 'explain', 'material', 'model', 'view', 'readouts', 'charts'].map(p => [p]),
+  ...['play', 'compare', 'export', 'explain', 'material', 'model', 'view', 'readouts', 'charts', 'chart-displacement', 'chart-radius', 'chart-height'].map(p => [p]),
   ['material', 'model', 'view', 'readouts', 'charts'],
   ['play', 'compare', 'export', 'explain', 'material', 'model', 'view', 'readouts', 'charts'],
   ['play', 'charts'],
+  // Issue 32, item 8: Play and one chart fit an 800 × 600 frame as they are (no height proposed).
+  ['play', 'chart-displacement'],
 ];
+const FITS_800_600 = ['play,chart-displacement'];
+/** The chart whose plot the preview must have drawn before it is measured, if any. */
+const chartOf = panels => (panels.includes('charts') ? 'chart-displacement' : panels.find(p => p.startsWith('chart-')) ?? null);
 
 /** Checks exactly `panels` and (un)locks F in the open builder, in one input. */
 async function choose(page, panels, lockF) {
@@ -310,15 +315,15 @@ async function choose(page, panels, lockF) {
 }
 
 /** Waits for the preview of the built link to be drawn and measured by the builder. */
-async function measured(page, charts) {
-  await page.waitForFunction(charts => {
+async function measured(page, chart) {
+  await page.waitForFunction(chart => {
     const f = document.getElementById('embed-preview');
     const d = f?.getAttribute('src') === document.getElementById('embed-link').value && f.contentDocument;
     if (!d || d.body?.dataset.ready !== '1' || !(Number(d.getElementById('view').dataset.frames || 0) > 0)) return false;
     if (f.style.height !== `${document.getElementById('embed-height').value}px`) return false;
-    if (charts && !(d.querySelector('#chart-displacement canvas')?.clientHeight > 50)) return false;
+    if (chart && !(d.querySelector(`#${chart} canvas`)?.clientHeight > 50)) return false;
     return f.dataset.contentHeight === String(Math.ceil(d.documentElement.getBoundingClientRect().height));
-  }, charts, { timeout: 30000 });
+  }, chart, { timeout: 30000 });
 }
 
 test('every panel combination the builder offers, F locked or not, fits the size the builder states', async () => {
@@ -329,14 +334,20 @@ test('every panel combination the builder offers, F locked or not, fits the size
     for (const lockF of [false, true]) {
       const label = `${panels.join(',')}${lockF ? ' lock=F' : ''}`;
       await choose(page, panels, lockF);
-      await measured(page, panels.includes('charts'));
+      await measured(page, chartOf(panels));
+      if (FITS_800_600.includes(panels.join(','))) {
+        assert.equal(await page.locator('#builder-height-note').isVisible(), false, `${label}: fits 800 × 600, no height proposed`);
+        const f = await (await page.$('#embed-preview')).contentFrame();
+        const shown = await f.evaluate(() => [...document.querySelectorAll('.chart')].filter(c => c.offsetParent !== null).map(c => c.querySelector('div[id]').id));
+        assert.deepEqual(shown, [panels[1]], `${label}: that chart alone`);
+      }
       for (let round = 0; round < 3 && await page.locator('#builder-height-note').isVisible(); round++) {
         const h = Number(await page.$eval('#builder-use-height', b => b.dataset.height));
         assert.match(await page.locator('#builder-height-note').textContent(), new RegExp(`needs about ${h} px`));
         proposals.push(`${label}: ${h}`);
         await page.click('#builder-use-height');
         assert.equal(await page.$eval('#embed-height', e => e.value), String(h));
-        await measured(page, panels.includes('charts'));
+        await measured(page, chartOf(panels));
       }
       const stated = Number(/height="(\d+)"/.exec(await page.$eval('#embed-snippet', e => e.value))[1]);
       const frame = await (await page.$('#embed-preview')).contentFrame();

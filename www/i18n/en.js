@@ -66,6 +66,7 @@ export const EN = {
   'ui.panel.view': 'View',
   'ui.panel.readouts': 'Readouts',
   'ui.panel.charts': 'Charts',
+  'ui.panel.one_chart': 'Only the chart {caption}',
   'ui.builder_play_locked': "With the force locked, Play crushes the tablet to the locked force, {fmax}, and back.",
   'ui.builder_play_off': "Play is off: the force is locked at 0 N, so there is no crush to play. Set a force before embedding, or do not lock F.",
   'ui.builder_needs_height': "The content needs about {height} px of height in this frame, in every browser; at {frame} px it may scroll.",
