@@ -166,11 +166,14 @@ build() {
   # 9.4 → 6.3 KB gzipped), it keeps the page and the German catalogue within 300 KB.
   node_modules/.bin/esbuild "$PKG_DIR/$CRATE.js" --minify --format=esm --log-level=warning \
     --outfile="$PKG_DIR/$CRATE.min.js" && mv "$PKG_DIR/$CRATE.min.js" "$PKG_DIR/$CRATE.js"
-  # The exercise player's module (issue 21): the same crate with the exercise exports, loaded by
-  # www/exercise.html only (the lab in its iframe loads www/pkg).
+  # The exercise player's module (issue 21): the crate's core with the exercise exports and
+  # without the page's Lab and renderer, loaded by www/exercise.html only (the lab in its iframe
+  # loads www/pkg). Its glue minified as the page's.
   log "cargo build --release --target $WASM_TARGET --features exercise"
   cargo build --lib --release --target "$WASM_TARGET" --features exercise
   bindgen_opt "target/$WASM_TARGET/release/$CRATE.wasm" "$EXERCISE_PKG_DIR" "$CRATE"
+  node_modules/.bin/esbuild "$EXERCISE_PKG_DIR/$CRATE.js" --minify --format=esm --log-level=warning \
+    --outfile="$EXERCISE_PKG_DIR/$CRATE.min.js" && mv "$EXERCISE_PKG_DIR/$CRATE.min.js" "$EXERCISE_PKG_DIR/$CRATE.js"
   # Charting library from npm, served beside the shell. uPlot ships its ES module
   # unminified (41 KB gzipped; 23 KB minified): esbuild minifies it, its licence header kept as a
   # legal comment (/*!), which the shell's bundle keeps too.

@@ -1,7 +1,7 @@
 // ./build.sh package FILE.json … (and ./build.sh dist, for every www/exercises/*.json): SCORM
 // packages of an exercise (issue 21), dist/<name>.scorm12.zip and dist/<name>.scorm2004.zip.
-// Each zip holds imsmanifest.xml, a launch page, the player (www/exercise.*, www/scorm.js,
-// www/embed.js), the exercise and the lab (index.html and the www/ it loads): static files, no
+// Each zip holds imsmanifest.xml, a launch page, the player (www/exercise.* and the modules it
+// imports), the exercise and the lab (index.html and what it loads: packageFiles): static files, no
 // server, and at its root the ADL/IMS schema files (XSD) the manifest names in xsi:schemaLocation
 // (tools/scorm-xsd/, README.txt there says where they come from). The exercise is checked first by
 // the Rust rule (checkExercise of the built wasm): a bad file prints its mistakes, each naming its
@@ -13,6 +13,7 @@ import { readFileSync, readdirSync, statSync, mkdirSync, writeFileSync, existsSy
 import { join, relative, basename, dirname, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import JSZip from 'jszip';
+import { build } from 'esbuild';
 import { POLICY, META } from './csp.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -29,9 +30,8 @@ function files(dir, skip) {
   return out;
 }
 
-/** The lab and the player: what the package's pages load. Not the other exercises, the course
- * examples, the wasm's TypeScript or package files. */
-const SKIP = rel => rel === 'www/exercises' || rel === 'www/examples' || /^www\/pkg(-exercise)?\/(.*\.d\.ts|package\.json|\.gitignore|README.*)$/.test(rel);
+/** What a package leaves out of the wasm folders: wasm-bindgen's TypeScript and package files. */
+const SKIP = rel => /^www\/pkg(-exercise)?\/(.*\.d\.ts|package\.json|\.gitignore|README.*)$/.test(rel);
 
 const esc = s => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
@@ -193,6 +193,38 @@ async function mistakes(text) {
   return checkExercise(text).errors;
 }
 
+/** What a package's pages load, derived, not listed (a zip of the whole www/ carried every
+ * source module beside the bundles the page loads instead): the lab as index.html loads it (the
+ * files it names, the shell's bundles, the wasm and its glue, the catalogues and explanation
+ * prose, the math font), and the player: its page's files, the modules www/exercise.js imports
+ * (esbuild's metafile: its dynamic import of the SCORM adapter too), its wasm and catalogues. */
+export async function packageFiles(root = ROOT) {
+  const local = u => u && !/^[a-z]+:|^\/\/|^#/i.test(u);
+  const named = (page, dir) => [...readFileSync(join(root, page), 'utf8').replace(/<!--[\s\S]*?-->/g, '')
+    .matchAll(/<(?:script|link)\b[^>]*?\b(?:src|href)="([^"]+)"/g)].map(m => m[1].split(/[?#]/)[0]).filter(local)
+    .map(u => (dir ? `${dir}/${u}` : u).replace(/^\.\//, ''));
+  const graph = await build({
+    entryPoints: ['exercise.js'], bundle: true, write: false, metafile: true, format: 'esm', logLevel: 'silent',
+    absWorkingDir: join(root, 'www'), outdir: 'out', splitting: true, external: ['./pkg-exercise/*'],
+  });
+  const dir = (d, keep) => readdirSync(join(root, d)).filter(f => keep(f) && statSync(join(root, d, f)).isFile()).map(f => `${d}/${f}`);
+  const wasm = d => dir(d, f => !SKIP(`${d}/${f}`));
+  return [...new Set([
+    'index.html', ...named('index.html', ''),
+    ...dir('www', f => /\.bundle\.(?:js|css)$/.test(f)),
+    ...wasm('www/pkg'),
+    ...dir('www/i18n', f => f.endsWith('.json')),
+    'www/vendor/noto-sans-math.woff2',
+    'www/exercise.html', ...named('www/exercise.html', 'www'),
+    ...Object.keys(graph.metafile.inputs).map(i => `www/${i}`),
+    ...wasm('www/pkg-exercise'),
+    ...dir('www/i18n/exercise', f => f.endsWith('.json')),
+  ])].sort();
+}
+
+/** The package budget (issue 35's cost decision, issue 32): each zip at most 400 KB. */
+export const PACKAGE_BUDGET = 400 * 1024;
+
 /** Writes the two packages of the exercise file `path`; returns their paths, or throws with
  * the file's mistakes (writing nothing). */
 export async function packageExercise(path, outDir = join(ROOT, 'dist')) {
@@ -207,7 +239,7 @@ export async function packageExercise(path, outDir = join(ROOT, 'dist')) {
   const name = packageName(basename(path));
   const json = JSON.parse(text);
   const title = titles(json);
-  const lab = ['index.html', ...files('www', SKIP)];
+  const lab = await packageFiles();
   const list = ['scorm-launch.html', ...lab, `www/exercises/${name}.json`];
   mkdirSync(outDir, { recursive: true });
   const written = [];
@@ -241,7 +273,10 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
   let failed = false;
   for (const p of paths) {
     try {
-      for (const out of await packageExercise(p)) console.log(relative(process.cwd(), out));
+      for (const out of await packageExercise(p)) {
+        const size = statSync(out).size;
+        console.log(`${relative(process.cwd(), out)}: ${(size / 1024).toFixed(1)} KB (budget ${PACKAGE_BUDGET / 1024} KB${size > PACKAGE_BUDGET ? `: over by ${((size - PACKAGE_BUDGET) / 1024).toFixed(1)} KB` : ''})`);
+      }
     } catch (e) {
       console.error(e.message);
       failed = true;

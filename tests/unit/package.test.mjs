@@ -178,3 +178,39 @@ test('the validator rejects an invalid manifest: an element out of order, a miss
   await assert.rejects(validateManifest(manifest('1.2', { id: 'x', title, list: [] }), schemasOf('1.2'), { libxml2: false }),
     /imsmd_rootv1p2p1\.xsd:\d+: element complexType: Schemas parser error : complex type '\w+': The content model is not determinist/);
 });
+
+// The zip's size (issue 35's cost decision: ≤ 400 KB, with no second core in the player). Not met
+// (2026-12-25): the lab's wasm (239 KB compressed) and the player's (101 KB: the crate's core
+// without the page's Lab and renderer, src/web/lab.rs) are two modules. Held at today's size,
+// which fails on growth; the budget itself reported as a todo.
+const HELD_KB = { scorm12: 540, scorm2004: 575 };
+let sizes = null;
+const packed = () => (sizes ??= (async () => {
+  const dir = mkdtempSync(join(tmpdir(), 'tcl-package-size-'));
+  try {
+    const zips = await packageExercise(join(ROOT, 'www', 'exercises', 'kostrolith-yield.json'), dir);
+    return zips.map(z => ({ version: z.match(/\.(scorm\w+)\.zip$/)[1], bytes: readFileSync(z).length }));
+  } finally { rmSync(dir, { recursive: true, force: true }); }
+})());
+
+test('a package holds only what its pages load, at most its held size', async () => {
+  for (const { version, bytes } of await packed()) {
+    assert.ok(bytes <= HELD_KB[version] * 1024, `${version}: ${(bytes / 1024).toFixed(1)} KB, more than the ${HELD_KB[version]} KB it is held at`);
+  }
+  const dir = mkdtempSync(join(tmpdir(), 'tcl-package-list-'));
+  try {
+    const [zip] = await packageExercise(join(ROOT, 'www', 'exercises', 'kostrolith-yield.json'), dir);
+    const names = Object.keys((await JSZip.loadAsync(readFileSync(zip))).files);
+    // The shell's sources stay out (the page loads their bundles), and so do the other exercises.
+    for (const source of ['www/app.js', 'www/charts.js', 'www/teach/batch.js', 'www/vendor/uPlot.esm.js', 'www/exercises/mystery-tablet.json']) {
+      assert.ok(!names.includes(source), `${source} is not in the zip`);
+    }
+    for (const needed of ['index.html', 'www/main.bundle.js', 'www/page.bundle.css', 'www/exercise.js', 'www/scorm.js', 'www/pkg/tablet_crushing_lab_bg.wasm', 'www/pkg-exercise/tablet_crushing_lab_bg.wasm', 'www/i18n/de.json', 'www/i18n/exercise/de.json', 'www/vendor/noto-sans-math.woff2']) {
+      assert.ok(names.includes(needed), `${needed} is in the zip`);
+    }
+  } finally { rmSync(dir, { recursive: true, force: true }); }
+});
+
+test('a package is at most 400 KB (issue 35)', { todo: 'over: two wasm modules (the lab\'s and the player\'s)' }, async () => {
+  for (const { version, bytes } of await packed()) assert.ok(bytes <= 400 * 1024, `${version}: ${(bytes / 1024).toFixed(1)} KB, over 400 KB by ${((bytes - 400 * 1024) / 1024).toFixed(1)} KB`);
+});
