@@ -92,11 +92,10 @@ test('markup in URL values and keys is shown as text, never inserted as HTML', a
   assert.equal(await page.$$eval('#notices *', es => es.filter(e => !['STRONG', 'UL', 'LI', 'BUTTON'].includes(e.tagName)).length), 0,
     'the notice holds only its own elements');
   assert.equal(await page.locator('img, svg, b, iframe').count(), 0, 'no element created from the URL');
-  // Only the page's own scripts: the inline wasm prefetch, the module and the inline WebGL set-up.
-  assert.deepEqual(await page.evaluate(() => [...document.scripts].map(s => s.src ? new URL(s.src).pathname
-    : s.textContent.includes('__tabletSimWasm') ? 'inline wasm prefetch'
-      : s.textContent.includes('getSupportedExtensions') ? 'inline WebGL set-up' : s.textContent.slice(0, 60))),
-  ['inline wasm prefetch', '/www/main.bundle.js', 'inline WebGL set-up'], 'only the page\'s own scripts');
+  // Only the page's own scripts, each a file (its policy allows no inline one, tools/csp.mjs): the
+  // wasm's early compile, the module and the WebGL set-up.
+  assert.deepEqual(await page.evaluate(() => [...document.scripts].map(s => s.src ? new URL(s.src).pathname : `inline: ${s.textContent.slice(0, 60)}`)),
+    ['/www/boot-wasm.js', '/www/main.bundle.js', '/www/boot-gl.js'], 'only the page\'s own scripts');
   await page.hover('#notices');
   assert.equal(await page.evaluate(() => window.__xss), undefined, 'no script ran');
   assert.deepEqual(dialogs, [], 'no dialog opened');
