@@ -42,10 +42,26 @@ async function host(version, zip) {
 <script src="/node_modules/scorm-again/dist/${file}"></script>
 <script>
   const Api = window.${cls}.default || window.${cls};
-  window.${global} = new Api({ autocommit: false, logLevel: 5 });
+  // strict_errors: the runtime refuses what its data model does not allow (not only logs it).
+  window.${global} = new Api({ autocommit: false, logLevel: 5, strict_errors: true });
   const saved = sessionStorage.getItem('cmi');
   if (saved) window.${global}.loadFromJSON(JSON.parse(saved));
   window.lms = window.${global};
+  // Every call that writes, with the runtime's error code after it: the cross-check that no
+  // value the player sends breaks the data model (issue 32, item 5), whatever the player says.
+  window.lmsErrors = [];
+  const api = window.${global};
+  const lastError = api.LMSGetLastError ? 'LMSGetLastError' : 'GetLastError';
+  for (const m of ['LMSInitialize', 'LMSSetValue', 'LMSCommit', 'LMSFinish', 'Initialize', 'SetValue', 'Commit', 'Terminate']) {
+    if (typeof api[m] !== 'function') continue;
+    const call = api[m].bind(api);
+    api[m] = (...args) => {
+      const r = call(...args);
+      const code = String(api[lastError]());
+      if (code !== '0') window.lmsErrors.push(m + '(' + args.map(a => JSON.stringify(a)).join(', ') + ') → error ' + code + ': ' + (api.GetErrorString ?? api.LMSGetErrorString).call(api, code));
+      return r;
+    };
+  }
 </script>
 <iframe id="sco" src="scorm-launch.html" style="width:1200px;height:850px"></iframe>`);
   return `${env.base}${rel}/host.html`;
@@ -129,6 +145,10 @@ for (const version of ['1.2', '2004']) {
     assert.equal(await q.$eval('#x-score', e => e.dataset.score), '2');
     const lab2 = labFrame(page);
     await lab2.waitForFunction(() => window.tabletSim?.getState?.().params.F === 4.5, null, { timeout: 15000 });
+    // Leaving the page finishes the session; the runtime refused no write of either session.
+    await q.waitForFunction(() => (document.body.dataset.saving ?? '0') === '0');
+    await page.evaluate(() => document.getElementById('sco').contentWindow.dispatchEvent(new Event('pagehide')));
+    assert.deepEqual(await page.evaluate(() => window.lmsErrors), [], 'the runtime refused no write (strict_errors)');
     assert.deepEqual(errors, []);
     await ctx.close();
   });
