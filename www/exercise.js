@@ -6,12 +6,16 @@
 // text of the file is set as text (textContent), never as HTML: x= is a link anyone can make.
 // Files load only from this page's origin or the origins its
 // <meta name="exercise-origins"> lists; any other is refused with a message.
-// Tests: tests/e2e/exercise.test.mjs.
+// Its parts: www/exercise/file.js (the file's texts and tasks, pure), www/exercise/task.js (one
+// task's widgets, checks and resume); the gradebook's adapter www/scorm.js.
+// Tests: tests/e2e/exercise.test.mjs, tests/e2e/scorm.test.mjs.
 
 import init, { checkExercise, ExerciseFile, exerciseTexts, formatNumber, formatFixed } from './pkg-exercise/tablet_crushing_lab.js';
 import { setNumberRule } from './format.js';
 import { connect } from './embed.js';
 import { t, pickLanguage, browserLanguages, loadCatalogue, setLanguage } from './i18n.js';
+import { el, textIn, allowedOrigin, readExercise } from './exercise/file.js';
+import { renderTask } from './exercise/task.js';
 
 // The player's own sentences: their English is Rust's (src/exercise/texts.rs, exerciseTexts),
 // the other languages www/i18n/exercise/<lang>.json, read as the page reads its catalogue.
@@ -19,61 +23,12 @@ let english = {};
 /** The player's sentence `id` in its language, its {name}s filled (www/i18n.js). */
 const tx = (id, args) => t(`exercise.${id}`, args, english[`exercise.${id}`]);
 
-/** The text of `t` (a file text: { en, de, … }) in `lang`, else English, else the first. Pure. */
-export const textIn = (t, lang) => (t ? t[lang] ?? t.en ?? Object.values(t)[0] ?? '' : '');
-
-/** A typed number, with a decimal comma or point: the number, or NaN. Pure. */
-export function typedNumber(typed) {
-  const s = String(typed).trim().replace(/\s/g, '');
-  const canonical = s.includes(',') && !s.includes('.') ? s.replace(',', '.') : s;
-  return /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(canonical) ? Number(canonical) : NaN;
-}
-
-/** Whether the file at `url` may be loaded by a page of `pageOrigin` with the listed `origins`. */
-export function allowedOrigin(url, pageOrigin, origins) {
-  return url.origin === pageOrigin || origins.includes(url.origin);
-}
-
-/** A checked file as the player shows it: texts as `{ lang: text }`, each task's `type` (answer,
- * reach, choose) with its fields, the points Rust read. Pure. */
-export function readExercise(json, points) {
-  const text = t => (typeof t === 'string' ? { en: t } : t);
-  return {
-    title: text(json.title),
-    intro: json.intro === undefined ? null : text(json.intro),
-    lab: String(json.lab ?? '').replace(/^\?/, ''),
-    pass: json.pass ?? 1,
-    tasks: json.tasks.map((t, i) => {
-      const type = ['answer', 'reach', 'choose'].find(k => t[k] !== undefined);
-      return {
-        id: t.id, type, points: points[i], prompt: text(t.prompt),
-        hint: t.hint === undefined ? null : text(t.hint),
-        right: t.feedback?.right === undefined ? null : text(t.feedback.right),
-        wrong: t.feedback?.wrong === undefined ? null : text(t.feedback.wrong),
-        output: t[type].output, param: t[type].param,
-        correct: type === 'choose' ? t.choose.correct : type === 'reach' ? t.reach.target : null,
-        options: type === 'choose' ? t.choose.options.map(text) : null,
-      };
-    }),
-  };
-}
-
 const $ = id => document.getElementById(id);
-const el = (tag, attrs = {}, text) => {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (text !== undefined) e.textContent = text;
-  return e;
-};
-
 function say(message) {
   $('x-message').textContent = message;
   $('x-message').hidden = false;
   document.body.dataset.ready = 'refused';
 }
-
-/** The value a task is graded against: its output, or its parameter, in the lab's state. */
-const valueOf = (task, state) => (task.param ? state.params[task.param] : state.outputs[task.output]);
 
 async function main() {
   const q = new URLSearchParams(location.search);
@@ -227,132 +182,12 @@ async function main() {
   const form = $('x-tasks');
   const live = [];
   const restorers = [];
+  const record = { results, responses, correct, tries };
+  const changed = () => { showScore(); save(); };
   ex.tasks.forEach((task, i) => {
-    const box = el('fieldset', { class: `task task-${task.type}`, id: `task-${i}`, 'data-id': task.id });
-    const feedback = el('p', { class: 'feedback', id: `task-${i}-feedback`, role: 'status' });
-    const check = el('button', { type: 'button', id: `task-${i}-check` }, tx('check'));
-    // The attempts left, beside the button, where the file limits them.
-    const left = el('span', { class: 'attempts', id: `task-${i}-attempts` });
-    const showTries = () => {
-      if (allowed[i] === null || allowed[i] === undefined) return;
-      const rest = Math.max(0, allowed[i] - tries[i]);
-      left.textContent = rest > 0 ? tx('attempts_left', { left: rest, allowed: allowed[i] }) : tx('no_attempts');
-      const spent = rest === 0;
-      check.disabled = spent;
-      for (const f of box.querySelectorAll('input')) f.disabled = spent;
-    };
-    /** One more check of this task, if it has one left: whether it may be graded. */
-    const spend = () => {
-      if (allowed[i] !== null && allowed[i] !== undefined && tries[i] >= allowed[i]) return false;
-      tries[i] += 1;
-      return true;
-    };
-    const show = (right, said) => {
-      results[i] = right;
-      feedback.textContent = said;
-      feedback.className = `feedback ${right ? 'right' : 'wrong'}`;
-      box.dataset.result = right ? 'right' : 'wrong';
-    };
-    const judged = (right, extra, response) => {
-      const own = right ? task.right : task.wrong;
-      responses[i] = response;
-      show(right, [extra, own ? textIn(own, lang) : ''].filter(Boolean).join(' '));
-    };
-    const record = (right, extra, response) => {
-      judged(right, extra, response);
-      showTries();
-      showScore();
-      save();
-    };
-    /** Says why the lab's `state` cannot grade this task, if it cannot: the check is not counted. */
-    const refused = state => {
-      const why = refusal(i, state);
-      if (why) { feedback.textContent = why; feedback.className = 'feedback refused'; box.dataset.result = 'refused'; }
-      return Boolean(why);
-    };
-    // Resumed: the saved response graded again in the lab as it is now (never the saved result).
-    restorers.push((response, state, used) => {
-      // The checks used come back (a record may say fewer: only the developer tools write one).
-      if (Number.isInteger(used) && used >= 0) tries[i] = Math.min(used, allowed[i] ?? used);
-      showTries();
-      if (response === null || response === undefined || refusal(i, state)) return;
-      if (task.type === 'answer') {
-        const typed = Number(response);
-        box.querySelector('input').value = String(response);
-        correct[i] = valueOf(task, state);
-        const right = file.grade(i, typed, correct[i]);
-        judged(right, right ? tx('right') : tx('wrong'), typed);
-      } else if (task.type === 'choose') {
-        const r = box.querySelector(`input[value="${Number(response)}"]`);
-        if (!r) return;
-        r.checked = true;
-        const right = file.grade(i, Number(response), NaN);
-        judged(right, right ? tx('right') : tx('wrong'), Number(response));
-      } else {
-        const right = file.grade(i, NaN, valueOf(task, state));
-        judged(right, right ? tx('reached') : tx('not_reached'), valueOf(task, state));
-      }
-    });
-    if (task.type === 'choose') {
-      box.append(el('legend', {}, textIn(task.prompt, lang)));
-      task.options.forEach((o, k) => {
-        const id = `task-${i}-option-${k}`;
-        const label = el('label', { for: id });
-        const radio = el('input', { type: 'radio', name: `task-${i}`, id, value: String(k) });
-        label.append(radio, document.createTextNode(` ${textIn(o, lang)}`));
-        const row = el('div', { class: 'option' });
-        row.append(label);
-        box.append(row);
-      });
-      check.addEventListener('click', async () => {
-        const chosen = form.querySelector(`input[name="task-${i}"]:checked`);
-        if (!chosen) return;
-        if (refused(await sim.getState()) || !spend()) return;
-        const right = file.grade(i, Number(chosen.value), NaN);
-        record(right, right ? tx('right') : tx('wrong'), Number(chosen.value));
-      });
-      box.append(check);
-    } else {
-      const id = `task-${i}-input`;
-      box.append(el('legend', { class: 'prompt' }, textIn(task.prompt, lang)));
-      if (task.type === 'answer') {
-        // The field's label is the task's prompt (aria-labelledby: the legend's text).
-        const legendId = `task-${i}-prompt`;
-        box.querySelector('legend').id = legendId;
-        const input = el('input', { type: 'text', id, inputmode: 'decimal', autocomplete: 'off', 'aria-labelledby': legendId });
-        check.addEventListener('click', async () => {
-          const typed = typedNumber(input.value);
-          if (!Number.isFinite(typed)) { feedback.textContent = tx('not_number', { typed: input.value }); return; }
-          const state = await sim.getState();
-          if (refused(state) || !spend()) return;
-          const right = file.grade(i, typed, valueOf(task, state));
-          correct[i] = valueOf(task, state);
-          record(right, right ? tx('right') : tx('wrong'), typed);
-        });
-        input.addEventListener('keydown', e => { if (e.key === 'Enter') { e.preventDefault(); check.click(); } });
-        box.append(input, check);
-      } else {
-        // reach: checked live on each change of the lab, and on Check.
-        const grade = state => file.grade(i, NaN, valueOf(task, state));
-        check.addEventListener('click', async () => {
-          const state = await sim.getState();
-          if (refused(state) || !spend()) return;
-          const right = grade(state);
-          record(right, right ? tx('reached') : tx('not_reached'), valueOf(task, state));
-        });
-        // Live: no attempt spent, but none once they are all spent.
-        const spent = () => allowed[i] !== null && allowed[i] !== undefined && tries[i] >= allowed[i];
-        live.push(state => { if (!spent() && !refusal(i, state) && grade(state) && results[i] !== true) record(true, tx('reached'), valueOf(task, state)); });
-        box.append(check);
-      }
-    }
-    if (task.hint) {
-      const d = el('details', { class: 'hint' });
-      d.append(el('summary', {}, tx('hint')), el('p', {}, textIn(task.hint, lang)));
-      box.append(d);
-    }
-    box.append(left, feedback);
-    showTries();
+    const { box, restore, live: check } = renderTask({ lang, tx, file, sim, allowed, record, refusal, changed }, task, i);
+    restorers.push(restore);
+    if (check) live.push(check);
     form.append(box);
   });
   // Reopened with saved data: the lab's values the student may change (a locked or hidden one
