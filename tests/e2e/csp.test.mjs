@@ -18,13 +18,9 @@ import { readFile } from 'node:fs/promises';
 import { existsSync, readFileSync } from 'node:fs';
 import { join, normalize, extname } from 'node:path';
 import { ROOT } from './harness.mjs';
-import { engines, launch } from './engines.mjs';
+import { engines, launch, TYPES } from './engines.mjs';
 import { PAGES, POLICY } from '../../tools/csp.mjs';
 
-const TYPES = {
-  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css',
-  '.wasm': 'application/wasm', '.json': 'application/json', '.svg': 'image/svg+xml', '.woff2': 'font/woff2',
-};
 const SINGLE = 'dist/tablet-crushing-lab.html';
 const BUILT = existsSync(join(ROOT, 'www/pkg')) && existsSync(join(ROOT, SINGLE));
 const singleMeta = () => readFileSync(join(ROOT, SINGLE), 'utf8').match(/<meta http-equiv="Content-Security-Policy" content="([^"]*)">/)[1];
