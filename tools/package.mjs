@@ -72,7 +72,7 @@ export const defaultTitle = t => (typeof t === 'string' ? t : t.en ?? Object.val
  * schemas in tools/scorm-xsd/. Pure. */
 export function manifest(version, { id, title, list, pass = 1 }) {
   const fileTags = list.map(f => `      <file href="${esc(f)}"/>`).join('\n');
-  const all = typeof title === 'string' ? { en: title } : title;
+  const all = titles({ title });
   const langs = Object.keys(all);
   const shown = esc(defaultTitle(all));
   if (version === '1.2') {
