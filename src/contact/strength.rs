@@ -35,6 +35,19 @@ pub fn tablet_strength_mpa(scale_mpa: f64, modulus: f64, seed: u64, i: usize) ->
     strengths_mpa(scale_mpa, modulus, seed, i).and_then(|s| s.last().copied())
 }
 
+// libm's pure-Rust ln and pow natively (the platform's own differ in the last bit); in wasm, std's
+// are compiler-builtins' copies of the same libm code, so the page need not ship a second copy.
+#[cfg(not(target_arch = "wasm32"))]
+use libm::{log as ln, pow};
+#[cfg(target_arch = "wasm32")]
+fn ln(x: f64) -> f64 {
+    x.ln()
+}
+#[cfg(target_arch = "wasm32")]
+fn pow(x: f64, y: f64) -> f64 {
+    x.powf(y)
+}
+
 /// The first `n` strengths of the seeded batch (MPa).
 pub fn strengths_mpa(scale_mpa: f64, modulus: f64, seed: u64, n: usize) -> Option<Vec<f64>> {
     if !(scale_mpa > 0.0 && scale_mpa.is_finite() && modulus > 0.0 && modulus.is_finite()) {
@@ -47,7 +60,7 @@ pub fn strengths_mpa(scale_mpa: f64, modulus: f64, seed: u64, n: usize) -> Optio
             .map(|_| {
                 let u: f64 = OpenClosed01.sample(&mut rng);
                 // Weibull inverse CDF, σ = σ_0 (−ln U)^{1/m} (the form rand_distr's Weibull uses).
-                scale_mpa * libm::pow(-libm::log(u), inverse_modulus)
+                scale_mpa * pow(-ln(u), inverse_modulus)
             })
             .collect(),
     )
