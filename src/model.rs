@@ -5,6 +5,7 @@
 //! clock, no globals. The curves depend on the material only, so [`Curves::key`] tells a caller
 //! when it may keep the ones it has (the page does, while a force is dragged).
 
+use crate::contact::stress::StressFigures;
 use crate::contact::{Batch, ContactError, CylinderLaw, LoadTest, SphereModel};
 use crate::contact::{Regime, Series, Shape, SphereUnloading, ValidityWarning, YieldConvention};
 use crate::mesh::TriangleMesh;
@@ -79,6 +80,8 @@ pub struct State {
     pub tablet_strength_mpa: Option<f64>,
     /// Diametral and F ≥ F_b.
     pub broken: bool,
+    /// The stress map's figures (issue 34): the disc's or the Hertz field's.
+    pub stress: StressFigures,
     /// The batch's breaking forces and summary, when `batch` > 0 (the diametral test).
     pub batch: Option<Batch>,
 }
@@ -255,6 +258,7 @@ fn base_state(params: &Params, shape: &TabletShape) -> State {
         tablet_strength_mpa: None,
         broken: false,
         batch: None,
+        stress: StressFigures::default(),
     }
 }
 
@@ -348,6 +352,10 @@ fn sphere_state(params: &Params) -> Result<(State, TabletShape), ModelError> {
     state.unloading = unloading;
     state.warnings = contact.warnings;
     state.law = Some(law.model());
+    if params.shape == Shape::Sphere && !unloading_branch {
+        let (f, r, nu) = (params.force_n, params.radius_mm, params.poisson_ratio);
+        state.stress = StressFigures::hertz(f, r, law.hertz_displacement_mm(f)?, nu);
+    }
     Ok((state, shape))
 }
 
@@ -432,20 +440,16 @@ fn diametral_state(params: &Params) -> Result<(State, TabletShape), ModelError> 
     };
     let mut state = base_state(params, &shape);
     let tablet = params.tablet_geometry();
-    let f_b = params.breaking_force_n().ok_or({
-        ModelError::Contact(ContactError {
-            parameter: "band_mm",
-            value: params.band_mm,
-            allowed: "a band thick enough that Pitt's formula is positive",
-        })
+    let f_b = params.breaking_force_n().ok_or(ContactError {
+        parameter: "band_mm",
+        value: params.band_mm,
+        allowed: "a band thick enough that Pitt's formula is positive",
     })?;
     let f = params.force_n.min(f_b);
-    let point = diametral_point(params, f).ok_or({
-        ModelError::Contact(ContactError {
-            parameter: "force_n",
-            value: params.force_n,
-            allowed: "a force the diametral formulas take",
-        })
+    let point = diametral_point(params, f).ok_or(ContactError {
+        parameter: "force_n",
+        value: params.force_n,
+        allowed: "a force the diametral formulas take",
     })?;
     state.displacement_mm = point.approach_mm;
     state.contact_radius_mm = point.half_width_mm;
@@ -461,6 +465,7 @@ fn diametral_state(params: &Params) -> Result<(State, TabletShape), ModelError> 
     state.breaking_force_n = Some(f_b);
     state.tablet_strength_mpa = Some(params.tablet_strength_mpa());
     state.broken = params.force_n >= f_b;
+    state.stress = StressFigures::disc(f, &tablet, point.half_width_mm);
     state.warnings = tablet.warnings(f, point.half_width_mm, params.micro_yield_strength_mpa);
     Ok((state, shape))
 }

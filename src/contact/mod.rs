@@ -32,6 +32,7 @@ mod materials;
 mod series;
 mod sphere;
 mod strength;
+pub mod stress;
 mod thornton_ning;
 mod unloading;
 mod validity;

@@ -429,6 +429,48 @@ pub const OUTPUTS: &[OutputSpec] = &[
         "Strength of this tablet",
         |s| Out::maybe(s.tablet_strength_mpa),
     )),
+    // The stress map's figures (issue 34, contact/stress.rs): in the API and the CSV; the map
+    // shows them beside its field.
+    OutputSpec {
+        shapes: &[Shape::Cylinder],
+        tests: DIAMETRAL,
+        ..data(
+            "centre_tension",
+            Unit::Mpa,
+            "Centre tension σ_x with the contact's arcs (Hondros)",
+            |s| Out::maybe(s.stress.centre_tension_mpa),
+        )
+    },
+    OutputSpec {
+        shapes: &[Shape::Sphere],
+        tests: AXIAL,
+        ..data(
+            "peak_pressure",
+            Unit::Mpa,
+            "Peak contact pressure p₀ (Hertz)",
+            |s| Out::maybe(s.stress.peak_pressure_mpa),
+        )
+    },
+    OutputSpec {
+        shapes: &[Shape::Sphere],
+        tests: AXIAL,
+        ..data(
+            "max_shear",
+            Unit::Mpa,
+            "Largest shear τ_max (Hertz)",
+            |s| Out::maybe(s.stress.max_shear_mpa),
+        )
+    },
+    OutputSpec {
+        shapes: &[Shape::Sphere],
+        tests: AXIAL,
+        ..data(
+            "max_shear_depth",
+            Unit::Mm,
+            "Depth of the largest shear below each contact",
+            |s| Out::maybe(s.stress.max_shear_depth_mm),
+        )
+    },
     diametral(OutputSpec {
         essential: true,
         ..row("broken", Unit::None, "Tablet", |s| Out::Flag {

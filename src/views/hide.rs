@@ -35,14 +35,21 @@ pub static NOTHING_HIDDEN: Hide = Hide {
 /// Quantities that are one number (issue 31): hiding one hides the others, or they would say it.
 /// A parameter and the output of its value (the force set is the force applied, `unload` the
 /// force unloaded from); the strength σ₀ set is the nominal tablet's strength, and a broken
-/// tablet's centre stress stays the one at F_b, its strength; a broken tablet's `broken_at_n`
+/// tablet's centre stress stays the one at F_b, its strength (so does the map's centre tension,
+/// σ_x with finite arcs); a broken tablet's `broken_at_n`
 /// is its breaking force; the plastic onset is the yield force in the continuous convention; a
 /// cylinder's contact radii are one value, and the PDE's contact radius (Eq. 26) is the first
-/// mode's coefficients A₁x(1), B₁y(1) of a round tablet.
+/// mode's coefficients A₁x(1), B₁y(1) of a round tablet; the Hertz field's figures say the
+/// contact radius with the force (p₀ = 3F/2πa², the largest shear's depth ≈ 0.48 a).
 pub const SAME_NUMBER: [&[&str]; 6] = [
     &[key::F, "force_n"],
     &[key::UNLOAD, "unload_from_n"],
-    &[key::TS, "tablet_strength_mpa", "tensile_stress_mpa"],
+    &[
+        key::TS,
+        "tablet_strength_mpa",
+        "tensile_stress_mpa",
+        "centre_tension_mpa",
+    ],
     &["breaking_force_n", "broken_at_n"],
     &["yield_force_n", "plastic_onset_force_n"],
     &[
@@ -51,6 +58,9 @@ pub const SAME_NUMBER: [&[&str]; 6] = [
         "mechanical_contact_radius_mm",
         "a_1x_at_1_mm",
         "b_1y_at_1_mm",
+        "peak_pressure_mpa",
+        "max_shear_mpa",
+        "max_shear_depth_mm",
     ],
 ];
 
