@@ -7,8 +7,8 @@
 //   node tools/mathfont.mjs [source.woff2] [out.woff2]
 //
 // The characters: every text inside a <math> of the sources below (all languages' explanations),
-// the mathematical italic letters browsers substitute for a one-letter <mi>, and the digits,
-// signs and Greek letters a formula with numbers in it may need.
+// the digits and signs, and each letter also in the
+// mathematical italic browsers substitute for a one-letter <mi>.
 
 import { readFileSync, writeFileSync, readdirSync, existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -43,12 +43,25 @@ export function mathText(text) {
 
 const range = (from, to) => Array.from({ length: to - from + 1 }, (_, i) => String.fromCodePoint(from + i)).join('');
 
+/** A letter as browsers draw a one-letter <mi> (MathML Core: mathematical italic); else itself. */
+export function italic(ch) {
+  const c = ch.codePointAt(0);
+  const at = cp => String.fromCodePoint(cp);
+  if (c >= 0x41 && c <= 0x5a) return at(0x1d434 + c - 0x41);
+  if (c >= 0x61 && c <= 0x7a) return c === 0x68 ? at(0x210e) : at(0x1d44e + c - 0x61);
+  if (c >= 0x391 && c <= 0x3a9) return at(0x1d6e2 + c - 0x391);
+  if (c >= 0x3b1 && c <= 0x3c9) return at(0x1d6fc + c - 0x3b1);
+  return ch;
+}
+
 export function characters() {
-  let text = mathSources().map(f => mathText(readFileSync(f, 'utf8'))).join('');
-  text += range(0x20, 0x7e); // ASCII: numbers, units and signs written into formulas
-  text += range(0x391, 0x3c9); // Greek
-  text += range(0x1d434, 0x1d467) + range(0x210e, 0x210e); // math italic a–z, A–Z (ℎ for h)
-  text += range(0x1d6e2, 0x1d71b); // math italic Greek
+  const formulas = mathSources().map(f => mathText(readFileSync(f, 'utf8'))).join('');
+  // Each letter of the formulas also in mathematical italic, as a one-letter <mi> is drawn; the
+  // Greek letters and italic alphabets no formula has are left out (issue 34: 7 KB of a session).
+  let text = formulas + [...formulas].map(italic).join('');
+  // No number is written into a formula (the values are in the prose, in the page's own font):
+  // the digits and signs a formula may still show.
+  text += ` 0123456789+-=()[]{}/.,:;'`;
   text += '−×·÷±∓√∛∜∑∏∫∂∆∇∞≈≠≤≥≪≫′″‴⁄∝∼∘⋅…';
   return [...new Set(text)].join('');
 }
