@@ -27,7 +27,7 @@ use std::fmt::Write as _;
 
 use glam::{DVec3, Vec3};
 
-use crate::contact::Batch;
+use crate::contact::{stress, Batch};
 use crate::i18n::ENGLISH;
 use crate::mesh::TriangleMesh;
 use crate::model::{batch_of, Curves, State};
@@ -317,6 +317,7 @@ pub fn curves_to_csv_hiding(
         let (message, _) = hide.said(w);
         st.line(&mut s, &["# warning".into(), w.id().into(), text(&message)]);
     }
+    field_on_loaded_diameter(&mut s, st, params, state, hide);
     // The columns are the curve tables' own ([`Curves::columns`]): the loading branch's, then the
     // unloading branch's that it fills, named `unloading_…`. A hidden output's columns are
     // left out (the force, every curve's x, stays).
@@ -361,6 +362,34 @@ pub fn curves_to_csv_hiding(
         }
     }
     s
+}
+
+/// The stress map's field on the loaded diameter (issue 34), where the state has Hondros' disc
+/// and does not hide it: `# field,y_over_R,sigma_x_MPa,sigma_y_MPa` and a line per tenth of the
+/// radius from the centre to the contact, scaled by the state's centre tension.
+fn field_on_loaded_diameter(
+    s: &mut String,
+    st: CsvStyle,
+    params: &Params,
+    state: &State,
+    hide: &Hide,
+) {
+    let Some(centre_mpa) = state.stress.centre_tension_mpa else {
+        return;
+    };
+    if hide.output("centre_tension_mpa") {
+        return;
+    }
+    let arcs = stress::Arcs::from_half_width(state.contact_radius_mm, params.radius_mm);
+    let p_mpa = centre_mpa / arcs.stress(0.0, 0.0).sigma_x;
+    let header = ["# field", "y_over_R", "sigma_x_MPa", "sigma_y_MPa"];
+    st.line(s, &header.map(String::from));
+    for i in 0..=10 {
+        let y = f64::from(i) / 10.0;
+        let f = arcs.stress(0.0, y);
+        let values = [y, f.sigma_x * p_mpa, f.sigma_y * p_mpa].map(|v| st.number(v));
+        st.line(s, &[["# field".to_string()].as_slice(), &values].concat());
+    }
 }
 
 /// A curve column's CSV name: its key, the force's unit in its SI case (`force_N`, as every

@@ -211,3 +211,57 @@ fn csv_with_the_unloading_branch_has_its_columns() {
     let w = cols[6].parse::<f64>().unwrap();
     assert!((w / w_max - 1.0).abs() < 1e-12, "{w} vs ω_max {w_max}");
 }
+
+#[test]
+fn the_diametral_csv_has_hondros_field_on_the_loaded_diameter_unless_the_strength_is_hidden() {
+    use tablet_crushing_lab::contact::stress::{arc_half_angle_rad, disc_stress};
+    use tablet_crushing_lab::export::{curves_to_csv_hiding, CsvStyle};
+    use tablet_crushing_lab::views::Hide;
+    let p = params("shape=cylinder&test=diametral&F=40");
+    let out = compute(&p).unwrap();
+    let csv = curves_to_csv(&p, &out.state, &out.curves, None);
+    let field: Vec<Vec<f64>> = csv
+        .lines()
+        .filter(|l| l.starts_with("# field,") && !l.contains("y_over_R"))
+        .map(|l| l.split(',').skip(1).map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert!(csv.contains("# field,y_over_R,sigma_x_MPa,sigma_y_MPa"));
+    assert_eq!(field.len(), 11, "the centre to the contact in tenths of R");
+    let centre = out.state.stress.centre_tension_mpa.unwrap();
+    assert!(
+        (field[0][1] - centre).abs() < 1e-9 * centre,
+        "σ_x at the centre is the state's"
+    );
+    // The whole line follows the field, scaled by p = F/(2Rt sin α) (the state's centre / σ_x(0)).
+    let alpha = arc_half_angle_rad(out.state.contact_radius_mm, p.radius_mm);
+    let p_mpa = p.force_n / (2.0 * p.radius_mm * p.height_mm * alpha.sin());
+    for row in &field {
+        let f = disc_stress(0.0, row[0], alpha);
+        assert!((row[1] - f.sigma_x * p_mpa).abs() < 1e-6 * p_mpa, "{row:?}");
+        assert!((row[2] - f.sigma_y * p_mpa).abs() < 1e-6 * p_mpa, "{row:?}");
+    }
+    // Tension across the diameter, compression along it; −p under the arc.
+    assert!(field[..9].iter().all(|r| r[1] > 0.0 && r[2] < 0.0));
+    assert!((field[10][2] + p_mpa).abs() < 1e-6 * p_mpa);
+    let hidden = curves_to_csv_hiding(
+        &p,
+        &out.state,
+        &out.curves,
+        None,
+        CsvStyle::for_decimal_comma(false),
+        &Hide::parse("ts"),
+    );
+    assert!(
+        !hidden.contains("# field"),
+        "a hidden strength hides the field's MPa"
+    );
+    // A sphere or a biconvex tablet has no such lines.
+    for q in ["shape=sphere&F=3", "shape=biconvex&test=diametral&F=30"] {
+        let p = params(q);
+        let out = compute(&p).unwrap();
+        assert!(
+            !curves_to_csv(&p, &out.state, &out.curves, None).contains("# field"),
+            "{q}"
+        );
+    }
+}

@@ -84,7 +84,7 @@ pub struct DiscStress {
 
 /// The arcs' half-angle α from the contact half-width b (α = arcsin(b/R), issue 34).
 pub fn arc_half_angle_rad(half_width_mm: f64, radius_mm: f64) -> f64 {
-    (half_width_mm / radius_mm).clamp(0.0, 1.0).asin()
+    Arcs::from_half_width(half_width_mm, radius_mm).half_angle_rad
 }
 
 /// The uniform radial pressure on each arc whose resultant is exactly F: F = 2pRt·sin α.
@@ -112,38 +112,83 @@ pub fn disc_centre_tension_mpa(
     force_n / (PI * radius_mm * thickness_mm) * ((2.0 * a).sin() - a) / a.sin()
 }
 
-/// The disc's field at (x, y) in units of R (inside the disc), for arcs of half-angle α.
-///
-/// Hondros' series, with θ from the load axis and ρ = r/R (derived from his Fourier expansion of
-/// the boundary pressure, a_0 = −2pα/π, a_2m = −(2p/mπ)·sin 2mα, through Michell's solution):
-/// σ_r = a_0 − (2p/π)[(1/ρ² − 1)·S₁ + T], σ_θ = a_0 + (2p/π)[(1/ρ² − 1)·S₁ − T],
-/// τ_rθ = (2p/π)(1/ρ² − 1)·S₂, with S₁ = Σ ρ^2m sin 2mα cos 2mθ, S₂ = Σ ρ^2m sin 2mα sin 2mθ,
-/// T = Σ ρ^2m sin 2mα cos 2mθ / m, each summed in closed form below.
-pub fn disc_stress(x: f64, y: f64, half_angle_rad: f64) -> DiscStress {
-    let alpha = half_angle_rad;
-    let rho2 = (x * x + y * y).min(1.0);
-    let theta = x.atan2(y);
-    let (plus, minus) = (2.0 * alpha + 2.0 * theta, 2.0 * alpha - 2.0 * theta);
-    // Σ_{m≥1} q^m sin mβ = q sin β / D, Σ q^m cos mβ = (q cos β − q²)/D, D = 1 − 2q cos β + q²,
-    // and Σ q^m sin mβ / m = atan2(q sin β, 1 − q cos β); the first two divided by q (S/ρ² stays
-    // finite at the centre).
-    let denom = |b: f64| 1.0 - 2.0 * rho2 * b.cos() + rho2 * rho2;
-    let sin_over_q = |b: f64| b.sin() / denom(b);
-    let cos_over_q = |b: f64| (b.cos() - rho2) / denom(b);
-    let arc = |b: f64| (rho2 * b.sin()).atan2(1.0 - rho2 * b.cos());
-    let s1 = 0.5 * (sin_over_q(plus) + sin_over_q(minus)) * (1.0 - rho2);
-    let s2 = 0.5 * (cos_over_q(minus) - cos_over_q(plus)) * (1.0 - rho2);
-    let t = 0.5 * (arc(plus) + arc(minus));
-    let a0 = -2.0 * alpha / PI;
-    let k = 2.0 / PI;
-    let (sr, st, srt) = (a0 - k * (s1 + t), a0 + k * (s1 - t), k * s2);
-    // e_r = (sin θ, cos θ), e_θ = (cos θ, −sin θ).
-    let (s, c) = theta.sin_cos();
-    DiscStress {
-        sigma_x: sr * s * s + st * c * c + 2.0 * srt * s * c,
-        sigma_y: sr * c * c + st * s * s - 2.0 * srt * s * c,
-        tau_xy: (sr - st) * s * c + srt * (c * c - s * s),
+/// The two arcs of the diametral test: α with sin 2α and cos 2α, so the field needs no other
+/// trigonometry (the stress map's module links no sine or cosine: half its bytes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arcs {
+    pub half_angle_rad: f64,
+    sin_2a: f64,
+    cos_2a: f64,
+}
+
+impl Arcs {
+    pub fn from_angle(half_angle_rad: f64) -> Arcs {
+        let (s, c) = half_angle_rad.sin_cos();
+        Arcs::from_sin_cos(s, c)
     }
+
+    /// The arcs from the contact half-width b: sin α = b/R ([`arc_half_angle_rad`]).
+    pub fn from_half_width(half_width_mm: f64, radius_mm: f64) -> Arcs {
+        let s = (half_width_mm / radius_mm).clamp(0.0, 1.0);
+        Arcs::from_sin_cos(s, (1.0 - s * s).sqrt())
+    }
+
+    fn from_sin_cos(s: f64, c: f64) -> Arcs {
+        Arcs {
+            half_angle_rad: s.atan2(c),
+            sin_2a: 2.0 * s * c,
+            cos_2a: c * c - s * s,
+        }
+    }
+
+    /// The field at (x, y) in units of R (inside the disc).
+    ///
+    /// Hondros' series, with θ from the load axis and ρ = r/R (derived from his Fourier expansion
+    /// of the boundary pressure, a_0 = −2pα/π, a_2m = −(2p/mπ)·sin 2mα, through Michell's
+    /// solution): σ_r = a_0 − (2p/π)[(1/ρ² − 1)·S₁ + T], σ_θ = a_0 + (2p/π)[(1/ρ² − 1)·S₁ − T],
+    /// τ_rθ = (2p/π)(1/ρ² − 1)·S₂, with S₁ = Σ ρ^2m sin 2mα cos 2mθ, S₂ = Σ ρ^2m sin 2mα sin 2mθ,
+    /// T = Σ ρ^2m sin 2mα cos 2mθ / m, each summed in closed form below.
+    pub fn stress(&self, x: f64, y: f64) -> DiscStress {
+        let r2 = x * x + y * y;
+        let rho2 = r2.min(1.0);
+        // sin θ = x/ρ, cos θ = y/ρ (θ = 0 at the centre); 2θ and 2α ± 2θ by their sums.
+        let (s, c) = if r2 > 0.0 {
+            let r = r2.sqrt();
+            (x / r, y / r)
+        } else {
+            (0.0, 1.0)
+        };
+        let (sin_2t, cos_2t) = (2.0 * s * c, c * c - s * s);
+        let (sa, ca) = (self.sin_2a, self.cos_2a);
+        // (sin β, cos β) for β = 2α + 2θ and 2α − 2θ.
+        let plus = (sa * cos_2t + ca * sin_2t, ca * cos_2t - sa * sin_2t);
+        let minus = (sa * cos_2t - ca * sin_2t, ca * cos_2t + sa * sin_2t);
+        // Σ_{m≥1} q^m sin mβ = q sin β / D, Σ q^m cos mβ = (q cos β − q²)/D, D = 1 − 2q cos β + q²,
+        // and Σ q^m sin mβ / m = atan2(q sin β, 1 − q cos β); the first two divided by q (S/ρ²
+        // stays finite at the centre).
+        let denom = |(_, cb): (f64, f64)| 1.0 - 2.0 * rho2 * cb + rho2 * rho2;
+        let sin_over_q = |b: (f64, f64)| b.0 / denom(b);
+        let cos_over_q = |b: (f64, f64)| (b.1 - rho2) / denom(b);
+        let arc = |(sb, cb): (f64, f64)| (rho2 * sb).atan2(1.0 - rho2 * cb);
+        let s1 = 0.5 * (sin_over_q(plus) + sin_over_q(minus)) * (1.0 - rho2);
+        let s2 = 0.5 * (cos_over_q(minus) - cos_over_q(plus)) * (1.0 - rho2);
+        let t = 0.5 * (arc(plus) + arc(minus));
+        let a0 = -2.0 * self.half_angle_rad / PI;
+        let k = 2.0 / PI;
+        let (sr, st, srt) = (a0 - k * (s1 + t), a0 + k * (s1 - t), k * s2);
+        // e_r = (sin θ, cos θ), e_θ = (cos θ, −sin θ).
+        DiscStress {
+            sigma_x: sr * s * s + st * c * c + 2.0 * srt * s * c,
+            sigma_y: sr * c * c + st * s * s - 2.0 * srt * s * c,
+            tau_xy: (sr - st) * s * c + srt * (c * c - s * s),
+        }
+    }
+}
+
+/// The disc's field at (x, y) in units of R (inside the disc), for arcs of half-angle α
+/// ([`Arcs::stress`]).
+pub fn disc_stress(x: f64, y: f64, half_angle_rad: f64) -> DiscStress {
+    Arcs::from_angle(half_angle_rad).stress(x, y)
 }
 
 /// The Hertz field at a point, in units of p0: σ_r, σ_θ (hoop), σ_z and τ_rz.

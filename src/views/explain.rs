@@ -24,7 +24,7 @@ pub struct ExplainValue {
 
 /// The spans: `data-x`, the output key whose value it says, a symbol before it (`F_y = …`),
 /// its unit.
-const VALUES: [(&str, &str, &str, Unit); 13] = [
+const VALUES: [(&str, &str, &str, Unit); 17] = [
     ("force", "force_n", "", Unit::N),
     ("omega", "displacement_mm", "", Unit::Mm),
     ("fy", "yield_force_n", "F_y = ", Unit::N),
@@ -38,6 +38,11 @@ const VALUES: [(&str, &str, &str, Unit); 13] = [
     ("sigma", "tensile_stress_mpa", "", Unit::Mpa),
     ("ts", "tablet_strength_mpa", "", Unit::Mpa),
     ("b", "contact_radius_mm", "", Unit::Mm),
+    // The stress map's figures (issue 34).
+    ("centre", "centre_tension_mpa", "σ_x(0) = ", Unit::Mpa),
+    ("p0", "peak_pressure_mpa", "p₀ = ", Unit::Mpa),
+    ("tau", "max_shear_mpa", "τ_max = ", Unit::Mpa),
+    ("tau-depth", "max_shear_depth_mm", "", Unit::Mm),
 ];
 
 /// The number of output `key` in `state`, unless `hide` hides it.
