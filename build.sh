@@ -25,6 +25,7 @@ CRATE=tablet_crushing_lab
 WASM_TARGET=wasm32-unknown-unknown
 PKG_DIR=www/pkg
 EXERCISE_PKG_DIR=www/pkg-exercise
+STRESS_PKG_DIR=www/pkg-stress
 VENDOR_DIR=www/vendor
 
 log() { printf '\033[1m[build.sh]\033[0m %s\n' "$*" >&2; }
@@ -174,6 +175,13 @@ build() {
   bindgen_opt "target/$WASM_TARGET/release/$CRATE.wasm" "$EXERCISE_PKG_DIR" "$CRATE"
   node_modules/.bin/esbuild "$EXERCISE_PKG_DIR/$CRATE.js" --minify --format=esm --log-level=warning \
     --outfile="$EXERCISE_PKG_DIR/$CRATE.min.js" && mv "$EXERCISE_PKG_DIR/$CRATE.min.js" "$EXERCISE_PKG_DIR/$CRATE.js"
+  # The stress map's module (issue 34): the fields alone, loaded when the map is switched on
+  # (www/stressfield.js); 15 KB of wasm, no allocator (src/web/stress.rs).
+  log "cargo build --release --target $WASM_TARGET --features stress"
+  cargo build --lib --release --target "$WASM_TARGET" --features stress
+  bindgen_opt "target/$WASM_TARGET/release/$CRATE.wasm" "$STRESS_PKG_DIR" "$CRATE"
+  node_modules/.bin/esbuild "$STRESS_PKG_DIR/$CRATE.js" --minify --format=esm --log-level=warning \
+    --outfile="$STRESS_PKG_DIR/$CRATE.min.js" && mv "$STRESS_PKG_DIR/$CRATE.min.js" "$STRESS_PKG_DIR/$CRATE.js"
   # Charting library from npm, served beside the shell. uPlot ships its ES module
   # unminified (41 KB gzipped; 23 KB minified): esbuild minifies it, its licence header kept as a
   # legal comment (/*!), which the shell's bundle keeps too.
@@ -235,6 +243,7 @@ test_all() {
   log "clippy (wasm32)"
   cargo clippy --lib --test web --target "$WASM_TARGET" -- -D warnings
   cargo clippy --lib --target "$WASM_TARGET" --features exercise -- -D warnings
+  cargo clippy --lib --target "$WASM_TARGET" --features stress -- -D warnings
   log "native core does not depend on web crates"
   local host leak
   host=$(rustc -vV | sed -n 's/^host: //p')

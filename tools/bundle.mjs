@@ -34,7 +34,8 @@ export async function bundle({ www = WWW, check = false } = {}) {
     splitting: true,
     entryNames: '[name].bundle',
     chunkNames: '[name]-[hash].bundle',
-    // The glue wasm-bindgen writes: a file of its own, found by the same relative path.
+    // The glue wasm-bindgen writes: a file of its own, found by the same relative path. (The
+    // stress map's is bundled into its chunk: www/stressfield.js names its wasm's URL.)
     external: ['./pkg/*'],
     // uPlot's MIT licence header goes with its code.
     legalComments: 'inline',

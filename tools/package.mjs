@@ -31,7 +31,7 @@ function files(dir, skip) {
 }
 
 /** What a package leaves out of the wasm folders: wasm-bindgen's TypeScript and package files. */
-const SKIP = rel => /^www\/pkg(-exercise)?\/(.*\.d\.ts|package\.json|\.gitignore|README.*)$/.test(rel);
+const SKIP = rel => /^www\/pkg(-exercise|-stress)?\/(.*\.d\.ts|package\.json|\.gitignore|README.*)$/.test(rel);
 
 const esc = s => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
@@ -195,7 +195,7 @@ async function mistakes(text) {
 
 /** What a package's pages load, derived, not listed (a zip of the whole www/ carried every
  * source module beside the bundles the page loads instead): the lab as index.html loads it (the
- * files it names, the shell's bundles, the wasm and its glue, the catalogues and explanation
+ * files it names, the shell's bundles, the wasm and its glue (and the stress map's), the catalogues and explanation
  * prose, the math font), and the player: its page's files, the modules www/exercise.js imports
  * (esbuild's metafile: its dynamic import of the SCORM adapter too), its wasm and catalogues. */
 export async function packageFiles(root = ROOT) {
@@ -213,6 +213,9 @@ export async function packageFiles(root = ROOT) {
     'index.html', ...named('index.html', ''),
     ...dir('www', f => /\.bundle\.(?:js|css)$/.test(f)),
     ...wasm('www/pkg'),
+    // The stress map's wasm (www/stressfield.js, whose chunk has its glue: the lab loads it when
+    // the map opens).
+    ...dir('www/pkg-stress', f => f.endsWith('.wasm')),
     ...dir('www/i18n', f => f.endsWith('.json')),
     'www/vendor/noto-sans-math.woff2',
     'www/exercise.html', ...named('www/exercise.html', 'www'),

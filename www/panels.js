@@ -8,7 +8,7 @@ import { shellNotice } from './i18n.js';
  * charts, `chart-<id>` one of them alone (the id of its plot's element in index.html), for a small
  * frame (issue 32: an 800 × 600 frame fits Play and one chart). */
 export const CHARTS = ['chart-displacement', 'chart-radius', 'chart-height'];
-export const PANELS = ['play', 'compare', 'export', 'explain', 'material', 'model', 'view', 'readouts', 'charts', ...CHARTS];
+export const PANELS = ['play', 'compare', 'export', 'explain', 'stress', 'material', 'model', 'view', 'readouts', 'charts', ...CHARTS];
 /** What embed mode shows without show= (explain only with explain=1). */
 export const DEFAULT_PANELS = ['material', 'model', 'view', 'readouts', 'charts'];
 

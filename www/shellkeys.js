@@ -16,6 +16,8 @@
 //   adv=1       the Advanced settings open
 //   lang=de     the page's language (www/i18n.js); kept in links only when the link or the
 //               language menu chose it
+//   stress=sx   the stress map open (www/teach/stress.js), with a component (sx, sy, shear, sz,
+//               sr, st) or 1 for the field's default
 //   keep=<query> a kept batch of the breaking-force test (www/teach/batch.js): the query of
 //               its parameters, which Rust's Lab.kept checks and recomputes
 
@@ -40,7 +42,7 @@ export function toggle(text) {
 const commaList = text => (text || '').split(',').map(s => s.trim()).filter(Boolean).slice(0, 64).map(s => s.slice(0, 40));
 
 /** The shell keys of a link's query: `{ embed, explain, contrast, pin, keep, origin, show, lock, hide,
- * lang, screen, adv }`; `screen` is the link's text or null;
+ * lang, screen, adv, stress }`; `screen` and `stress` are the link's text or null;
  * `contrast` is null when the link does not say (the system preference decides); `origin`,
  * `show`, `lock` and `hide` are lists, null when the link does not say; `lang` is the link's text or null. */
 export function parseShellKeys(search) {
@@ -55,6 +57,7 @@ export function parseShellKeys(search) {
     lang: q.get('lang'),
     screen: q.get('screen'),
     adv: toggle(q.get('adv')) === true,
+    stress: q.get('stress'),
     ...Object.fromEntries(AUTHOR_KEYS.map(k => [k, q.has(k) ? commaList(q.get(k)) : null])),
   };
 }

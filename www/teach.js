@@ -5,7 +5,7 @@
 // input → Rust params → state → views. Nothing from the URL or the state is inserted as HTML.
 
 import { $, setProp } from './dom.js';
-import { t, errorText } from './i18n.js';
+import { t, errorText, shellNotice } from './i18n.js';
 import { showNotices } from './notices.js';
 import { createContrast } from './teach/contrast.js';
 import { createPin } from './teach/pin.js';
@@ -15,6 +15,7 @@ import { flagReadouts, showEnergyLine, createSpeaker } from './teach/marks.js';
 import { embedPanels } from './panels.js';
 import { createDataTables } from './teach/datatables.js';
 import { attachKeys } from './teach/keys.js';
+import { readStressKey, COMPONENT_IDS } from './teach/stressmap.js';
 
 /** The explanation: its panel, opened by the link (explain=1) or the reader; its module and prose
  * (www/teach/explain.js) load with the first opening, not with the page (issue 20). Returns
@@ -51,6 +52,42 @@ function lazyExplain(app) {
   };
 }
 
+/** The stress map (issue 34): its panel in the view, off until opened or the link's stress=
+ * opens it; its module and wasm (www/teach/stress.js, www/pkg-stress) load with the first opening.
+ * The link keeps it open, with the component chosen (stress=sx). Returns { show(state), reset() }. */
+function lazyStress(app) {
+  const details = $('stress');
+  const body = $('stress-body');
+  const fromLink = readStressKey(app.keys.initial.stress);
+  if (fromLink.unknown !== null) {
+    app.addLinkNotices([shellNotice('stress', 'stress_unknown', { given: fromLink.unknown, components: COMPONENT_IDS.join(', ') })]);
+  }
+  let map = null;
+  let last = null;
+  let loading = null;
+  let component = fromLink.component;
+  const keep = () => app.keys.set('stress', details.open ? component ?? '1' : null);
+  const load = () => (loading ||= import('./teach/stress.js')
+    .then(m => m.createStress(app, body, { initial: component, onComponent: id => { component = id; keep(); } }))
+    .then(created => { map = created; if (last) map.show(last); }, error => {
+      loading = null;
+      body.textContent = t('ui.module_failed', { error: errorText(error) });
+    }));
+  details.addEventListener('toggle', () => {
+    keep();
+    if (details.open) load();
+  });
+  if (fromLink.on) { details.open = true; keep(); load(); }
+  return {
+    show(state) { last = state; if (details.open) map?.show(state); },
+    reset() {
+      component = fromLink.component;
+      details.open = fromLink.on;
+      keep();
+    },
+  };
+}
+
 /** The export buttons; the exporters (www/teach/export.js) load with the first click, not with
  * the page (issue 20: most visits export nothing). */
 function attachExports(app) {
@@ -76,7 +113,7 @@ function attachExports(app) {
 /** Reset: back to the link as opened (state, pin, contrast, explanation; the crush rewound). A
  * page opened from a link also offers its start page, the lab without the link's settings (not
  * in a frame, whose link is the course author's). */
-function attachReset(app, { play, batch, pin, contrast, explain }) {
+function attachReset(app, { play, batch, pin, contrast, explain, stress }) {
   const { initial } = app.keys;
   const start = $('start-page');
   start.href = location.pathname;
@@ -87,6 +124,7 @@ function attachReset(app, { play, batch, pin, contrast, explain }) {
     if (initial.pin) pin.pin(initial.pin); else pin.unpin(false);
     contrast.set(initial.contrast === true);
     explain.reset();
+    stress.reset();
     app.reset();
     app.screens?.reset();
     $('play-status').textContent = t('ui.reset_done');
@@ -136,12 +174,14 @@ export function initTeach(app) {
   const play = createPlay(app);
   const batch = lazyBatch(app);
   const explain = lazyExplain(app);
+  const stress = lazyStress(app);
   const dataTables = createDataTables(app.charts);
   const speak = createSpeaker();
   app.onShown((state, curves) => {
     flagReadouts(state);
     showEnergyLine(state);
     explain.show(state);
+    stress.show(state);
     dataTables(state, curves);
     play.syncMaxInput(state);
     batch.show(state);
@@ -149,7 +189,7 @@ export function initTeach(app) {
   });
   attachExports(app);
   attachKeys(app, play);
-  attachReset(app, { play, batch, pin, contrast, explain });
+  attachReset(app, { play, batch, pin, contrast, explain, stress });
   // The pin from the link.
   if (app.keys.initial.pin) pin.pin(app.keys.initial.pin);
   // A link that opens the explanation: the page is ready once its prose is there.

@@ -57,6 +57,12 @@ pub const SHELL_KEYS: &[ShellKey] = &[
         help: "the page's language (en, de, es, fr); without it the browser's preferred one",
     },
     ShellKey {
+        key: "stress",
+        help: "the stress map inside the tablet open, with its component: sx, sy, shear (the \
+               diametral test's disc), shear, sz, sr, st (a sphere's Hertz field), or 1 for the \
+               field's first",
+    },
+    ShellKey {
         key: KEEP_KEY,
         help: "a kept batch, shown beside the current one: the share-link query that makes it \
                (material, size, test, ts, m, seed, batch)",

@@ -8,19 +8,25 @@
 mod bench;
 #[cfg(feature = "exercise")]
 mod exercise;
-// The page's handle and what it draws with; the exercise player's build has neither.
-#[cfg(not(feature = "exercise"))]
+// The stress map's module alone (www/pkg-stress/): its build has nothing else.
+#[cfg(feature = "stress")]
+mod stress;
+// The page's handle and what it draws with; the exercise player's and the stress map's builds
+// have neither.
+#[cfg(not(any(feature = "exercise", feature = "stress")))]
 mod lab;
-#[cfg(not(feature = "exercise"))]
+#[cfg(not(any(feature = "exercise", feature = "stress")))]
 mod renderer;
-#[cfg(not(feature = "exercise"))]
+#[cfg(not(any(feature = "exercise", feature = "stress")))]
 mod scene_material;
 
-#[cfg(not(feature = "exercise"))]
+#[cfg(not(any(feature = "exercise", feature = "stress")))]
 pub use lab::Lab;
+#[cfg(not(feature = "stress"))]
 use wasm_bindgen::prelude::*;
 
 /// A value as JS sees it; a failure is an exception in JS, never a silent `null`.
+#[cfg(not(feature = "stress"))]
 fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
     value
         .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
@@ -29,12 +35,14 @@ fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
 
 /// A number as every reader sees it ([`crate::text::format_number`]): the page's one rule
 /// (www/format.js installs it when the core has loaded), with '.' as the mark.
+#[cfg(not(feature = "stress"))]
 #[wasm_bindgen(js_name = formatNumber)]
 pub fn format_number(value: f64, digits: u8, keep_zeros: bool) -> String {
     crate::text::format_number(value, digits, keep_zeros)
 }
 
 /// `decimals` digits after the mark ([`crate::text::format_fixed`]).
+#[cfg(not(feature = "stress"))]
 #[wasm_bindgen(js_name = formatFixed)]
 pub fn format_fixed(value: f64, decimals: u8) -> String {
     crate::text::format_fixed(value, decimals)

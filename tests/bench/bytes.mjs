@@ -111,8 +111,8 @@ export function documentFiles(html) {
 
 /** Every file a session of the page in `lang` can load, from the built tree under `root`: the
  * page and what it loads itself (its scripts, stylesheet, preloads, icon), the shell's bundles
- * (every chunk; the shell's English texts, www/i18n/en.js, only in English: another language
- * loads them only when its catalogue did not come, www/i18n.js), the wasm and its glue, the
+ * (every chunk; the shell's English texts, www/i18n/en.js and en-stress.js, only in English:
+ * another language loads them only when its catalogue did not come, www/i18n.js), the wasm and its glue, the
  * language's catalogue and explanation prose (English has none: its texts are in the wasm and
  * the chunks; the language menu reloads the page, so a session has one language) and the
  * explanation's math font. `gzip` is their total, the font included; `font` the font's share. */
@@ -121,8 +121,10 @@ export function sessionFiles(root, lang) {
   const size = f => { const b = readFileSync(join(root, f)); return { path: f, raw: b.length, gzip: gz(b) }; };
   const files = [...new Set(['index.html',
     ...documentFiles(readFileSync(join(root, 'index.html'), 'utf8')),
-    ...readdirSync(www).filter(f => /\.bundle\.(?:js|css)$/.test(f) && (lang === 'en' || !/^en-\w+\.bundle\.js$/.test(f))).map(f => `www/${f}`),
+    ...readdirSync(www).filter(f => /\.bundle\.(?:js|css)$/.test(f) && (lang === 'en' || !/^en-[\w-]+\.bundle\.js$/.test(f))).map(f => `www/${f}`),
     ...readdirSync(join(www, 'pkg')).map(f => `www/pkg/${f}`),
+    // The stress map's wasm (www/stressfield.js: its glue is in the map's chunk), loaded when the map opens.
+    ...readdirSync(join(www, 'pkg-stress')).filter(f => f.endsWith('.wasm')).map(f => `www/pkg-stress/${f}`),
     ...readdirSync(join(www, 'i18n')).filter(f => f === `${lang}.json` || f === `${lang}.explain.json`).map(f => `www/i18n/${f}`),
     'www/vendor/noto-sans-math.woff2',
   ])].filter(f => statSync(join(root, f)).isFile()).map(size).sort((a, b) => b.gzip - a.gzip);

@@ -2,7 +2,8 @@
 // (www/teach/stress.js, www/pkg-stress) loaded with its first opening. A flat round tablet in the
 // diametral test shows Hondros' disc (orange tension at the centre, purple compression under the
 // platens, full colour at the tablet's strength); a sphere loaded axially the Hertz field below a
-// contact (full colour at p0 of the slider's largest force, its largest shear 0.47–0.49 a deep);
+// contact (full colour at the micro-yield strength s_y, which p0 reaches at yield; its largest
+// shear 0.47–0.49 a deep);
 // other cases a note. The figures beside the map are the state's own outputs; the probe reads the
 // stresses at a point (keyboard and pointer); the link keeps stress=<component>; hide=ts leaves no
 // value in MPa; German reads German; axe-core finds nothing. The first two tests run in every
@@ -238,11 +239,11 @@ describe('the stress map in Chromium', () => {
     await page.focus('#stress-map');
     const [r0, z0] = await page.evaluate(FORMAT, [[0, Number(depth[1])], 2]);
     await page.waitForFunction(text => document.getElementById('stress-probe').textContent.startsWith(text), `At r = ${r0} a, depth z = ${z0} a:`);
-    // Full colour at p0 of the slider's largest force (half of it for the shear): the same MPa
-    // at any force, so the colours grow with the force.
+    // Full colour at the micro-yield strength s_y, which p0 reaches at the yield force (the
+    // shear at its share of it, τmax/p0): the same MPa at any force, so the colours grow with it.
     const scaleMpa = p => Number(p.full) * Number(p.perUnit);
-    const want = 0.5 * o.peak_pressure_mpa * Math.cbrt(o.force_max_n / s.params.F);
-    assert.ok(near(scaleMpa(panel), want, 1e-6), `full colour ${scaleMpa(panel)} MPa = p0 at F_max ${o.force_max_n} N / 2 = ${want}`);
+    const want = s.params.sy * o.max_shear_mpa / o.peak_pressure_mpa;
+    assert.ok(near(scaleMpa(panel), want, 1e-4), `full colour ${scaleMpa(panel)} MPa = s_y ${s.params.sy} MPa × τmax/p0 = ${want}`);
     assert.ok(near(Number(panel.perUnit), o.peak_pressure_mpa), `MPa per unit ${panel.perUnit} = p0 ${o.peak_pressure_mpa}`);
     await page.locator('#stress').screenshot({ path: join(ARTIFACTS, 'stress-hertz.png') });
     await page.evaluate(() => { window.tabletSim.setParams({ F: 1 }); });
@@ -325,7 +326,7 @@ describe('the stress map in Chromium', () => {
 
   test('no closed-form field: a biconvex tablet on its edge, a flat cylinder squeezed axially and the unloading branch say so, with no map', { timeout: 120000 }, async () => {
     const cases = [
-      ['?shape=biconvex&test=diametral', /No closed-form stress field exists for this shape/],
+      ['?shape=biconvex&test=diametral', /No closed-form field exists for this shape/],
       ['?shape=cylinder', /flat-faced cylinder squeezed axially is not a Hertz contact/],
       ['?shape=sphere&F=2&unload=3', /unloading branch/],
     ];
@@ -437,14 +438,15 @@ describe('the stress map in Chromium', () => {
   }
 
   test('lang=de: the panel reads German, with the decimal comma', { timeout: 120000 }, async () => {
-    const de = JSON.parse(readFileSync(join(ROOT, 'www/i18n/de.json'), 'utf8'));
+    // The map's own sentences come with the explanation's (de.explain.json); its title with the page's.
+    const de = { ...JSON.parse(readFileSync(join(ROOT, 'www/i18n/de.json'), 'utf8')), ...JSON.parse(readFileSync(join(ROOT, 'www/i18n/de.explain.json'), 'utf8')) };
     for (const [query, kind] of [[`${DISC}&F=20`, 'disc'], [HERTZ, 'hertz']]) {
       const { page, errors, context } = await openMap(`${query}&lang=de`, kind);
       assert.equal(await page.textContent('#stress > summary'), 'Spannung im Inneren der Tablette');
-      assert.equal(await page.textContent('#stress-what'), de[`ui.stress_what_${kind}`]);
-      assert.equal(await page.textContent('label[for="stress-component"]'), de['ui.stress_component']);
+      assert.equal(await page.textContent('#stress-what'), de[`stress.what_${kind}`]);
+      assert.equal(await page.textContent('label[for="stress-component"]'), de['stress.component']);
       const options = await page.$$eval('#stress-component option', os => os.map(o => [o.value, o.textContent]));
-      assert.deepEqual(options, options.map(([v]) => [v, de[`ui.stress_${kind}_${v}`]]));
+      assert.deepEqual(options, options.map(([v]) => [v, de[`stress.${kind}_${v}`]]));
       await page.focus('#stress-map');
       const panel = await page.evaluate(PANEL);
       assert.match(panel.legend, /^Skala: .* MPa \(/, panel.legend);

@@ -31,16 +31,16 @@ test('a document\'s own files: its scripts, stylesheets, preloads and icon, not 
 test('a session counts its own language\'s texts, and the shell\'s English only in English', () => {
   const root = mkdtempSync(join(tmpdir(), 'tcl-bytes-'));
   try {
-    for (const d of ['www/pkg', 'www/i18n', 'www/vendor']) mkdirSync(join(root, d), { recursive: true });
+    for (const d of ['www/pkg', 'www/pkg-stress', 'www/i18n', 'www/vendor']) mkdirSync(join(root, d), { recursive: true });
     const files = {
       'index.html': '<script src="www/boot.js"></script><link rel="stylesheet" href="www/page.bundle.css">',
       'www/boot.js': 'x', 'www/page.bundle.css': 'x', 'www/main.bundle.js': 'x', 'www/en-ABC123.bundle.js': 'x',
-      'www/pkg/lab.js': 'x', 'www/pkg/lab_bg.wasm': 'x', 'www/i18n/de.json': '{}', 'www/i18n/de.explain.json': '{}',
+      'www/pkg/lab.js': 'x', 'www/pkg/lab_bg.wasm': 'x', 'www/pkg-stress/lab.js': 'x', 'www/pkg-stress/lab_bg.wasm': 'x', 'www/i18n/de.json': '{}', 'www/i18n/de.explain.json': '{}',
       'www/i18n/fr.json': '{}', 'www/vendor/noto-sans-math.woff2': 'font', 'www/app.js': 'a source, not loaded',
     };
     for (const [f, t] of Object.entries(files)) writeFileSync(join(root, f), t);
     const paths = lang => sessionFiles(root, lang).files.map(f => f.path).sort();
-    const common = ['index.html', 'www/boot.js', 'www/main.bundle.js', 'www/page.bundle.css', 'www/pkg/lab.js', 'www/pkg/lab_bg.wasm', 'www/vendor/noto-sans-math.woff2'];
+    const common = ['index.html', 'www/boot.js', 'www/main.bundle.js', 'www/page.bundle.css', 'www/pkg/lab.js', 'www/pkg/lab_bg.wasm', 'www/pkg-stress/lab_bg.wasm', 'www/vendor/noto-sans-math.woff2'];
     assert.deepEqual(paths('en'), [...common, 'www/en-ABC123.bundle.js'].sort());
     assert.deepEqual(paths('de'), [...common, 'www/i18n/de.explain.json', 'www/i18n/de.json'].sort());
     const s = sessionFiles(root, 'de');

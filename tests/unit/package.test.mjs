@@ -182,8 +182,10 @@ test('the validator rejects an invalid manifest: an element out of order, a miss
 // The zip's size (issue 35's cost decision: ≤ 400 KB, with no second core in the player). Not met
 // (2026-12-25): the lab's wasm (239 KB compressed) and the player's (101 KB: the crate's core
 // without the page's Lab and renderer, src/web/lab.rs) are two modules. Held at today's size,
-// which fails on growth; the budget itself reported as a todo.
-const HELD_KB = { scorm12: 540, scorm2004: 575 };
+// which fails on growth; the budget itself reported as a todo. Moved once, by what issue 34's
+// stress map adds (its module, 7 KB compressed, its glue and its chunk: 540 → 552, 575 → 586):
+// the lab in a package opens the map as the page does.
+const HELD_KB = { scorm12: 552, scorm2004: 586 };
 let sizes = null;
 const packed = () => (sizes ??= (async () => {
   const dir = mkdtempSync(join(tmpdir(), 'tcl-package-size-'));

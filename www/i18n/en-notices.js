@@ -9,4 +9,5 @@ export const EN_NOTICES = {
   'notice.show_unknown': 'show: unknown panel "{name}" ignored (panels: {panels})',
   'notice.lang_unknown': 'lang = "{given}" is not a language of this page ({languages}); it is shown in English',
   'notice.lang_failed': 'The texts of {language} could not be loaded ({error}); the page is shown in English',
+  'notice.stress_unknown': "stress: unknown component \"{given}\"; the map opens with its first (components: {components})",
 };

@@ -107,4 +107,5 @@ export const EN = {
   'ui.batch_material_caption': '{material}: breaking force and tensile strength of {n} tablets',
   'ui.batch_chart_of': '{material}: the breaking force of each tablet, the line their mean.',
   'ui.batch_untested': 'not tested yet',
+  'ui.stress_title': "Stress inside the tablet",
 };

@@ -10,6 +10,12 @@ export const EXPLAIN_BODY = `
           <math display="block"><mi>F</mi><mo>=</mo><mfrac><msup><mi>E</mi><mo>*</mo></msup><mn>3</mn></mfrac><msqrt><mn>2</mn><msub><mi>r</mi><mi>s</mi></msub><msup><mi>ω</mi><mn>3</mn></msup></msqrt></math>
           <p data-i18n="explain.hertz.p2">Now <span data-x="force"></span>, <span data-x="omega"></span>: <span data-x="yield-share"></span> of the yield force.</p>
         </section>
+        <section data-topic="hertz">
+          <h3 data-i18n="explain.stress_hertz.title">Where a sphere starts to yield</h3>
+          <p data-i18n="explain.stress_hertz.p1">Below each contact the pressure spreads into the sphere. On the axis, at depth <i>z</i> below a contact of radius <i>a</i> and peak pressure <i>p</i><sub>0</sub> = 3<i>F</i>/(2π<i>a</i>²) (Johnson 1985, ch. 3):</p>
+          <math display="block"><msub><mi>σ</mi><mi>z</mi></msub><mo>=</mo><mo>−</mo><mfrac><msub><mi>p</mi><mn>0</mn></msub><mrow><mn>1</mn><mo>+</mo><msup><mi>z</mi><mn>2</mn></msup><mo>/</mo><msup><mi>a</mi><mn>2</mn></msup></mrow></mfrac></math>
+          <p data-i18n="explain.stress_hertz.p2">The radial stress fades faster with depth, so the shear, half their difference, peaks below the surface: here <span data-x="tau"></span> at <span data-x="tau-depth"></span> below each contact, with <span data-x="p0"></span> (about 0.31 <i>p</i><sub>0</sub> at 0.48 <i>a</i> for ν = 0.3). That is where yield starts, inside the sphere. "Stress inside the tablet", under the 3D view, maps the field.</p>
+        </section>
         <section data-topic="yield">
           <h3 data-i18n="explain.yield.title">The yield point</h3>
           <p data-i18n="explain.yield.p1">Plastic flow starts when the contact pressure reaches the micro-yield strength <i>s</i><sub>y</sub>. Eq. 5 turns it into the yield displacement ω′ (<span data-x="convention"></span>):</p>
@@ -51,6 +57,12 @@ export const EXPLAIN_BODY = `
           <p data-i18n="explain.tensile.p1">A bigger tablet of the same material needs a bigger force to break. Loaded across its diameter, a disc is in tension across the loaded plane, almost uniformly near its centre (Hondros); the tensile stress at the centre is proportional to the force per area <i>D</i><i>t</i> of the loaded section (Hondros; Fell &amp; Newton 1970, flat-faced tablets; the tensile strength of USP &lt;1217&gt;):</p>
           <math display="block"><msub><mi>σ</mi><mi>t</mi></msub><mo>=</mo><mfrac><mrow><mn>2</mn><mi>F</mi></mrow><mrow><mi>π</mi><mi>D</mi><mi>t</mi></mrow></mfrac><mo>,</mo><mspace width="1em"></mspace><msub><mi>F</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><mi>π</mi><mi>D</mi><mi>t</mi></mrow><mn>2</mn></mfrac><msub><mi>σ</mi><mi>ts</mi></msub></math>
           <p data-i18n="explain.tensile.p2">The tablet breaks when σ<sub>t</sub> reaches the material's tensile strength σ<sub>ts</sub>; so the tensile strength is a property of the powder and its compaction, comparable between tablets of different sizes, while the breaking force is not. Now σ<sub>t</sub> = <span data-x="sigma"></span> of σ<sub>ts</sub> = <span data-x="ts"></span>. Fell &amp; Newton assume a brittle, linear-elastic tablet that fails from its centre; a load spread over a wide contact lowers the stress at the centre (Hondros 1959), and a contact that flattens plastically moves the peak stress away from it (Procopio, Zavaliangos &amp; Cunningham 2003): either makes the value doubtful.</p>
+        </section>
+        <section data-topic="tensile">
+          <h3 data-i18n="explain.stress_disc.title">Why it splits along the loaded diameter</h3>
+          <p data-i18n="explain.stress_disc.p1">The platens press the tablet together, yet across the loaded diameter it is pulled apart. Hondros (1959) solved the disc loaded by a pressure over two arcs of half-angle α; the lab takes α from the contact half-width, sin α = <i>b</i>/<i>R</i>, and the tension at the centre is</p>
+          <math display="block"><msub><mi>σ</mi><mi>x</mi></msub><mo>(</mo><mn>0</mn><mo>)</mo><mo>=</mo><mfrac><mi>F</mi><mrow><mi>π</mi><mi>R</mi><mi>t</mi></mrow></mfrac><mfrac><mrow><mi>sin</mi><mn>2</mn><mi>α</mi><mo>−</mo><mi>α</mi></mrow><mrow><mi>sin</mi><mi>α</mi></mrow></mfrac><mo>→</mo><mfrac><mrow><mn>2</mn><mi>F</mi></mrow><mrow><mi>π</mi><mi>D</mi><mi>t</mi></mrow></mfrac><mspace width="0.5em"></mspace><mtext>(α → 0)</mtext></math>
+          <p data-i18n="explain.stress_disc.p2">For this flat round tablet <span data-x="centre"></span>, beside Fell &amp; Newton's <span data-x="sigma"></span>: the tension is nearly even along the loaded diameter and the material is far weaker in tension than in compression, so the crack starts near the centre and runs along that diameter. "Stress inside the tablet", under the 3D view, maps the field.</p>
         </section>
         <section data-topic="pitt">
           <h3 data-i18n="explain.pitt.title">Biconvex tablets (Pitt et al. 1988)</h3>
