@@ -118,13 +118,13 @@ function inlineSafe(code, element) {
  * transport's compression cannot see through base64), base64 of gzipped bytes to 1.0 ×; the
  * browser's DecompressionStream (all three engines) restores them. Zopfli writes the same gzip
  * format 5 % smaller than zlib's level 9 (229 → 217 KB for the wasm), once, at build time. */
-async function wasmBoot(bytes) {
+async function wasmBoot(bytes, name = '__tabletSimWasm') {
   const b64 = Buffer.from(await gzipAsync(bytes, { numiterations: 15 })).toString('base64');
   return `
-  // The simulation's wasm, gzipped and inlined as base64 by tools/dist.mjs (this file is
+  // A wasm module of the page, gzipped and inlined as base64 by tools/dist.mjs (this file is
   // self-contained): decompressed and compiled from its bytes, no fetch; the inline module hands
   // the compiled module to wasm-bindgen's init. A failed compile rejects there, so the page says why.
-  window.__tabletSimWasm = (() => {
+  window.${name} = (() => {
     if (typeof WebAssembly !== 'object' || typeof DecompressionStream !== 'function') return null;
     const b64 = "${b64}";
     let bytes;
@@ -228,7 +228,11 @@ export async function writeDist({ root = ROOT, out = join(ROOT, 'dist'), quiet =
           // The script that compiles the wasm early: in the single file, the module's bytes.
           needed.add(rel(wasm));
           if (!existsSync(join(root, wasm))) { problems.push(`index.html: ${wasm} is missing (run ./build.sh first)`); continue; }
-          replacements.push([t.match, `<script>${await wasmBoot(readFileSync(join(root, wasm)))}</script>`]);
+          // The stress map's module too (www/stressfield.js takes it from the page where it is
+          // there): 5 KB, which a file opened from disk could not fetch.
+          const stress = 'www/pkg-stress/tablet_crushing_lab_bg.wasm';
+          const stressBoot = existsSync(join(root, stress)) ? await wasmBoot(readFileSync(join(root, stress)), '__tabletSimStressWasm') : '';
+          replacements.push([t.match, `<script>${await wasmBoot(readFileSync(join(root, wasm)))}${stressBoot}</script>`]);
           wasmFound = true;
           continue;
         }

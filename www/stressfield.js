@@ -13,7 +13,9 @@ let ready = null;
  * rMax, zMax), discAt, hertzAt, hertzMaxShear, hertzMaxShearDepth, hertzPressureAt, arcHalfAngle }`;
  * a grid is a Float32Array of its cells' values (4 a cell for the disc, 5 for Hertz). */
 export function loadField() {
-  return (ready ||= init({ module_or_path: WASM }).then(wasm => {
+  // The single file (tools/dist.mjs) has the module compiled from its own bytes.
+  const compiled = typeof window === 'object' ? window.__tabletSimStressWasm : null;
+  return (ready ||= Promise.resolve(compiled).then(m => init({ module_or_path: m ?? WASM })).then(wasm => {
     const read = (ptr, n) => new Float32Array(wasm.memory.buffer, ptr, n).slice();
     const side = n => Math.max(2, Math.min(256, Math.round(n)));
     return {
