@@ -30,7 +30,9 @@ fn exact_capsule(l: f64, r: f64, t: f64, w: f64) -> f64 {
         return stadium * t;
     }
     let (d, big_r) = cup(r, t, w);
-    let segment = big_r * big_r * (r / big_r).asin() - r * (big_r - d);
+    // The circular segment of height d (more than a semicircle once d > R): its half-angle is
+    // acos((R − d)/R), which asin(r/R) equals only while d ≤ R.
+    let segment = big_r * big_r * ((big_r - d) / big_r).acos() - r * (big_r - d);
     let cap = PI * d * d * (3.0 * big_r - d) / 3.0;
     stadium * w + 2.0 * (segment * (l - 2.0 * r) + cap)
 }
@@ -55,13 +57,15 @@ fn grid(res: usize) -> SolidGrid {
     }
 }
 
-const CASES: [(f64, f64, f64, f64); 5] = [
-    // (L, r, t, W): the issue's capsule, a flat-faced one, a thin band, deep cups, L/D = 1.7.
+const CASES: [(f64, f64, f64, f64); 6] = [
+    // (L, r, t, W): the issue's capsule, a flat-faced one, a thin band, deep cups, L/D = 1.7, and
+    // a cup deeper than the half-width (d = 4.5 > r: issue 34's audit).
     (16.0, 4.0, 5.0, 3.0),
     (16.0, 4.0, 5.0, 5.0),
     (19.0, 4.5, 6.0, 2.0),
     (14.0, 3.5, 6.5, 2.5),
     (13.6, 4.0, 4.0, 3.0),
+    (16.0, 4.0, 10.0, 1.0),
 ];
 
 #[test]
@@ -140,4 +144,45 @@ fn the_outline_of_the_band_is_the_stadium_and_the_ellipse() {
         eprintln!("{outline:?}: band mid-plane off the outline by {worst:.2e} mm");
         assert!(worst < 5e-3 * r, "{outline:?}: {worst}");
     }
+}
+
+#[test]
+fn a_capsule_whose_cup_is_deeper_than_its_half_width_has_its_whole_segment() {
+    use tablet_crushing_lab::shape::capsule_volume_mm3;
+    // r 4, L 16, h 10, band 1: d = 4.5 > r (issue 34's audit found −6.75 % with asin(r/R)).
+    let (l, r, h, w) = (16.0_f64, 4.0_f64, 10.0_f64, 1.0_f64);
+    let d = 0.5 * (h - w);
+    let cup = (r * r + d * d) / (2.0 * d);
+    // The dome's cross-section along the sides, integrated in height: the chord of the cup's
+    // circle at each z above the band's plane (its centre at z = d − R), by Simpson's rule.
+    let n = 20_000;
+    let chord = |z: f64| 2.0 * (cup * cup - (z - (d - cup)).powi(2)).max(0.0).sqrt();
+    let dz = d / n as f64;
+    let section: f64 = (0..=n)
+        .map(|i| {
+            let k = if i == 0 || i == n {
+                1.0
+            } else if i % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            k * chord(i as f64 * dz)
+        })
+        .sum::<f64>()
+        * dz
+        / 3.0;
+    let cap = std::f64::consts::PI * d * d * (3.0 * cup - d) / 3.0;
+    let band = w * (std::f64::consts::PI * r * r + 2.0 * r * (l - 2.0 * r));
+    let want = band + 2.0 * (section * (l - 2.0 * r) + cap);
+    let got = capsule_volume_mm3(l, r, h, w);
+    assert!((got / want - 1.0).abs() < 1e-6, "{got} mm³ against {want}");
+    // A shallow cup (d ≤ R) is unchanged: the segment there is the same either way.
+    let (h2, d2) = (5.0_f64, 2.0_f64);
+    let cup2 = (r * r + d2 * d2) / (2.0 * d2);
+    let asin_form = w * (std::f64::consts::PI * r * r + 2.0 * r * (l - 2.0 * r))
+        + 2.0
+            * ((cup2 * cup2 * (r / cup2).asin() - r * (cup2 - d2)) * (l - 2.0 * r)
+                + std::f64::consts::PI * d2 * d2 * (3.0 * cup2 - d2) / 3.0);
+    assert!((capsule_volume_mm3(l, r, h2, w) / asin_form - 1.0).abs() < 1e-12);
 }

@@ -76,8 +76,10 @@ pub struct ElongatedShapeInput {
 }
 
 /// Exact volume of a capsule tablet (mm³): the band W·(πr² + 2r(L − 2r)) plus two domes, each
-/// the circular segment of the cup (R² asin(r/R) − r(R − d)) swept along the sides (L − 2r) and
-/// the two quarter-spherical ends, which make one cap πd²(3R − d)/3.
+/// the circular segment of the cup (R² acos((R − d)/R) − r(R − d): acos, not asin(r/R), which
+/// is the same only while d ≤ R, and cut a cup deeper than its half-width short, −6.75 % at
+/// r 4, L 16, h 10, band 1: issue 34's audit) swept along the sides (L − 2r) and the two
+/// quarter-spherical ends, which make one cap πd²(3R − d)/3.
 pub fn capsule_volume_mm3(length_mm: f64, radius_mm: f64, thickness_mm: f64, band_mm: f64) -> f64 {
     let (r, sides) = (radius_mm, length_mm - 2.0 * radius_mm);
     let band = band_mm * (PI * r * r + 2.0 * r * sides);
@@ -86,7 +88,7 @@ pub fn capsule_volume_mm3(length_mm: f64, radius_mm: f64, thickness_mm: f64, ban
         return band;
     }
     let cup = super::cup_radius_mm(r, d);
-    let segment = cup * cup * (r / cup).asin() - r * (cup - d);
+    let segment = cup * cup * ((cup - d) / cup).clamp(-1.0, 1.0).acos() - r * (cup - d);
     band + 2.0 * (segment * sides + PI * d * d * (3.0 * cup - d) / 3.0)
 }
 
