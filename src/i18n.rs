@@ -270,7 +270,8 @@ pub const UI_TEXTS: &[(&str, &str)] = &[
     (
         "ui.model_diametral_elongated",
         "Diametral test across the short axis: tensile stress 2/3 of the round tablet's \
-         (Pitt & Heasley 2013, L/D ≥ 1.7); no law for the approach and the contact width. \
+         (Pitt & Heasley 2013 for convex faces, L/D ≥ 1.7; flat faces: the lab's assumption); \
+         no law for the approach and the contact width. \
          Elongated tablets are tested this way only: no exact or published law covers their \
          axial contact.",
     ),

@@ -82,8 +82,12 @@ pub const PITT_THICKNESS_RANGE: (f64, f64) = (0.12, 0.44);
 /// its limit, 2/3 of the round tablet's: their formula holds from here on. For 1 < L/D < 1.7
 /// no published form is known to us, so the lab offers elongated tablets from L/D = 1.7.
 pub const ELONGATED_MIN_ASPECT: f64 = 1.7;
-/// Pitt & Heasley (2013): the limiting peak tensile stress of an elongated tablet is about 2/3
-/// of the round tablet's of the same width D.
+/// Pitt & Heasley (2013): the limiting peak tensile stress of a convex-faced elongated tablet is
+/// about 2/3 of the round tablet's of the same width D. A flat-faced one takes the same 2/3 of
+/// Fell & Newton by the lab's own assumption: their formula is for convex faces, and an
+/// independent 2-D elasticity estimate gives 0.78–0.88 of Fell & Newton for a narrow contact
+/// (issue 34's audit); USP <1217> remarks that capsule-shaped tablets may best be broken in a
+/// three-point flexure test.
 pub const ELONGATED_STRESS_FACTOR: f64 = 2.0 / 3.0;
 
 /// How the platens load a round tablet.
@@ -160,7 +164,8 @@ impl Tablet {
     }
 
     /// σ_t per newton of force (1/mm²): Fell–Newton 2/(πDt), or Pitt 10/(πD² k); for an
-    /// elongated tablet 2/3 of either (Pitt & Heasley 2013). `None` when Pitt's bracket is ≤ 0
+    /// elongated tablet 2/3 of either (Pitt & Heasley 2013 for convex faces; for flat ones the
+    /// lab's assumption, [`ELONGATED_STRESS_FACTOR`]). `None` when Pitt's bracket is ≤ 0
     /// (a band so thin the fit has no meaning).
     pub fn tensile_stress_per_n(&self) -> Option<f64> {
         let d = self.diameter_mm;
@@ -171,7 +176,8 @@ impl Tablet {
             None => 2.0 / (PI * d * self.thickness_mm),
         };
         // Pitt & Heasley (2013), Powder Technol. 238, 169, for L/D ≥ 1.7 (module doc):
-        // σ_t = (2/3)·10F/(πD²)·(2.84 t/D − 0.126 t/W + 3.15 W/D + 0.01)⁻¹, D the short axis.
+        // σ_t = (2/3)·10F/(πD²)·(2.84 t/D − 0.126 t/W + 3.15 W/D + 0.01)⁻¹, D the short axis;
+        // flat-faced, 2/3 of Fell–Newton: the lab's assumption (ELONGATED_STRESS_FACTOR).
         Some(match self.length_mm {
             Some(_) => ELONGATED_STRESS_FACTOR * round,
             None => round,
@@ -188,7 +194,7 @@ impl Tablet {
         self.tensile_stress_per_n().map(|k| strength_mpa / k)
     }
 
-    /// Hertz line-contact half-width b = √(4FR/(πtE*)), R = D/2 (Johnson 1985, §4.3)
+    /// Hertz line-contact half-width b = √(4FR/(πtE*)), R = D/2 (Johnson 1985, ch. 4)
     /// (mm).
     pub fn contact_half_width_mm(&self, effective_modulus_mpa: f64, force_n: f64) -> f64 {
         let r = 0.5 * self.diameter_mm;
@@ -217,7 +223,7 @@ impl Tablet {
     }
 
     /// Whether the line contact flattens plastically: elastic Hertz is the contact's law only
-    /// while its peak pressure p_0 (Johnson §4.3) stays below the micro-yield strength s_y;
+    /// while its peak pressure p_0 (Johnson 1985, ch. 4) stays below the micro-yield strength s_y;
     /// past it the contact flows, which moves the peak tensile stress off the centre (Procopio,
     /// Zavaliangos & Cunningham 2003). The one
     /// rule of the contact's regime and of its warning.

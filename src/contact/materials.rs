@@ -84,7 +84,7 @@ impl Shape {
 
     /// Whether a law exact or published for its contact loads the shape along its axis: the
     /// sphere and round tablets (Eq. 1, the sphere laws on a crown). An elongated tablet's
-    /// domed face meets a platen in an elliptical contact (Hertz, Johnson 1985 §4.2), which the
+    /// domed face meets a platen in an elliptical contact (Hertz; Johnson 1985, ch. 4), which the
     /// lab does not build, and its flat face in a non-circular flat contact with no closed
     /// form: it is offered the diametral test only. The one home of that rule.
     pub fn has_axial_law(self) -> bool {

@@ -67,10 +67,12 @@ impl ValidityWarning {
                  flat stays on the dome."
             }
             ValidityWarning::ElongatedNoContactLaw => {
-                "The tensile stress of this elongated tablet is Pitt & Heasley's (2013): 2/3 of \
-                 the round tablet's of the same width, from finite-element analysis, for \
-                 L/D ≥ 1.7. No published law gives the platens' approach or the contact width \
-                 across its short axis, so neither is shown, nor are their charts."
+                "The tensile stress of this elongated tablet is 2/3 of the round tablet's of the same \
+                 width, for L/D ≥ 1.7: Pitt & Heasley's (2013) finite-element result for convex faces; \
+                 for flat faces the lab's own assumption (a 2-D elasticity estimate gives 0.78–0.88 of \
+                 Fell & Newton). USP <1217> notes that capsule-shaped tablets may best be broken in a \
+                 three-point flexure test. No published law gives the platens' approach or the contact \
+                 width across its short axis, so neither is shown, nor are their charts."
             }
         }
     }
@@ -108,7 +110,9 @@ impl ValidityWarning {
             ValidityWarning::PaperYieldJump => "⚠ √2 jump at yield (Eq. 5 as printed)",
             ValidityWarning::CrownAsSphere { .. } => "ℹ crown loaded as a sphere of R_cup",
             ValidityWarning::PittOutsideFit { .. } => "⚠ outside Pitt's fitted range",
-            ValidityWarning::ElongatedNoContactLaw => "ℹ Pitt & Heasley (2013), L/D ≥ 1.7",
+            ValidityWarning::ElongatedNoContactLaw => {
+                "ℹ 2/3 of a round tablet (Pitt & Heasley 2013; flat: assumed)"
+            }
             _ => "⚠ outside validity",
         }
     }
