@@ -355,6 +355,9 @@ describe('the stress map in Chromium', () => {
     // Closed, the panel leaves the link.
     await page.click('#stress > summary');
     await page.waitForFunction(() => !document.getElementById('stress').open);
+    // The details' toggle event comes a task after `open` changes; then the address follows.
+    await page.waitForFunction(() => !new URLSearchParams(location.search).has('stress'), null, { timeout: 5000 })
+      .catch(() => {});
     assert.equal(new URL(await href(page)).searchParams.get('stress'), null, 'closed: no stress= in the address');
     assert.deepEqual(errors, []);
     await context.close();
