@@ -3,35 +3,13 @@
 //! against πDt·σ/2, Pitt's biconvex formula against the flat-faced one as the domes vanish, and
 //! the seeded Weibull batch against its own definition and its distribution's moments.
 
+mod common;
+
+use common::gauss_legendre;
 use std::f64::consts::PI;
 use tablet_crushing_lab::contact::{
     strengths_mpa, tablet_strength_mpa, Batch, Tablet, ValidityWarning,
 };
-
-/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n).
-fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-15 {
-                    break;
-                }
-            }
-            (x, 2.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
-}
 
 /// The stress (σ_xx, σ_yy) at (0, y) of a disk of radius R under Hertz pressure of total P (per
 /// unit thickness) on the two arcs of half-width a at (0, ±R): each pressure element is a force

@@ -13,6 +13,9 @@
 //! Units: lengths in R (disc) or a (Hertz), stresses in p (disc) or p0 (Hertz), tension positive.
 
 use proptest::prelude::*;
+mod common;
+
+use common::gauss_legendre;
 use std::f64::consts::PI;
 use tablet_crushing_lab::contact::stress::{
     arc_half_angle_rad, arc_pressure_mpa, disc_centre_tension_mpa, disc_stress, hertz_max_shear,
@@ -105,31 +108,6 @@ fn interior_points() -> Vec<(f64, f64)> {
         }
     }
     points
-}
-
-/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n).
-fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-15 {
-                    break;
-                }
-            }
-            (x, 2.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
 }
 
 /// ∫_a^b f by composite Gauss–Legendre (`panels` panels of 20 nodes).

@@ -6,6 +6,7 @@
 
 use glam::{DVec3, Vec3};
 use std::collections::HashMap;
+use std::f64::consts::PI;
 use tablet_crushing_lab::contact::{Series, SphereLaw, SphereUnloading};
 use tablet_crushing_lab::mesh::TriangleMesh;
 use tablet_crushing_lab::pde::{
@@ -247,4 +248,29 @@ pub fn sectional_volume_mm3(shape: &TabletShape, nu: usize, nv: usize) -> f64 {
     };
     let v = (4.0 * midpoint(2 * nu) - midpoint(nu)) / 3.0;
     v * if shape.mirrored { 2.0 } else { 1.0 }
+}
+
+/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n).
+pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            let mut dp = 0.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 2..=n {
+                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
+                    p0 = p1;
+                    p1 = p2;
+                }
+                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+                let dx = p1 / dp;
+                x -= dx;
+                if dx.abs() < 1e-15 {
+                    break;
+                }
+            }
+            (x, 2.0 / ((1.0 - x * x) * dp * dp))
+        })
+        .collect()
 }
