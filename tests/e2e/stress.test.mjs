@@ -123,8 +123,13 @@ for (const engine of engines()) {
       const page = await openP(`${DISC}&F=20`);
       assert.equal((await page.evaluate(PANEL)).open, false, 'the panel starts closed');
       assert.equal(await page.evaluate(() => document.getElementById('stress-body').childElementCount), 0, 'nothing loaded before it opens');
+      // Its code, wasm and texts load when it opens, not with the page (issue 34).
+      const loaded = () => page.evaluate(() => performance.getEntriesByType('resource').map(e => new URL(e.name).pathname)
+        .filter(p => /\/pkg-stress\/|\/stress-[\w]+\.bundle\.js$|\.explain\.json$/.test(p)));
+      assert.deepEqual(await loaded(), [], 'the map loads nothing before it opens');
       await page.evaluate(() => document.querySelector('#stress > summary').click());
       await page.waitForFunction(FIELD_IS, 'disc', 30000);
+      assert.ok((await loaded()).some(p => p.endsWith('_bg.wasm')), `opened, the map has loaded its module: ${await loaded()}`);
       const panel = await page.evaluate(PANEL);
       assert.equal(panel.component, 'sx');
       assert.equal(panel.select, 'sx');
