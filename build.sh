@@ -176,7 +176,7 @@ build() {
   node_modules/.bin/esbuild "$EXERCISE_PKG_DIR/$CRATE.js" --minify --format=esm --log-level=warning \
     --outfile="$EXERCISE_PKG_DIR/$CRATE.min.js" && mv "$EXERCISE_PKG_DIR/$CRATE.min.js" "$EXERCISE_PKG_DIR/$CRATE.js"
   # The stress map's module (issue 34): the fields alone, loaded when the map is switched on
-  # (www/stressfield.js); 15 KB of wasm, no allocator (src/web/stress.rs).
+  # (www/stressfield.js); 5 KB of wasm, no allocator, no sine or cosine (src/web/stress.rs).
   log "cargo build --release --target $WASM_TARGET --features stress"
   cargo build --lib --release --target "$WASM_TARGET" --features stress
   bindgen_opt "target/$WASM_TARGET/release/$CRATE.wasm" "$STRESS_PKG_DIR" "$CRATE"

@@ -10,7 +10,7 @@ const WASM = new URL('./pkg-stress/tablet_crushing_lab_bg.wasm', import.meta.url
 let ready = null;
 
 /** The fields' functions once the module is there: `{ discGrid(b, R, n), hertzGrid(ν, cols, rows,
- * rMax, zMax), discAt, hertzAt, hertzMaxShear, hertzMaxShearDepth, hertzPressureAt, arcHalfAngle }`;
+ * rMax, zMax), discAt, hertzAt, hertzMaxShear, hertzMaxShearDepth, arcHalfAngle }`;
  * a grid is a Float32Array of its cells' values (4 a cell for the disc, 5 for Hertz). */
 export function loadField() {
   // The single file (tools/dist.mjs) has the module compiled from its own bytes.
