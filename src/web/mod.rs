@@ -47,3 +47,7 @@ pub fn format_number(value: f64, digits: u8, keep_zeros: bool) -> String {
 pub fn format_fixed(value: f64, decimals: u8) -> String {
     crate::text::format_fixed(value, decimals)
 }
+
+// Talc, not Rust's default dlmalloc: the same GlobalAlloc, 5 KB less of the page's wasm.
+#[global_allocator]
+static ALLOCATOR: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();
