@@ -146,7 +146,9 @@ bindgen_opt() {
     log "wasm-opt -Oz ($("$opt" --version))"
     # Exactly the features Rust's wasm32 target emits (not --all-features: that lets it use
     # proposals browsers do not ship). A failing wasm-opt is not fatal: the unoptimised module works, only larger.
-    "$opt" -Oz --strip-debug --strip-producers \
+    # --converge repeats the passes while they still shrink the module (−0.5 KB gzipped on the
+    # page's, about 15 s more).
+    "$opt" -Oz --converge --strip-debug --strip-producers \
       --enable-bulk-memory --enable-reference-types --enable-nontrapping-float-to-int \
       --enable-sign-ext --enable-mutable-globals --enable-multivalue \
       "$out/${name}_bg.wasm" -o "$out/${name}_bg.opt.wasm" &&
