@@ -416,8 +416,8 @@ pub fn kept_batch_to_csv(text: &str, style: CsvStyle, hide: &Hide) -> Option<Str
 }
 
 /// The batch of the breaking-force test as CSV: the share-link query, the format, the material and the
-/// summary (mean, minimum and maximum breaking force, tensile strength mean and SD) as `#`
-/// lines, then a row per tablet.
+/// summary (mean, minimum, maximum, SD and RSD of the breaking force, tensile strength mean and
+/// SD), the specification and its verdict as `#` lines, then a row per tablet.
 pub fn batch_to_csv_styled(params: &Params, batch: &Batch, style: CsvStyle) -> String {
     batch_to_csv_hiding(params, batch, style, &NOTHING_HIDDEN)
 }
@@ -462,21 +462,54 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
         &mut s,
         &["# tablets".into(), batch.forces_n.len().to_string()],
     );
+    // The specification (issue 33): its values where set, and the verdict by its rule (every
+    // tablet within the limits), unless the link hides it.
+    let spec = params.specification();
+    let verdict = batch
+        .verdict(&spec)
+        .filter(|_| !hide.output("batch_within"));
     for (output, key, value, unit) in [
-        (FORCE, "mean_breaking_force", batch.mean_n, "N"),
-        (FORCE, "min_breaking_force", batch.min_n, "N"),
-        (FORCE, "max_breaking_force", batch.max_n, "N"),
+        (
+            "batch_mean_n",
+            "mean_breaking_force",
+            Some(batch.mean_n),
+            "N",
+        ),
+        (FORCE, "min_breaking_force", Some(batch.min_n), "N"),
+        (FORCE, "max_breaking_force", Some(batch.max_n), "N"),
         (
             STRENGTH,
             "tensile_strength_mean",
-            batch.tensile_mean_mpa,
+            Some(batch.tensile_mean_mpa),
             "MPa",
         ),
-        (STRENGTH, "tensile_strength_sd", batch.tensile_sd_mpa, "MPa"),
+        (
+            STRENGTH,
+            "tensile_strength_sd",
+            Some(batch.tensile_sd_mpa),
+            "MPa",
+        ),
+        // The force's SD and RSD hide with the forces too (hide.rs DERIVED).
+        ("batch_sd_n", "sd_breaking_force", Some(batch.sd_n), "N"),
+        (
+            "batch_rsd_pct",
+            "rsd_breaking_force",
+            Some(batch.rsd_pct),
+            "%",
+        ),
+        (key::NOM, "nominal_breaking_force", spec.nominal_n, "N"),
+        (key::LO, "lower_limit", spec.lower_n, "N"),
+        (key::HI, "upper_limit", spec.upper_n, "N"),
+        (
+            "batch_within",
+            "tablets_within_limits",
+            verdict.map(|v| v.within as f64),
+            "",
+        ),
     ] {
-        if hide.output(output) {
+        let Some(value) = value.filter(|_| !hide.output(output) && !hide.param(output)) else {
             continue;
-        }
+        };
         st.line(
             &mut s,
             &[
@@ -487,17 +520,39 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
             ],
         );
     }
-    // The rows' columns: the tablet, its breaking force, its tensile strength.
-    let keep = [true, !hide.output(FORCE), !hide.output(STRENGTH)];
+    if let Some(v) = verdict {
+        let meets = crate::report::VERDICT_LABELS[usize::from(v.meets())];
+        st.line(&mut s, &["# verdict".into(), meets.into()]);
+    }
+    // The rows' columns: the tablet, its breaking force, its tensile strength, and against a
+    // specification its standing (below, within, above).
+    let keep = [
+        true,
+        !hide.output(FORCE),
+        !hide.output(STRENGTH),
+        verdict.is_some(),
+    ];
     st.line_kept(
         &mut s,
-        &["tablet", "breaking_force_N", "tensile_strength_MPa"].map(String::from),
+        &[
+            "tablet",
+            "breaking_force_N",
+            "tensile_strength_MPa",
+            "standing",
+        ]
+        .map(String::from),
         &keep,
     );
+    let standings = batch.standings(&spec);
     for (i, (f, t)) in batch.forces_n.iter().zip(&batch.tensile_mpa).enumerate() {
         st.line_kept(
             &mut s,
-            &[(i + 1).to_string(), st.number(*f), st.number(*t)],
+            &[
+                (i + 1).to_string(),
+                st.number(*f),
+                st.number(*t),
+                standings[i].id().to_string(),
+            ],
             &keep,
         );
     }

@@ -354,6 +354,9 @@ pub fn english() -> Vec<(String, &'static str)> {
     for b in crate::report::BROKEN_LABELS {
         add(output_text("broken", b), b);
     }
+    for v in crate::report::VERDICT_LABELS {
+        add(output_text("batch_meets", v), v);
+    }
     for m in SphereModel::ALL {
         add(output_text("law", m.id()), crate::report::law_label(m));
     }

@@ -6,7 +6,7 @@
 //! when it may keep the ones it has (the page does, while a force is dragged).
 
 use crate::contact::stress::StressFigures;
-use crate::contact::{Batch, ContactError, CylinderLaw, LoadTest, SphereModel};
+use crate::contact::{Batch, ContactError, CylinderLaw, LoadTest, Specification, SphereModel};
 use crate::contact::{Regime, Series, Shape, SphereUnloading, ValidityWarning, YieldConvention};
 use crate::mesh::TriangleMesh;
 use crate::params::{force_limit_n, force_max_n, Effect, Params};
@@ -84,6 +84,8 @@ pub struct State {
     pub stress: StressFigures,
     /// The batch's breaking forces and summary, when `batch` > 0 (the diametral test).
     pub batch: Option<Batch>,
+    /// The batch's specification (issue 33): its verdict and each tablet's standing.
+    pub spec: Specification,
 }
 
 /// The theory curves of the current material, sampled at common forces.
@@ -258,6 +260,7 @@ fn base_state(params: &Params, shape: &TabletShape) -> State {
         tablet_strength_mpa: None,
         broken: false,
         batch: None,
+        spec: params.specification(),
         stress: StressFigures::default(),
     }
 }

@@ -11,6 +11,7 @@
 //! | stress, modulus | MPa = N/mm²      | `_mpa`   |
 //! | energy          | N·mm = mJ        | `_nmm`   |
 //! | compliance      | mm per N         | `_mm_per_n` |
+//! | share           | per cent         | `_pct`   |
 //!
 //! The set is coherent: N / mm² = MPa and N · mm = mJ, so no formula needs a conversion factor.
 //! Every equation of the source paper except Eq. (1) is dimensionally homogeneous in it
@@ -26,6 +27,7 @@ pub enum Unit {
     N,
     Nmm,
     Mpa,
+    Percent,
 }
 
 impl Unit {
@@ -38,6 +40,7 @@ impl Unit {
             Unit::N => "_n",
             Unit::Nmm => "_nmm",
             Unit::Mpa => "_mpa",
+            Unit::Percent => "_pct",
         }
     }
 
@@ -50,6 +53,7 @@ impl Unit {
             Unit::N => "N",
             Unit::Nmm => "N·mm",
             Unit::Mpa => "MPa",
+            Unit::Percent => "%",
         }
     }
 
@@ -62,6 +66,7 @@ impl Unit {
             Unit::N => "N",
             Unit::Nmm => "N*mm",
             Unit::Mpa => "MPa",
+            Unit::Percent => "%",
         }
     }
 }

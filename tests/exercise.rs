@@ -264,17 +264,39 @@ fn the_project_examples_read_and_their_answers_hold_in_the_lab() {
 fn the_batch_example_is_right_about_its_batch() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/www/exercises/batch-spec.json");
     let x = parse(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let mean_n = Session::open(&x.lab)
-        .state()
-        .batch
-        .as_ref()
-        .expect("a batch")
-        .mean_n;
-    let Kind::Choose { correct, .. } = x.tasks[0].kind else {
-        panic!("a choice")
+    let s = Session::open(&x.lab);
+    assert!(s.notices().is_empty(), "{:?}", s.notices());
+    let batch = s.state().batch.as_ref().expect("a batch");
+    let choice = |i: usize| match x.tasks[i].kind {
+        Kind::Choose { correct, .. } => correct,
+        _ => panic!("task {i}: a choice"),
     };
     // Option 0 says it meets the minimum of 200 N.
-    assert_eq!(correct == 0, mean_n >= 200.0, "mean {mean_n} N");
+    assert_eq!(
+        choice(0) == 0,
+        batch.mean_n >= 200.0,
+        "mean {} N",
+        batch.mean_n
+    );
+    // The RSD from the ten forces as the table shows them (4 digits), by the usual formula.
+    let forces: Vec<f64> = batch.forces_n.iter().map(|&f| read_off(f)).collect();
+    let n = forces.len() as f64;
+    let mean = forces.iter().sum::<f64>() / n;
+    let sd = (forces.iter().map(|f| (f - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let truth = batch.rsd_pct;
+    assert!(
+        x.tasks[1].right(100.0 * sd / mean, truth),
+        "{} vs {truth}",
+        100.0 * sd / mean
+    );
+    // Dividing by n instead of n − 1 is off by √(9/10): outside the tolerance.
+    let by_n = 100.0 * sd * ((n - 1.0) / n).sqrt() / mean;
+    assert!(!x.tasks[1].right(by_n, truth), "{by_n} vs {truth}");
+    // Option 0 says every tablet is within 180 … 250 N, as the lab's verdict judges it.
+    let verdict = batch.verdict(&s.params().specification()).expect("limits");
+    assert_eq!(choice(2) == 0, verdict.meets(), "{verdict:?}");
+    let within = forces.iter().all(|f| (180.0..=250.0).contains(f));
+    assert_eq!(within, verdict.meets(), "the intro's limits are the lab's");
 }
 
 /// A shipped exercise as its file says.

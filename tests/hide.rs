@@ -160,7 +160,12 @@ fn the_breaking_force_and_the_force_a_tablet_broke_at_hide_together() {
             h.output("breaking_force_n") && h.output("broken_at_n"),
             "{list}"
         );
-        assert_eq!(h.outputs.len(), 2, "{list}: each once");
+        // With the batch's figures of the forces (hide.rs DERIVED), each once.
+        let mut unique = h.outputs.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), h.outputs.len(), "{list}: each once");
+        assert_eq!(h.outputs.len(), 7, "{list}: {:?}", h.outputs);
     }
     // A broken tablet's state hides both in its readouts.
     let s = Session::open("shape=cylinder&test=diametral&F=500&hide=broken_at_n");

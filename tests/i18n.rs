@@ -54,8 +54,13 @@ fn the_explanations_prose_is_in_its_own_file_and_only_there() {
             "{lang}.explain.json: {} texts",
             prose.len()
         );
-        // The panels that load later: the explanation and the stress map (issue 34).
-        let later = |k: &String| k.starts_with("explain.") || k.starts_with("stress.");
+        // The panels that load later: the explanation, the stress map (issue 34) and the batch
+        // panel (issue 33), but for the core's line under the view (ui.batch_tablet_line).
+        let later = |k: &String| {
+            k.starts_with("explain.")
+                || k.starts_with("stress.")
+                || (k.starts_with("ui.batch_") && k != "ui.batch_tablet_line")
+        };
         assert!(prose.keys().all(later), "{lang}.explain.json");
         assert!(!page.keys().any(later), "{lang}.json");
     }
@@ -286,14 +291,16 @@ fn csv_in_the_decimal_comma_style_says_so_and_holds_the_same_numbers() {
     );
 }
 
-/// The shell's ids: the keys of www/i18n/en.js, en-notices.js and en-stress.js (the stress map's)
+/// The shell's ids: the keys of www/i18n/en.js, en-notices.js, en-stress.js (the stress map's)
+/// and en-batch.js (the batch panel's)
 /// and the data-i18n ids of index.html and of the explanation's prose.
 fn shell_ids() -> BTreeSet<String> {
     let root = env!("CARGO_MANIFEST_DIR");
     let mut ids = BTreeSet::new();
     let en = std::fs::read_to_string(format!("{root}/www/i18n/en.js")).unwrap()
         + &std::fs::read_to_string(format!("{root}/www/i18n/en-notices.js")).unwrap()
-        + &std::fs::read_to_string(format!("{root}/www/i18n/en-stress.js")).unwrap();
+        + &std::fs::read_to_string(format!("{root}/www/i18n/en-stress.js")).unwrap()
+        + &std::fs::read_to_string(format!("{root}/www/i18n/en-batch.js")).unwrap();
     for line in en.lines() {
         let line = line.trim_start();
         if let Some(rest) = line.strip_prefix('\'') {

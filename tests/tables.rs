@@ -46,6 +46,9 @@ fn every_field_changed() -> Params {
         weibull_modulus: 12.5,
         seed: 42,
         tablet: 3,
+        spec_nominal_n: 90.5,
+        spec_lower_n: 60.0,
+        spec_upper_n: 120.0,
     }
 }
 
@@ -182,7 +185,7 @@ fn rows_state_their_shapes_and_choices_consistently() {
     for key in ["yield", "law", "fric", "unload"] {
         assert_eq!(spec(key).unwrap().tests, [LoadTest::Axial], "{key}");
     }
-    for key in ["ts", "batch", "m", "seed", "tablet"] {
+    for key in ["ts", "batch", "m", "seed", "tablet", "nom", "lo", "hi"] {
         assert_eq!(spec(key).unwrap().tests, [LoadTest::Diametral], "{key}");
     }
 }
@@ -198,6 +201,7 @@ fn output_keys_are_unique_and_carry_their_unit_suffix() {
         "N" => "_n",
         "N·mm" => "_nmm",
         "MPa" => "_mpa",
+        "%" => "_pct",
         other => panic!("a unit this test does not know: {other}"),
     };
     let mut seen = std::collections::BTreeSet::new();
@@ -211,7 +215,7 @@ fn output_keys_are_unique_and_carry_their_unit_suffix() {
             o.unit.symbol()
         );
         // A name carries no unit of its own (no `height_mm_mm`, no unitless `force_n`).
-        for suffix in ["_mm", "_mm3", "_n", "_nmm", "_mpa"] {
+        for suffix in ["_mm", "_mm3", "_n", "_nmm", "_mpa", "_pct"] {
             assert!(
                 !o.name.ends_with(suffix),
                 "{}: the name ends in {suffix}",

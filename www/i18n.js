@@ -91,24 +91,33 @@ async function loadShellEnglish() {
   }
 }
 
-/** Adds the explanation's prose in the page's language (www/i18n/<lang>.explain.json: fetched
- * when the explanation first opens, not with the page's catalogue). A failed fetch leaves those
- * texts English and gives the error. */
-export async function loadExplainTexts() {
-  if (current.lang === 'en') return null;
-  try {
-    const r = await fetch(new URL(`./i18n/${current.lang}.explain.json`, import.meta.url));
-    if (!r.ok) throw new Error(`HTTP ${r.status}`);
-    current = { ...current, texts: { ...current.texts, ...await r.json() } };
-    return null;
-  } catch (e) {
-    return errorText(e);
-  }
+/** Adds the later panels' texts in the page's language (www/i18n/<lang>.explain.json: the
+ * explanation's prose, the stress map's and the batch panel's sentences), fetched when the first
+ * of them opens, once, not with the page's catalogue. A failed fetch leaves those texts English,
+ * gives the error and is tried again by the next panel. */
+let explainTexts = null;
+export function loadExplainTexts() {
+  if (current.lang === 'en') return Promise.resolve(null);
+  const lang = current.lang;
+  explainTexts ||= fetch(new URL(`./i18n/${lang}.explain.json`, import.meta.url))
+    .then(r => {
+      if (!r.ok) throw new Error(`HTTP ${r.status}`);
+      return r.json();
+    })
+    .then(texts => {
+      if (current.lang === lang) current = { ...current, texts: { ...current.texts, ...texts } };
+      return null;
+    }, e => {
+      explainTexts = null;
+      return errorText(e);
+    });
+  return explainTexts;
 }
 
 /** Makes `lang` with `texts` the page's language: numbers, the document's lang attribute. */
 export function setLanguage(lang, texts) {
   current = { lang, texts: texts || {} };
+  explainTexts = null;
   setDecimalMark(lang === 'en' ? '.' : decimalMarkOf(lang));
   if (typeof document === 'object') {
     document.documentElement.lang = lang;

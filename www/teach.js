@@ -5,7 +5,7 @@
 // input → Rust params → state → views. Nothing from the URL or the state is inserted as HTML.
 
 import { $, setProp } from './dom.js';
-import { t, errorText, shellNotice } from './i18n.js';
+import { t, errorText, shellNotice, loadExplainTexts, language } from './i18n.js';
 import { showNotices } from './notices.js';
 import { createContrast } from './teach/contrast.js';
 import { createPin } from './teach/pin.js';
@@ -138,7 +138,11 @@ function lazyBatch(app) {
   let batch = null;
   let last = null;
   let loading = null;
-  const load = () => (loading ||= import('./teach/batch.js').then(({ createBatch }) => {
+  // The panel's texts in the page's language come with the explanation's; its English
+  // (www/i18n/en-batch.js) only for an English page or where those did not come.
+  const english = () => loadExplainTexts().then(failed => (language() === 'en' || failed ? import('./i18n/en-batch.js') : {}));
+  const load = () => (loading ||= Promise.all([import('./teach/batch.js'), english()]).then(([{ createBatch, useEnglish }, { EN_BATCH }]) => {
+    useEnglish(EN_BATCH);
     batch = createBatch(app);
     if (last) batch.show(last);
     return window.tabletSim.batch;

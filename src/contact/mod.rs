@@ -51,7 +51,10 @@ pub use materials::{
 };
 pub use series::Series;
 pub use sphere::{SphereLaw, SphereMaterial, SphereState};
-pub use strength::{strengths_mpa, tablet_strength_mpa, Batch, MAX_BATCH, PHARMACOPOEIA_BATCH};
+pub use strength::{
+    strengths_mpa, tablet_strength_mpa, Batch, Specification, Standing, Verdict, MAX_BATCH,
+    PHARMACOPOEIA_BATCH,
+};
 pub use thornton_ning::SphereModel;
 pub use unloading::SphereUnloading;
 pub use validity::{Regime, ValidityWarning, CYLINDER_STROKE_LIMIT, SPHERE_STRAIN_LIMIT};

@@ -1,7 +1,8 @@
 //! A batch of tablets whose strengths scatter (issue 14 §3): Weibull strengths from a seeded
 //! generator, their breaking forces, and the pharmacopoeia summary (Ph. Eur. 2.9.8: 10 tablets
 //! in the same orientation, mean, minimum and maximum of the breaking force; the tensile strength
-//! mean ± SD, after USP <1217>).
+//! mean ± SD, after USP <1217>), with the force's SD and RSD and a verdict against a product's
+//! specification (issue 33).
 //!
 //! - σ_i = σ_0 · (−ln U_i)^(1/m): Weibull with scale σ_0 = `ts` (the characteristic strength) and
 //!   modulus m; its mean is σ_0 Γ(1 + 1/m) (0.951 σ_0 at m = 10).
@@ -67,16 +68,104 @@ pub fn strengths_mpa(scale_mpa: f64, modulus: f64, seed: u64, n: usize) -> Optio
 }
 
 /// A tested batch: per tablet its breaking force and tensile strength, and the summary.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Batch {
     pub forces_n: Vec<f64>,
     pub tensile_mpa: Vec<f64>,
     pub mean_n: f64,
     pub min_n: f64,
     pub max_n: f64,
+    /// Sample standard deviation of the breaking forces (n − 1), 0 for one tablet.
+    pub sd_n: f64,
+    /// Relative standard deviation of the breaking forces, 100 · SD / mean (%).
+    pub rsd_pct: f64,
     pub tensile_mean_mpa: f64,
     /// Sample standard deviation (n − 1), 0 for one tablet.
     pub tensile_sd_mpa: f64,
+}
+
+/// Mean and sample standard deviation (n − 1; 0 for one value) of `v`, not empty.
+fn mean_sd(v: &[f64]) -> (f64, f64) {
+    let n = v.len() as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    let sd = if v.len() > 1 {
+        (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+    } else {
+        0.0
+    };
+    (mean, sd)
+}
+
+/// Where a breaking force lies against a [`Specification`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standing {
+    Below,
+    Within,
+    Above,
+}
+
+impl Standing {
+    pub fn id(self) -> &'static str {
+        match self {
+            Standing::Below => "below",
+            Standing::Within => "within",
+            Standing::Above => "above",
+        }
+    }
+}
+
+/// A breaking-force specification, as its author writes one for a product: a nominal value and
+/// lower and upper limits (N), each optional. Neither Ph. Eur. 2.9.8 nor USP <1217> sets
+/// limits (they say how to test and report); the limits are the product's, and the rule here is
+/// the one testers print limits for (Schleuniger, Copley): every tablet within them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Specification {
+    pub nominal_n: Option<f64>,
+    pub lower_n: Option<f64>,
+    pub upper_n: Option<f64>,
+}
+
+impl Specification {
+    /// From the link's values, where 0 (or anything not positive and finite) is "none".
+    pub fn from_values(nominal_n: f64, lower_n: f64, upper_n: f64) -> Self {
+        let set = |v: f64| (v > 0.0 && v.is_finite()).then_some(v);
+        Specification {
+            nominal_n: set(nominal_n),
+            lower_n: set(lower_n),
+            upper_n: set(upper_n),
+        }
+    }
+
+    /// Whether there is a limit to judge by (a nominal value alone is no limit).
+    pub fn has_limits(&self) -> bool {
+        self.lower_n.is_some() || self.upper_n.is_some()
+    }
+
+    /// Where `force_n` lies; a limit itself is within.
+    pub fn standing(&self, force_n: f64) -> Standing {
+        if self.lower_n.is_some_and(|lo| force_n < lo) {
+            Standing::Below
+        } else if self.upper_n.is_some_and(|hi| force_n > hi) {
+            Standing::Above
+        } else {
+            Standing::Within
+        }
+    }
+}
+
+/// A batch judged against a specification with limits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Verdict {
+    pub within: usize,
+    pub below: usize,
+    pub above: usize,
+}
+
+impl Verdict {
+    /// The batch meets the specification: every tablet within its limits.
+    pub fn meets(&self) -> bool {
+        self.below == 0 && self.above == 0
+    }
 }
 
 impl Batch {
@@ -97,25 +186,43 @@ impl Batch {
             .iter()
             .map(|&s| tablet.breaking_force_n(s))
             .collect::<Option<_>>()?;
-        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-        let tensile_mean_mpa = mean(&tensile_mpa);
-        let tensile_sd_mpa = if n > 1 {
-            let ss: f64 = tensile_mpa
-                .iter()
-                .map(|s| (s - tensile_mean_mpa).powi(2))
-                .sum();
-            (ss / (n - 1) as f64).sqrt()
-        } else {
-            0.0
-        };
+        let (tensile_mean_mpa, tensile_sd_mpa) = mean_sd(&tensile_mpa);
+        let (mean_n, sd_n) = mean_sd(&forces_n);
         Some(Batch {
-            mean_n: mean(&forces_n),
+            mean_n,
             min_n: forces_n.iter().copied().fold(f64::INFINITY, f64::min),
             max_n: forces_n.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            sd_n,
+            rsd_pct: 100.0 * sd_n / mean_n,
             tensile_mean_mpa,
             tensile_sd_mpa,
             forces_n,
             tensile_mpa,
         })
+    }
+
+    /// Each tablet's standing against `spec`, in tablet order.
+    pub fn standings(&self, spec: &Specification) -> Vec<Standing> {
+        self.forces_n.iter().map(|&f| spec.standing(f)).collect()
+    }
+
+    /// The batch against `spec`: `None` where it sets no limit.
+    pub fn verdict(&self, spec: &Specification) -> Option<Verdict> {
+        if !spec.has_limits() {
+            return None;
+        }
+        let mut v = Verdict {
+            within: 0,
+            below: 0,
+            above: 0,
+        };
+        for s in self.standings(spec) {
+            *match s {
+                Standing::Below => &mut v.below,
+                Standing::Within => &mut v.within,
+                Standing::Above => &mut v.above,
+            } += 1;
+        }
+        Some(v)
     }
 }

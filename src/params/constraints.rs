@@ -119,28 +119,57 @@ pub(super) fn keep_tablet_in_batch(params: &mut Params, notices: &mut Vec<Notice
     if params.tablet <= params.batch {
         return;
     }
-    let number = |v: usize| Arg::Quantity {
-        number: v as f64,
-        unit: "",
-    };
-    notices.push(Notice::new(
+    notices.push(out_of_range(
         key::TABLET,
-        NoticeCode::OutOfRange,
-        vec![
-            ("key", Arg::text(key::TABLET)),
-            (
-                "given",
-                Arg::Typed {
-                    typed: params.tablet as f64,
-                    unit: "",
-                },
-            ),
-            ("min", number(0)),
-            ("max", number(params.batch)),
-            ("used", number(params.batch)),
-        ],
+        "",
+        params.tablet as f64,
+        (0.0, params.batch as f64),
+        params.batch as f64,
     ));
     params.tablet = params.batch;
+}
+
+/// The out-of-range notice of `key`, whose `given` value (in `unit`) is outside the `(min, max)`
+/// that other fields leave it, and `used` in its place.
+fn out_of_range(
+    key: &'static str,
+    unit: &'static str,
+    given: f64,
+    range: (f64, f64),
+    used: f64,
+) -> Notice {
+    let quantity = |number: f64| Arg::Quantity { number, unit };
+    Notice::new(
+        key,
+        NoticeCode::OutOfRange,
+        vec![
+            ("key", Arg::text(key)),
+            ("given", Arg::Typed { typed: given, unit }),
+            ("min", quantity(range.0)),
+            ("max", quantity(range.1)),
+            ("used", quantity(used)),
+        ],
+    )
+}
+
+/// A specification's upper limit is not below its lower one: a lower `hi` is raised to `lo`,
+/// with a notice on `hi` (the range the lower limit leaves, as for the tablet in the batch).
+pub(super) fn keep_limits_ordered(params: &mut Params, notices: &mut Vec<Notice>) {
+    let spec = params.specification();
+    let (Some(lower), Some(upper)) = (spec.lower_n, spec.upper_n) else {
+        return;
+    };
+    if upper >= lower {
+        return;
+    }
+    notices.push(out_of_range(
+        key::HI,
+        "N",
+        upper,
+        (lower, super::SPEC_MAX_N),
+        lower,
+    ));
+    params.spec_upper_n = lower;
 }
 
 /// An elongated tablet (capsule, oval) is at least [`ELONGATED_MIN_ASPECT`] times as long as it

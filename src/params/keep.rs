@@ -9,8 +9,8 @@
 use super::key;
 use super::parse::shorten;
 use super::query::parse_query;
+use super::row::{Effect, Spec};
 use super::shell_keys::KEEP_KEY;
-use super::table::{Effect, Spec};
 use super::{Notice, Params};
 use crate::text::{Arg, NoticeCode};
 

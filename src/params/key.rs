@@ -30,9 +30,12 @@ pub const BATCH: &str = "batch";
 pub const M: &str = "m";
 pub const SEED: &str = "seed";
 pub const TABLET: &str = "tablet";
+pub const NOM: &str = "nom";
+pub const LO: &str = "lo";
+pub const HI: &str = "hi";
 
 /// Every key, in the table's order.
-pub const ALL: [&str; 26] = [
+pub const ALL: [&str; 29] = [
     SHAPE, PRESET, E, NU, SY, R, H, BAND, L, TS, F, TEST, YIELD, LAW, MODES, RES, FRIC, CUT, AZ,
-    EL, ZOOM, UNLOAD, BATCH, M, SEED, TABLET,
+    EL, ZOOM, UNLOAD, BATCH, M, SEED, TABLET, NOM, LO, HI,
 ];

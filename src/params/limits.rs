@@ -4,7 +4,8 @@
 use crate::contact::{CylinderLaw, Shape};
 use crate::text::round_sig;
 
-use super::table::{Value, PARAMS};
+use super::row::Value;
+use super::table::PARAMS;
 use super::Params;
 
 /// Default force as a multiple of the plastic-onset force: past yield, so the page opens on the

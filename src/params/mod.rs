@@ -23,6 +23,7 @@ mod limits;
 mod parse;
 mod presets;
 mod query;
+mod row;
 mod shell_keys;
 mod table;
 mod update;
@@ -33,16 +34,17 @@ pub use limits::{force_limit_n, force_max_n, force_range_n};
 pub use parse::parse;
 pub use presets::DEFAULT_PRESET;
 pub use query::parse_query;
+pub use row::{Access, Effect, Group, Kind, Spec, Value};
 pub use shell_keys::{ShellKey, KEEP_KEY, SHELL_KEYS};
 pub use table::{
-    spec, Access, Effect, Group, Kind, Spec, Value, CUSTOM, DEFAULT_BAND_MM, DEFAULT_LENGTH_MM,
-    DEFAULT_SEED, DEFAULT_WEIBULL_MODULUS, PARAMS,
+    spec, CUSTOM, DEFAULT_BAND_MM, DEFAULT_LENGTH_MM, DEFAULT_SEED, DEFAULT_WEIBULL_MODULUS,
+    PARAMS, SPEC_MAX_N,
 };
 pub use update::update;
 
 use crate::contact::{
-    tablet_strength_mpa, CylinderMaterial, LoadTest, Shape, SphereLaw, SphereMaterial, SphereModel,
-    Tablet, YieldConvention,
+    tablet_strength_mpa, CylinderMaterial, LoadTest, Shape, Specification, SphereLaw,
+    SphereMaterial, SphereModel, Tablet, YieldConvention,
 };
 use crate::shape::cup_radius_mm;
 use crate::text::{render, Arg, Args, NoticeCode};
@@ -100,6 +102,11 @@ pub struct Params {
     /// Which tablet is loaded: 0 = the nominal one (strength σ_0), i ≥ 1 = tablet i of the
     /// seeded batch (its Weibull strength), so the page crushes the batch in turn.
     pub tablet: usize,
+    /// The batch's specification (issue 33), breaking forces in N, 0 where the author sets
+    /// none: the nominal value and the lower and upper limits.
+    pub spec_nominal_n: f64,
+    pub spec_lower_n: f64,
+    pub spec_upper_n: f64,
 }
 
 /// A value from the input that was not used as given.
@@ -204,6 +211,11 @@ impl Params {
             self.tablet,
         )
         .unwrap_or(self.tensile_strength_mpa)
+    }
+
+    /// The batch's specification: the link's nominal value and limits, 0 for none.
+    pub fn specification(&self) -> Specification {
+        Specification::from_values(self.spec_nominal_n, self.spec_lower_n, self.spec_upper_n)
     }
 
     /// The breaking force of the tablet under the platens (N), if its formula applies.

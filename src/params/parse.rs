@@ -7,11 +7,14 @@ use std::fmt::Write as _;
 use crate::contact::{preset, Shape, PRESETS};
 use crate::text::{read_typed_number, Arg, NoticeCode, Typed};
 
-use super::constraints::{keep_band_inside, keep_elongated, keep_tablet_in_batch};
+use super::constraints::{
+    keep_band_inside, keep_elongated, keep_limits_ordered, keep_tablet_in_batch,
+};
 use super::limits::{default_force_n, force_limit_n};
 use super::presets::default_preset_for;
+use super::row::{Kind, Spec, Value};
 use super::shell_keys::SHELL_KEYS;
-use super::table::{spec, Kind, Spec, Value, CUSTOM, PARAMS};
+use super::table::{spec, CUSTOM, PARAMS};
 use super::{Notice, Params};
 
 /// The most unknown keys a notice names.
@@ -145,6 +148,7 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
     keep_elongated(&mut params, values.get(key::TEST).copied(), &mut notices);
     keep_band_inside(&mut params, &mut notices);
     keep_tablet_in_batch(&mut params, &mut notices);
+    keep_limits_ordered(&mut params, &mut notices);
     let limit = force_limit_n(&params);
     params.force_n = default_force_n(&params);
     for s in PARAMS.iter().filter(later).filter(|s| s.force) {

@@ -57,6 +57,9 @@ impl Params {
             weibull_modulus: DEFAULT_WEIBULL_MODULUS,
             seed: DEFAULT_SEED,
             tablet: 0,
+            spec_nominal_n: 0.0,
+            spec_lower_n: 0.0,
+            spec_upper_n: 0.0,
         };
         for s in PARAMS {
             if let Some(value) = s.preset {

@@ -2,7 +2,8 @@
 //! link keys, which the parser passes over.
 
 use super::parse::parse;
-use super::table::{Effect, Spec, PARAMS};
+use super::row::{Effect, Spec};
+use super::table::PARAMS;
 use super::{Notice, Params};
 
 /// Parses a URL query string (with or without the leading `?`).

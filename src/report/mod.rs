@@ -27,4 +27,5 @@ pub fn interned<S: serde::Serializer>(s: &&'static str, serializer: S) -> Result
 pub use charts::{ChartSpec, Role, SeriesSpec, CHARTS, FORCE_AXIS_LABEL};
 pub use outputs::{
     law_label, regime_label, Out, OutputSpec, Section, Spoken, BRANCHES, BROKEN_LABELS, OUTPUTS,
+    VERDICT_LABELS,
 };

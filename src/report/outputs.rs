@@ -258,6 +258,17 @@ pub const BRANCHES: [&str; 2] = ["loading", "unloading"];
 /// How the `broken` readout reads: not broken, broken (the API's value is the boolean).
 pub const BROKEN_LABELS: [&str; 2] = ["intact", "broken"];
 
+/// How the `batch_meets` value reads: the batch fails or meets its specification.
+pub const VERDICT_LABELS: [&str; 2] = ["fails", "meets"];
+
+fn batch_number(s: &State, f: fn(&crate::contact::Batch) -> f64) -> Out {
+    Out::maybe(s.batch.as_ref().map(f))
+}
+
+fn verdict(s: &State) -> Option<crate::contact::Verdict> {
+    s.batch.as_ref().and_then(|b| b.verdict(&s.spec))
+}
+
 /// The output table, in the order the readouts and the CSV list it.
 pub const OUTPUTS: &[OutputSpec] = &[
     data("shape", Unit::None, "Shape", |s| Out::same(s.shape.id())),
@@ -487,6 +498,43 @@ pub const OUTPUTS: &[OutputSpec] = &[
             Out::maybe(s.breaking_force_n.filter(|_| s.broken))
         })
     }),
+    // The batch's summary and its specification's verdict (issues 14, 33), for the API, the CSV
+    // and the exercises: `null` without a batch (or a specification with limits).
+    diametral(data(
+        "batch_mean",
+        Unit::N,
+        "Batch: mean breaking force",
+        |s| batch_number(s, |b| b.mean_n),
+    )),
+    diametral(data(
+        "batch_sd",
+        Unit::N,
+        "Batch: SD of the breaking force",
+        |s| batch_number(s, |b| b.sd_n),
+    )),
+    diametral(data(
+        "batch_rsd",
+        Unit::Percent,
+        "Batch: RSD of the breaking force",
+        |s| batch_number(s, |b| b.rsd_pct),
+    )),
+    diametral(data(
+        "batch_within",
+        Unit::None,
+        "Batch: tablets within limits",
+        |s| Out::maybe(verdict(s).map(|v| v.within as f64)),
+    )),
+    diametral(data(
+        "batch_meets",
+        Unit::None,
+        "Batch against its limits",
+        |s| {
+            verdict(s).map_or(Out::Missing, |v| Out::Flag {
+                value: v.meets(),
+                label: VERDICT_LABELS[usize::from(v.meets())],
+            })
+        },
+    )),
     row("volume", Unit::Mm3, "Volume (PDE solid)", |s| {
         Out::Number(s.volume_mm3)
     }),

@@ -40,8 +40,9 @@ pub static NOTHING_HIDDEN: Hide = Hide {
 /// is its breaking force; the plastic onset is the yield force in the continuous convention; a
 /// cylinder's contact radii are one value, and the PDE's contact radius (Eq. 26) is the first
 /// mode's coefficients A₁x(1), B₁y(1) of a round tablet; the Hertz field's figures say the
-/// contact radius with the force (p₀ = 3F/2πa², the largest shear's depth ≈ 0.48 a).
-pub const SAME_NUMBER: [&[&str]; 6] = [
+/// contact radius with the force (p₀ = 3F/2πa², the largest shear's depth ≈ 0.48 a); the count
+/// of a batch's tablets within its limits says its verdict, its SD with the mean its RSD.
+pub const SAME_NUMBER: [&[&str]; 8] = [
     &[key::F, "force_n"],
     &[key::UNLOAD, "unload_from_n"],
     &[
@@ -52,6 +53,10 @@ pub const SAME_NUMBER: [&[&str]; 6] = [
     ],
     &["breaking_force_n", "broken_at_n"],
     &["yield_force_n", "plastic_onset_force_n"],
+    // The count within the limits says whether all are (and the verdict, whether any is out);
+    // with the mean shown, the force's SD is its RSD.
+    &["batch_within", "batch_meets"],
+    &["batch_sd_n", "batch_rsd_pct"],
     &[
         "contact_radius_mm",
         "pde_contact_radius_mm",
@@ -63,6 +68,20 @@ pub const SAME_NUMBER: [&[&str]; 6] = [
         "max_shear_depth_mm",
     ],
 ];
+
+/// Figures computed from another value (issue 33): hiding the value hides them, not the other
+/// way round (a class may be asked the batch's RSD from the forces it sees). Each group of
+/// [`SAME_NUMBER`] hides whole first, so a source's whole group is its source.
+pub const DERIVED: [(&str, &[&str]); 1] = [(
+    "breaking_force_n",
+    &[
+        "batch_mean_n",
+        "batch_sd_n",
+        "batch_rsd_pct",
+        "batch_within",
+        "batch_meets",
+    ],
+)];
 
 /// Said in place of a hidden value's number in a sentence (a warning): the same in every language.
 pub const HIDDEN_NUMBER: &str = "?";
@@ -101,6 +120,13 @@ impl Hide {
         for group in SAME_NUMBER {
             if group.iter().any(|n| self.names(n)) {
                 for n in group {
+                    self.push(n);
+                }
+            }
+        }
+        for (source, derived) in DERIVED {
+            if self.names(source) {
+                for n in derived {
                     self.push(n);
                 }
             }

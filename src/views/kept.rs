@@ -46,7 +46,7 @@ impl<'h> KeptView<'h> {
                     query: Some(kept_query(&params)),
                     material: Some(material),
                     seed: Some(params.seed),
-                    batch: Some(BatchView(batch, hide)),
+                    batch: Some(BatchView(batch, params.specification(), hide)),
                     notices: Vec::new(),
                 }
             }

@@ -21,7 +21,7 @@ fn scale_of(unit: Unit, state: &State) -> Option<f64> {
         Unit::Mm3 => state.initial_volume_mm3,
         Unit::N => state.force_max_n,
         Unit::Nmm => state.force_max_n * length_mm,
-        Unit::None | Unit::Mpa => return None,
+        Unit::None | Unit::Mpa | Unit::Percent => return None,
     };
     (scale.is_finite() && scale > 0.0).then_some(scale)
 }

@@ -293,7 +293,10 @@ impl Serialize for OutputsView<'_> {
         map.serialize_field("coefficients", &Coefficients(s, hide))?;
         // The batch's breaking forces and summary (issue 14), `null` without a batch; a hidden
         // quantity's column and summary `null`.
-        map.serialize_field("batch", &s.batch.clone().map(|b| BatchView(b, hide)))?;
+        map.serialize_field(
+            "batch",
+            &s.batch.clone().map(|b| BatchView(b, s.spec, hide)),
+        )?;
         let warnings: Vec<WarningView> = s
             .warnings
             .iter()
@@ -305,14 +308,25 @@ impl Serialize for OutputsView<'_> {
 }
 
 /// A batch as the page reads it: the forces (an empty list, and their summary `null`) where the
-/// breaking force is hidden, the strengths where the tensile stress is; `count` its tablets.
-pub struct BatchView<'a>(pub crate::contact::Batch, pub &'a Hide);
+/// breaking force is hidden, the strengths where the tensile stress is; `count` its tablets. Its
+/// specification (issue 33): the nominal value and limits (`null` where none), each tablet's
+/// standing (`below`, `within`, `above`; empty without limits) and the verdict (`within`, `meets`),
+/// said only where the forces are shown and the link does not hide the verdict; a summary row the
+/// link hides (`batch_sd_n`, …) is `null` too.
+pub struct BatchView<'a>(
+    pub crate::contact::Batch,
+    pub crate::contact::Specification,
+    pub &'a Hide,
+);
 
 impl Serialize for BatchView<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let (b, hide) = (&self.0, self.1);
+        let (b, spec, hide) = (&self.0, &self.1, self.2);
         let forces = !hide.output("breaking_force_n");
         let tensile = !hide.output("tensile_stress_mpa");
+        // A figure of the forces, unless the link hides its own row (hiding the forces hides
+        // them all: hide.rs DERIVED).
+        let of_forces = |key: &str| !hide.output(key);
         fn column(shown: bool, v: &[f64]) -> &[f64] {
             if shown {
                 v
@@ -320,16 +334,39 @@ impl Serialize for BatchView<'_> {
                 &[]
             }
         }
-        let number = |shown: bool, v: f64| Out::maybe(Some(v).filter(|_| shown));
-        let mut map = serializer.serialize_struct("batch", 8)?;
+        use crate::params::key::{HI, LO, NOM};
+        let verdict = b.verdict(spec).filter(|_| of_forces("batch_within"));
+        let standings: Vec<&str> = if verdict.is_some() {
+            b.standings(spec).iter().map(|s| s.id()).collect()
+        } else {
+            Vec::new()
+        };
+        let mut map = serializer.serialize_struct("batch", 16)?;
         map.serialize_field("forces_n", column(forces, &b.forces_n))?;
         map.serialize_field("tensile_mpa", column(tensile, &b.tensile_mpa))?;
-        map.serialize_field("mean_n", &number(forces, b.mean_n))?;
-        map.serialize_field("min_n", &number(forces, b.min_n))?;
-        map.serialize_field("max_n", &number(forces, b.max_n))?;
-        map.serialize_field("tensile_mean_mpa", &number(tensile, b.tensile_mean_mpa))?;
-        map.serialize_field("tensile_sd_mpa", &number(tensile, b.tensile_sd_mpa))?;
-        map.serialize_field("count", &Out::Number(b.forces_n.len() as f64))?;
+        // Each figure with whether it is shown: a hidden one is `null`.
+        for (name, shown, value) in [
+            ("mean_n", of_forces("batch_mean_n"), Some(b.mean_n)),
+            ("min_n", forces, Some(b.min_n)),
+            ("max_n", forces, Some(b.max_n)),
+            ("sd_n", of_forces("batch_sd_n"), Some(b.sd_n)),
+            ("rsd_pct", of_forces("batch_rsd_pct"), Some(b.rsd_pct)),
+            ("tensile_mean_mpa", tensile, Some(b.tensile_mean_mpa)),
+            ("tensile_sd_mpa", tensile, Some(b.tensile_sd_mpa)),
+            ("count", true, Some(b.forces_n.len() as f64)),
+            ("nominal_n", !hide.param(NOM), spec.nominal_n),
+            ("lower_n", !hide.param(LO), spec.lower_n),
+            ("upper_n", !hide.param(HI), spec.upper_n),
+            ("within", true, verdict.map(|v| v.within as f64)),
+        ] {
+            map.serialize_field(name, &Out::maybe(value.filter(|_| shown)))?;
+        }
+        map.serialize_field("standing", &standings)?;
+        let meets = verdict.map_or(Out::Missing, |v| Out::Flag {
+            value: v.meets(),
+            label: "",
+        });
+        map.serialize_field("meets", &meets)?;
         map.end()
     }
 }

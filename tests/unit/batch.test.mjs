@@ -3,8 +3,11 @@
 import './core.mjs';
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { batchRows, batchSize, summaryText } from '../../www/teach/batch.js';
+import { batchRows, batchSize, summaryText, verdictText, useEnglish } from '../../www/teach/batch.js';
+import { EN_BATCH } from '../../www/i18n/en-batch.js';
 import { loadCatalogue } from '../../www/i18n.js';
+
+useEnglish(EN_BATCH);
 
 // The English page's texts, as an English page loads them (www/i18n/en.js is loaded on demand).
 await loadCatalogue('en');
@@ -16,9 +19,9 @@ const BATCH = {
 
 test('rows list tablet number, force and tensile strength, the first `count` only', () => {
   assert.deepEqual(batchRows(BATCH), [
-    { tablet: 1, force_n: 101.5, tensile_mpa: 2.03 },
-    { tablet: 2, force_n: 98.25, tensile_mpa: 1.965 },
-    { tablet: 3, force_n: 110, tensile_mpa: 2.2 },
+    { tablet: 1, force_n: 101.5, tensile_mpa: 2.03, standing: null },
+    { tablet: 2, force_n: 98.25, tensile_mpa: 1.965, standing: null },
+    { tablet: 3, force_n: 110, tensile_mpa: 2.2, standing: null },
   ]);
   assert.equal(batchRows(BATCH, 2).length, 2);
   assert.deepEqual(batchRows(null), []);
@@ -26,8 +29,8 @@ test('rows list tablet number, force and tensile strength, the first `count` onl
   const hidden = { ...BATCH, forces_n: [], mean_n: null, min_n: null, max_n: null, count: 3 };
   assert.equal(batchSize(hidden), 3);
   assert.deepEqual(batchRows(hidden, 2), [
-    { tablet: 1, force_n: null, tensile_mpa: 2.03 },
-    { tablet: 2, force_n: null, tensile_mpa: 1.965 },
+    { tablet: 1, force_n: null, tensile_mpa: 2.03, standing: null },
+    { tablet: 2, force_n: null, tensile_mpa: 1.965, standing: null },
   ]);
 });
 
@@ -47,6 +50,35 @@ test('the summary leaves out the sentence of a quantity the link hides (hide=)',
   const noTensile = summaryText(BATCH, units, { tensile: true });
   assert.doesNotMatch(noTensile, /2\.065|Tensile/);
   assert.match(noTensile, /mean 103\.3 N/);
+});
+
+test('the summary gives the force\'s SD and RSD; none for one tablet or where the core hides them', () => {
+  // The sample SD (n − 1) of 101.5, 98.25, 110 N, worked by hand: 6.068 N; 100 · 6.068 / 103.25.
+  const b = { ...BATCH, sd_n: 6.0677, rsd_pct: 5.8767 };
+  assert.match(summaryText(b), /Standard deviation 6\.068 N, relative standard deviation 5\.877 %\./);
+  assert.doesNotMatch(summaryText({ ...b, sd_n: null, rsd_pct: null }), /Standard deviation/);
+  const one = { forces_n: [100], tensile_mpa: [2], mean_n: 100, min_n: 100, max_n: 100, sd_n: 0, rsd_pct: 0, tensile_mean_mpa: 2, tensile_sd_mpa: 0 };
+  assert.doesNotMatch(summaryText(one), /Standard deviation/);
+});
+
+test('the verdict: the limits, meets or not by the rule it names, and the count the pharmacopoeias ask for', () => {
+  const judged = (standing, spec) => ({ ...BATCH, count: 10, forces_n: Array(10).fill(100), ...spec, standing, meets: standing.every(s => s === 'within'), within: standing.filter(s => s === 'within').length });
+  const all = Array(10).fill('within');
+  const ok = verdictText(judged(all, { lower_n: 60, upper_n: 120, nominal_n: 90 }));
+  assert.match(ok, /^Specification: each tablet from 60 N to 120 N\. Nominal 90 N\. Meets the specification: all 10 tablets are within the limits\./);
+  assert.match(ok, /Ph\. Eur\. 2\.9\.8 \(10 tablets\) and USP <1217> \(at least 6\) say how to test, and set none\./);
+  assert.doesNotMatch(ok, /this batch has/);
+  const out = ['below', ...Array(7).fill('within'), 'above', 'above'];
+  assert.match(verdictText(judged(out, { lower_n: 60, upper_n: 120 })), /Does not meet the specification: 3 of 10 tablets are outside the limits \(1 below, 2 above\)\./);
+  assert.match(verdictText(judged(all, { lower_n: 60 })), /^Specification: each tablet at least 60 N\./);
+  assert.match(verdictText(judged(all, { upper_n: 120 })), /^Specification: each tablet at most 120 N\./);
+  // Six tablets: below Ph. Eur.'s 10, said; no specification, nothing said.
+  const six = { ...judged(all.slice(0, 6), { lower_n: 60 }), count: 6, forces_n: Array(6).fill(100) };
+  assert.match(verdictText(six), /Ph\. Eur\. 2\.9\.8 asks for 10 tablets and USP <1217> at least 6; this batch has 6\./);
+  assert.equal(verdictText({ ...BATCH, count: 10 }), '');
+  // A verdict the link hides (the core's meets null): the limits only.
+  const hidden = verdictText({ ...judged([], { lower_n: 60, upper_n: 120 }), meets: null, within: null });
+  assert.equal(hidden, 'Specification: each tablet from 60 N to 120 N.');
 });
 
 test('the breaking force of the curves: a number or a one-value column; none for axial curves', async () => {

@@ -7,17 +7,25 @@
 // strip chart of the forces, all from the core's outputs.batch (the same link, with its seed,
 // gives the same batch). "Keep this batch" holds the finished batch beside the next (issue 23):
 // the core recomputes it from its parameters (Lab.kept, the link's keep=). Shown for diametral
-// tests. The panel's words are in TEXT, in one place (their English in www/i18n/en.js); labels and units of the quantities are the
+// tests. The panel's words are in TEXT, in one place (their English in www/i18n/en-batch.js); labels and units of the quantities are the
 // core's output rows (lab.schema().outputs).
 import '../locale.js';
 import uPlot from '../vendor/uPlot.esm.js';
 import { $, el, setText, setProp } from '../dom.js';
 import { formatNumber, formatValue as fmt } from '../format.js';
 import { COLOR } from '../palette.js';
-import { t, textOf } from '../i18n.js';
+import { t as translate, textOf } from '../i18n.js';
 import { tickValues } from '../charts.js';
 
-/** The panel's words, in the page's language (ids `ui.batch_*` of www/i18n/en.js). Counts and
+/** The panel's English sentences (www/i18n/en-batch.js): given by an English page, or where the
+ * language's did not come (www/teach.js lazyBatch); another language's page does not load them. */
+let english = {};
+export function useEnglish(texts) { english = texts || {}; }
+/** A sentence of the panel in the page's language (its texts come with the explanation's), else
+ * its English. */
+const t = (id, args) => translate(id, args, english[id]);
+
+/** The panel's words, in the page's language (ids `ui.batch_*` of www/i18n/en-batch.js). Counts and
  * the seed are passed as text: they are whole numbers, never written with a decimal mark. */
 const TEXT = {
   get title() { return t('ui.batch_title'); },
@@ -52,7 +60,22 @@ const TEXT = {
   materialCaption: (material, n) => t('ui.batch_material_caption', { material, n: String(n) }),
   chartOf: material => t('ui.batch_chart_of', { material }),
   get untested() { return t('ui.batch_untested'); },
+  spread: (sd, rsd) => t('ui.batch_spread', { sd, rsd }),
+  // The specification (issue 33): its limits, the verdict by its rule, and the count the
+  // pharmacopoeias ask for.
+  limits: (lo, hi) => t(lo && hi ? 'ui.batch_limits_both' : lo ? 'ui.batch_limits_lower' : 'ui.batch_limits_upper', { lo, hi }),
+  nominal: nom => t('ui.batch_nominal', { nom }),
+  meets: n => t('ui.batch_meets', { n: String(n) }),
+  fails: (out, n, below, above) => t('ui.batch_fails', { out: String(out), n: String(n), below: String(below), above: String(above) }),
+  get rule() { return t('ui.batch_rule'); },
+  tooFew: n => t('ui.batch_too_few', { n: String(n) }),
+  get standingColumn() { return t('ui.batch_standing_column'); },
+  standing: id => t(`ui.batch_standing_${id}`),
+  get chartLimits() { return t('ui.batch_chart_limits'); },
 };
+
+/** Ph. Eur. 2.9.8's count: the verdict says when a batch has fewer (USP <1217>: at least 6). */
+const PHARMACOPOEIA_COUNT = 10;
 
 /** Seconds of one tablet's ramp at 1×, and the pause on the broken tablet: a batch of 10 in
  * 4.7 s (issue 23 asks for at most ~6 s; it took 22 s with 1.6 s and 0.5 s). */
@@ -62,23 +85,49 @@ const HOLD_SECONDS = 0.12;
 /** Tablets in `batch` (its columns may be null: hidden by the link). Pure. */
 export const batchSize = batch => (batch ? batch.count ?? batch.forces_n?.length ?? 0 : 0);
 
-/** Rows of the result table: [{ tablet, force_n, tensile_mpa }] for the first `count`, a hidden
- * column's values null. Pure. */
+/** Rows of the result table: [{ tablet, force_n, tensile_mpa, standing }] for the first
+ * `count`, a hidden column's values null; `standing` (below, within, above) against the
+ * specification's limits, null without them. Pure. */
 export function batchRows(batch, count = Infinity) {
   if (!batch) return [];
   const n = Math.min(batchSize(batch), count);
-  return Array.from({ length: n }, (_, i) => ({ tablet: i + 1, force_n: batch.forces_n?.[i] ?? null, tensile_mpa: batch.tensile_mpa?.[i] ?? null }));
+  return Array.from({ length: n }, (_, i) => ({ tablet: i + 1, force_n: batch.forces_n?.[i] ?? null, tensile_mpa: batch.tensile_mpa?.[i] ?? null, standing: batch.standing?.[i] ?? null }));
 }
 
-/** The pharmacopoeia summary, two sentences, numbers with their units; the sentence of a
- * quantity the link hides (`hidden.force`, `hidden.tensile`: hide=) left out. Pure. */
+/** The pharmacopoeia summary, numbers with their units: the forces' mean, minimum and maximum,
+ * their SD and RSD, the tensile strength's mean ± SD; a figure the link hides (`hidden.force`,
+ * `hidden.tensile`: hide=, or the core's null) left out. Pure. */
 export function summaryText(batch, units = { force: 'N', stress: 'MPa' }, hidden = {}) {
   const n = batchSize(batch);
   if (!n) return '';
+  const shown = v => v !== null && v !== undefined;
   return [
-    hidden.force ? '' : TEXT.summary(n, fmt(batch.mean_n, units.force), fmt(batch.min_n, units.force), fmt(batch.max_n, units.force)),
+    hidden.force || !shown(batch.mean_n) ? '' : TEXT.summary(n, fmt(batch.mean_n, units.force), fmt(batch.min_n, units.force), fmt(batch.max_n, units.force)),
+    hidden.force || !shown(batch.sd_n) || n < 2 ? '' : TEXT.spread(fmt(batch.sd_n, units.force), fmt(batch.rsd_pct, '%')),
     hidden.tensile ? '' : TEXT.tensile(fmt(batch.tensile_mean_mpa, units.stress), fmt(batch.tensile_sd_mpa, units.stress)),
   ].filter(Boolean).join(' ');
+}
+
+/** The specification and its verdict, in sentences: the limits (and the nominal value), then
+ * whether the batch meets them by the rule it states, and the count Ph. Eur. 2.9.8 asks for
+ * when the batch has fewer; '' without a specification or where the link hides the verdict
+ * (the core's `meets` null). Pure. */
+export function verdictText(batch, unit = 'N') {
+  const n = batchSize(batch);
+  const has = v => v !== null && v !== undefined;
+  if (!n || !(has(batch.lower_n) || has(batch.upper_n) || has(batch.nominal_n))) return '';
+  const f = v => (has(v) ? fmt(v, unit) : null);
+  const parts = [];
+  if (has(batch.lower_n) || has(batch.upper_n)) parts.push(TEXT.limits(f(batch.lower_n), f(batch.upper_n)));
+  if (has(batch.nominal_n)) parts.push(TEXT.nominal(f(batch.nominal_n)));
+  if (typeof batch.meets === 'boolean') {
+    const count = id => (batch.standing || []).filter(s => s === id).length;
+    const below = count('below');
+    const above = count('above');
+    parts.push(batch.meets ? TEXT.meets(n) : TEXT.fails(below + above, n, below, above), TEXT.rule);
+  }
+  if (n < PHARMACOPOEIA_COUNT) parts.push(TEXT.tooFew(n));
+  return parts.join(' ');
 }
 
 // The output row of an API key: its label (the cylinder's, the diametral test's tablet) and unit.
@@ -99,13 +148,14 @@ function buildColumn(id, cols) {
   const tbody = el('tbody');
   table.append(caption, thead, tbody);
   const summary = el('p', { class: 'batch-summary', id: `${id}-summary` });
+  const verdict = el('p', { class: 'batch-verdict', id: `${id}-verdict` });
   const chart = el('figure', { class: 'batch-chart' });
   const chartCaption = el('figcaption', {}, TEXT.chart);
   const plot = el('div', { id: `${id}-chart`, role: 'img', 'aria-label': TEXT.chart });
   chart.append(chartCaption, plot);
   const box = el('div', { class: 'batch-column', id: `${id}-column` });
-  box.append(table, summary, chart);
-  return { box, caption, tbody, summary, plot, figure: chart, chartCaption, chart: null, chartKey: '' };
+  box.append(table, summary, verdict, chart);
+  return { box, caption, head, tbody, summary, verdict, plot, figure: chart, chartCaption, chart: null, chartKey: '' };
 }
 
 // The panel's elements, made once into #batch (index.html holds the empty section); `n` the
@@ -282,7 +332,10 @@ export function createBatch(app) {
 
   // The strip charts share their force axis, so that two batches compare at a glance.
   function forceRange() {
-    const forces = [...(app.getState().outputs.batch?.forces_n ?? []), ...(kept?.batch?.forces_n ?? [])];
+    // The specification's lines are on the axis too.
+    const limits = b => [b?.nominal_n, b?.lower_n, b?.upper_n].filter(v => typeof v === 'number');
+    const current = app.getState().outputs.batch;
+    const forces = [...(current?.forces_n ?? []), ...(kept?.batch?.forces_n ?? []), ...limits(current), ...limits(kept?.batch)];
     if (!forces.length) return [0, 1];
     const lo = Math.min(...forces);
     const hi = Math.max(...forces);
@@ -295,25 +348,40 @@ export function createBatch(app) {
   function fillColumn(col, batch, count, caption, material) {
     const rows = batchRows(batch, count);
     setText(col.caption, caption);
-    setText(col.chartCaption, TEXT.chartOf(material));
+    // A batch judged against limits has a column of each tablet's standing.
+    const judged = (batch.standing || []).length > 0;
+    setText(col.chartCaption, judged ? `${TEXT.chartOf(material)} ${TEXT.chartLimits}` : TEXT.chartOf(material));
     const size = batchSize(batch);
     const key = JSON.stringify([rows, size, caption]);
     if (col.key !== key) {
       col.key = key;
+      const heads = [...col.head.children];
+      if (judged && heads.length === 3) col.head.append(el('th', { scope: 'col' }, TEXT.standingColumn));
+      if (!judged && heads.length === 4) heads[3].remove();
       col.tbody.replaceChildren(...Array.from({ length: size }, (_, i) => {
         const r = rows[i];
         const tr = el('tr', { 'data-tablet': String(i + 1) });
         if (!r) {
           tr.dataset.untested = '';
-          tr.append(el('th', { scope: 'row' }, String(i + 1)), el('td', { 'aria-label': TEXT.untested }, '–'), el('td', { 'aria-label': TEXT.untested }, '–'));
+          const untested = () => el('td', { 'aria-label': TEXT.untested }, '–');
+          tr.append(el('th', { scope: 'row' }, String(i + 1)), untested(), untested(), ...(judged ? [untested()] : []));
           return tr;
         }
         tr.append(el('th', { scope: 'row' }, String(r.tablet)), cell(r.force_n, force, hidden.force), cell(r.tensile_mpa, tensile, hidden.tensile));
+        if (judged) {
+          // Said in words, not by colour alone: the row's class only adds the mark.
+          tr.append(el('td', { class: `standing standing-${r.standing}` }, TEXT.standing(r.standing)));
+          if (r.standing !== 'within') tr.classList.add('batch-outside');
+        }
         return tr;
       }));
     }
-    // The summary is of the whole batch: shown once every tablet is.
-    setText(col.summary, rows.length === size ? summaryText(batch, { force: force.unit, stress: tensile.unit }, hidden) : '');
+    // The summary and the verdict are of the whole batch: shown once every tablet is.
+    const complete = rows.length === size;
+    setText(col.summary, complete ? summaryText(batch, { force: force.unit, stress: tensile.unit }, hidden) : '');
+    setText(col.verdict, complete && !hidden.force ? verdictText(batch, force.unit) : '');
+    // Its mark beside the words: the border says meets or fails at a glance.
+    col.verdict.dataset.meets = complete && typeof batch.meets === 'boolean' ? String(batch.meets) : '';
     drawChart(col, rows.length, batch);
   }
 
@@ -344,8 +412,13 @@ export function createBatch(app) {
     const xs = batch.forces_n.map((_, i) => i + 1);
     const ys = xs.map((x, i) => (i < count ? batch.forces_n[i] : null));
     const mean = xs.map(() => (count === n ? batch.mean_n : null));
+    // A tablet outside the limits: a larger ring round its point. The limits and the nominal
+    // value: dotted and dashed lines across the strip.
+    const outside = xs.map((x, i) => (i < count && batch.standing?.[i] && batch.standing[i] !== 'within' ? batch.forces_n[i] : null));
+    const line = v => xs.map(() => (typeof v === 'number' ? v : null));
+    const data = [xs, ys, mean, outside, line(batch.lower_n), line(batch.upper_n), line(batch.nominal_n)];
     // Made once per batch and axis; a crushed tablet only adds its point.
-    if (key === col.chartKey && col.chart) { col.chart.setData([xs, ys, mean]); return; }
+    if (key === col.chartKey && col.chart) { col.chart.setData(data); return; }
     col.chartKey = key;
     col.chart?.destroy();
     const w = Math.max(220, col.plot.clientWidth || 320);
@@ -360,8 +433,12 @@ export function createBatch(app) {
       ],
       series: [{ label: TEXT.tablet },
         { label: force.label, stroke: COLOR.point, paths: () => null, points: { show: true, size: 9, fill: COLOR.point } },
-        { label: TEXT.mean, stroke: COLOR.yield, width: 2, dash: [6, 4], points: { show: false } }],
-    }, [xs, ys, mean], col.plot);
+        { label: TEXT.mean, stroke: COLOR.yield, width: 2, dash: [6, 4], points: { show: false } },
+        { label: TEXT.standingColumn, stroke: COLOR.pde, paths: () => null, points: { show: true, size: 17, width: 2, stroke: COLOR.pde, fill: 'transparent' } },
+        { label: TEXT.standingColumn, stroke: COLOR.validityLine, width: 2, dash: [2, 4], points: { show: false } },
+        { label: TEXT.standingColumn, stroke: COLOR.validityLine, width: 2, dash: [2, 4], points: { show: false } },
+        { label: TEXT.standingColumn, stroke: COLOR.model, width: 1, dash: [10, 4], points: { show: false } }],
+    }, data, col.plot);
   }
 
   // Keeps the finished batch beside the next: Rust recomputes it from the state's parameters,

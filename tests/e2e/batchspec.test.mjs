@@ -1,0 +1,125 @@
+// A batch against its specification (issue 33 §4) as the page shows it: the limits from the link,
+// the verdict said in words with the rule it follows, each tablet's standing in its own column
+// (words, not colour only), the SD and RSD in the summary, an upper limit below the lower one
+// raised with a notice at its field, and a hidden verdict left for the student to find.
+// Screenshot: test-results/batchspec-*.png.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { start, open, getState, notices, shown, ARTIFACTS } from './harness.mjs';
+
+const BATCH = '?preset=mcc-typical&shape=cylinder&test=diametral&batch=10&seed=7';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.stop(); });
+
+async function testAll(page) {
+  await page.evaluate(() => window.tabletSim.batch.testAll());
+  await page.waitForFunction(() => window.tabletSim.batch.tested === 10, null, { timeout: 60000 });
+  await shown(page);
+}
+
+const rows = page => page.$$eval('#batch-table tbody tr:not([data-untested])', trs => trs.map(tr => ({
+  force: Number(tr.cells[1].dataset.value ?? tr.cells[1].textContent),
+  standing: tr.cells[3]?.textContent ?? null,
+  outside: tr.classList.contains('batch-outside'),
+})));
+
+test('the verdict, the standing of each tablet and the spread, as the limits in the link judge them', async () => {
+  const { page, errors, context } = await open(env, `${BATCH}&nom=210&lo=180&hi=250`);
+  await testAll(page);
+  const { outputs } = await getState(page);
+  const b = outputs.batch;
+  assert.deepEqual([b.lower_n, b.upper_n, b.nominal_n], [180, 250, 210]);
+  // Counted here from the forces, not taken from the state.
+  const below = b.forces_n.filter(f => f < 180).length;
+  const above = b.forces_n.filter(f => f > 250).length;
+  assert.ok(below + above > 0, 'this seed has a tablet outside');
+  assert.equal(b.within, 10 - below - above);
+  assert.equal(b.meets, false);
+  const table = await rows(page);
+  assert.equal(table.length, 10);
+  table.forEach((r, i) => {
+    const out = b.forces_n[i] < 180 ? 'below the limit' : b.forces_n[i] > 250 ? 'above the limit' : 'within';
+    assert.equal(r.standing, out, `tablet ${i + 1} at ${b.forces_n[i]} N`);
+    assert.equal(r.outside, out !== 'within');
+  });
+  const verdict = await page.$eval('#batch-verdict', e => e.textContent);
+  assert.match(verdict, /Specification: each tablet from 180 N to 250 N\./);
+  assert.match(verdict, /Nominal 210 N\./);
+  assert.match(verdict, new RegExp(`Does not meet the specification: ${below + above} of 10 tablets are outside the limits \\(${below} below, ${above} above\\)\\.`));
+  assert.match(verdict, /The rule: every tablet within the limits, which are the product’s own: Ph\. Eur\. 2\.9\.8 \(10 tablets\) and USP <1217> \(at least 6\) say how to test, and set none\./);
+  // The spread as the forces give it: SD with n − 1, RSD = 100 · SD / mean.
+  const mean = b.forces_n.reduce((a, f) => a + f, 0) / 10;
+  const sd = Math.sqrt(b.forces_n.reduce((a, f) => a + (f - mean) ** 2, 0) / 9);
+  assert.ok(Math.abs(b.sd_n / sd - 1) < 1e-12 && Math.abs(b.rsd_pct / (100 * sd / mean) - 1) < 1e-12);
+  const summary = await page.$eval('#batch-summary', e => e.textContent);
+  assert.match(summary, new RegExp(`Standard deviation ${sd.toPrecision(4)} N, relative standard deviation ${(100 * sd / mean).toPrecision(4)} %`));
+  await page.locator('#batch').screenshot({ path: join(ARTIFACTS, 'batchspec-fails.png') });
+
+  // Wider limits: the same batch meets them.
+  await page.evaluate(() => window.tabletSim.setParams({ lo: 100, hi: 300 }));
+  await testAll(page);
+  assert.match(await page.$eval('#batch-verdict', e => e.textContent), /Meets the specification: all 10 tablets are within the limits\./);
+  assert.deepEqual((await rows(page)).map(r => r.outside), Array(10).fill(false));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('an upper limit below the lower one is raised to it, with a notice at its field; no limits, no verdict', async () => {
+  const { page, errors, context } = await open(env, `${BATCH}&lo=180&hi=150`);
+  const list = await notices(page);
+  const hi = list.filter(n => n.key === 'hi');
+  assert.ok(hi.length >= 1, JSON.stringify(list));
+  assert.match(hi[0].text, /150/);
+  const s = await getState(page);
+  assert.deepEqual([s.params.lo, s.params.hi], [180, 180]);
+  await context.close();
+
+  const plain = await open(env, BATCH);
+  await testAll(plain.page);
+  const { outputs } = await getState(plain.page);
+  assert.equal(outputs.batch.meets, null);
+  assert.deepEqual(outputs.batch.standing, []);
+  assert.equal(await plain.page.$eval('#batch-verdict', e => e.textContent.trim()), '');
+  assert.equal(await plain.page.$$eval('#batch-table thead th', ths => ths.length), 3, 'no specification column');
+  assert.deepEqual([...errors, ...plain.errors], []);
+  await plain.context.close();
+});
+
+test('a hidden verdict is not on the page, in the state or in the table; the forces are', async () => {
+  const { page, errors, context } = await open(env, `${BATCH}&lo=180&hi=250&hide=batch_within,batch_rsd_pct`);
+  await testAll(page);
+  const { outputs } = await getState(page);
+  assert.equal(outputs.batch.meets, null);
+  assert.equal(outputs.batch.within, null);
+  assert.equal(outputs.batch.rsd_pct, null);
+  assert.equal(outputs.batch.sd_n, null);
+  assert.equal(outputs.batch_meets, null);
+  assert.equal(outputs.batch_forces_n, undefined);
+  assert.equal(outputs.batch.forces_n.length, 10);
+  const text = await page.$eval('#batch', e => e.textContent);
+  assert.doesNotMatch(text, /Does not meet|Meets the specification|below the limit|relative standard deviation/);
+  const html = await page.content();
+  assert.doesNotMatch(html, /standing-below|batch-outside/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('in German the panel reads German, its texts fetched when it opens; the English ones are not fetched', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const fetched = [];
+  context.on('request', r => fetched.push(new URL(r.url()).pathname));
+  const { page, errors } = await open(env, `${BATCH}&lo=180&hi=250&lang=de`, { context });
+  await testAll(page);
+  const verdict = await page.$eval('#batch-verdict', e => e.textContent);
+  assert.match(verdict, /Erfüllt die Spezifikation nicht: 1 von 10 Tabletten liegen außerhalb der Grenzen \(1 darunter, 0 darüber\)\./);
+  assert.match(verdict, /180 N/);
+  assert.ok((await rows(page)).some(r => r.standing === 'unter der Grenze'));
+  assert.match(await page.$eval('#batch-summary', e => e.textContent), /Standardabweichung [\d,]+ N/);
+  assert.ok(fetched.some(p => p.endsWith('/www/i18n/de.explain.json')), 'the later panels\' texts');
+  assert.ok(!fetched.some(p => /\/en(-batch)?-[\w]+\.bundle\.js$/.test(p)), fetched.filter(p => /\/en/.test(p)).join(', '));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
