@@ -231,12 +231,16 @@ impl Renderer {
     }
 
     pub fn set_view(&mut self, azimuth_deg: f32, elevation_deg: f32, zoom: f32) {
-        let (az, el) = (azimuth_deg.to_radians(), elevation_deg.to_radians());
+        // In f64, the core's sine and cosine: f32's sinf and cosf would be 2.6 KB more wasm.
+        let (az, el) = (
+            f64::from(azimuth_deg).to_radians(),
+            f64::from(elevation_deg).to_radians(),
+        );
         let d = self.camera_distance_mm(zoom);
         let eye = vec3(
-            d * el.cos() * az.cos(),
-            d * el.cos() * az.sin(),
-            d * el.sin(),
+            d * (el.cos() * az.cos()) as f32,
+            d * (el.cos() * az.sin()) as f32,
+            d * el.sin() as f32,
         );
         self.camera
             .set_view(eye, vec3(0.0, 0.0, 0.0), vec3(0.0, 0.0, 1.0));
