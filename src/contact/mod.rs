@@ -52,8 +52,8 @@ pub use materials::{
 pub use series::Series;
 pub use sphere::{SphereLaw, SphereMaterial, SphereState};
 pub use strength::{
-    strengths_mpa, tablet_strength_mpa, Batch, Specification, Standing, Verdict, MAX_BATCH,
-    PHARMACOPOEIA_BATCH,
+    strengths_mpa, tablet_strength_mpa, Batch, Specification, Standing, Verdict, WeibullFit,
+    MAX_BATCH, PHARMACOPOEIA_BATCH,
 };
 pub use thornton_ning::SphereModel;
 pub use unloading::SphereUnloading;

@@ -1,8 +1,8 @@
 //! A batch of tablets whose strengths scatter (issue 14 §3): Weibull strengths from a seeded
 //! generator, their breaking forces, and the pharmacopoeia summary (Ph. Eur. 2.9.8: 10 tablets
 //! in the same orientation, mean, minimum and maximum of the breaking force; the tensile strength
-//! mean ± SD, after USP <1217>), with the force's SD and RSD and a verdict against a product's
-//! specification (issue 33).
+//! mean ± SD, after USP <1217>), with the force's SD and RSD, a verdict against a product's
+//! specification and the Weibull plot's fit of the strengths (issue 33).
 //!
 //! - σ_i = σ_0 · (−ln U_i)^(1/m): Weibull with scale σ_0 = `ts` (the characteristic strength) and
 //!   modulus m; its mean is σ_0 Γ(1 + 1/m) (0.951 σ_0 at m = 10).
@@ -224,5 +224,69 @@ impl Batch {
             } += 1;
         }
         Some(v)
+    }
+}
+
+/// A Weibull plot of a batch's strengths (issue 33 §7): each tablet at x = ln σ_(i) and
+/// y = ln ln(1/(1 − P_i)), the strengths in rising order and P_i = (i − 0.3)/(n + 0.4) the median
+/// rank in Benard's approximation (Benard & Bos-Levenbach 1953), and the least-squares line
+/// y = m x − m ln σ_0 through them: its slope the fitted modulus, its crossing of y = 0 the fitted
+/// scale.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WeibullFit {
+    pub ln_strength: Vec<f64>,
+    pub ln_ln: Vec<f64>,
+    pub modulus: f64,
+    pub scale_mpa: f64,
+}
+
+/// Fewer tablets than this give no fit: two points always lie on a line.
+pub const WEIBULL_MIN_TABLETS: usize = 3;
+
+impl WeibullFit {
+    /// The plot of `strengths_mpa` (any order, each positive); `None` for fewer than
+    /// [`WEIBULL_MIN_TABLETS`] or strengths all equal.
+    pub fn of(strengths_mpa: &[f64]) -> Option<WeibullFit> {
+        let n = strengths_mpa.len();
+        if n < WEIBULL_MIN_TABLETS || strengths_mpa.iter().any(|s| !(*s > 0.0 && s.is_finite())) {
+            return None;
+        }
+        // In rising order by counting, for n ≤ MAX_BATCH: a sort would be 7 KB more wasm. Equal
+        // strengths take their tablets' order.
+        let mut x = vec![0.0; n];
+        for (i, &s) in strengths_mpa.iter().enumerate() {
+            let rank = strengths_mpa
+                .iter()
+                .enumerate()
+                .filter(|&(j, &t)| t < s || (t == s && j < i))
+                .count();
+            x[rank] = ln(s);
+        }
+        let y: Vec<f64> = (1..=n)
+            .map(|i| {
+                let p = (i as f64 - 0.3) / (n as f64 + 0.4);
+                ln(-ln(1.0 - p))
+            })
+            .collect();
+        let (x_mean, y_mean) = (mean_sd(&x).0, mean_sd(&y).0);
+        let sxx: f64 = x.iter().map(|xi| (xi - x_mean).powi(2)).sum();
+        let sxy: f64 = x
+            .iter()
+            .zip(&y)
+            .map(|(xi, yi)| (xi - x_mean) * (yi - y_mean))
+            .sum();
+        // Strengths all equal: no slope (sxx is a sum of squares, never negative).
+        if sxx == 0.0 {
+            return None;
+        }
+        let modulus = sxy / sxx;
+        // y = m (x − ln σ_0): at y = 0, x = ln σ_0 = x̄ − ȳ/m.
+        let scale_mpa = (x_mean - y_mean / modulus).exp();
+        Some(WeibullFit {
+            ln_strength: x,
+            ln_ln: y,
+            modulus,
+            scale_mpa,
+        })
     }
 }
