@@ -146,6 +146,20 @@ async function launchChromium({ webgl, flags = [] }) {
 
 // ---- Firefox: puppeteer-core over WebDriver BiDi ---------------------------------------------
 
+/** `fn(arg)` in the page every 50 ms until it is truthy (its value), or an error after `timeout`
+ * ms. Puppeteer's own waitForFunction builds its predicate with Function(), which Firefox ESR
+ * 140.10 refuses under the page's Content-Security-Policy (no 'unsafe-eval'); an evaluate is a
+ * BiDi script call, which the policy does not govern. */
+async function pollIn(page, fn, arg, timeout) {
+  const end = Date.now() + timeout;
+  for (;;) {
+    const value = await page.evaluate(fn, arg);
+    if (value) return value;
+    if (Date.now() > end) throw new Error(`not true within ${timeout} ms: ${String(fn).slice(0, 160)}`);
+    await new Promise(r => setTimeout(r, 50));
+  }
+}
+
 async function launchFirefox({ webgl }) {
   const { default: puppeteer } = await import('puppeteer-core');
   const server = await serve();
@@ -158,8 +172,15 @@ async function launchFirefox({ webgl }) {
     async newPage({ width, height, touch }) {
       const context = await browser.createBrowserContext();
       const page = await context.newPage();
-      // BiDi sets the viewport; touch emulation is not offered over BiDi by Firefox ESR.
-      await page.setViewport({ width, height });
+      // BiDi sets the viewport; touch emulation is not offered over BiDi by Firefox ESR. Firefox
+      // ESR 140.10 refuses the screen-orientation override puppeteer sends beside the viewport
+      // ("unknown command"), which rejects before the viewport command has answered: that
+      // refusal alone is let pass, and the viewport awaited.
+      const refused = await page.setViewport({ width, height }).then(() => false, e => {
+        if (!/unknown command emulation\.setScreenOrientationOverride/.test(String(e?.message))) throw e;
+        return true;
+      });
+      if (refused) await pollIn(page, ([w, h]) => innerWidth === w && innerHeight === h, [width, height], 10000);
       const errors = [];
       page.on('console', m => { if (m.type() === 'error') errors.push(m.text()); });
       page.on('pageerror', e => errors.push(String(e)));
@@ -168,7 +189,7 @@ async function launchFirefox({ webgl }) {
         errors: async () => errors.slice(),
         goto: url => page.goto(url),
         evaluate: (fn, arg) => page.evaluate(fn, arg),
-        waitForFunction: (fn, arg, timeout = 15000) => page.waitForFunction(fn, { timeout, polling: 50 }, arg),
+        waitForFunction: (fn, arg, timeout = 15000) => pollIn(page, fn, arg, timeout),
         press: key => page.keyboard.press(key),
         type: text => page.keyboard.type(text),
         drag: points => dragWith(page.mouse, points),

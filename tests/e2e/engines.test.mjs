@@ -7,7 +7,7 @@ import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { ARTIFACTS } from './harness.mjs';
 import { axeViolations } from './axe.mjs';
-import { engines, launch, openPage, gotoPage, canvasStats, download, box, getState, readouts, notices, href } from './engines.mjs';
+import { engines, launch, openPage, gotoPage, canvasStats, download, box, getState, readouts, notices, href, batchPanel } from './engines.mjs';
 import { neededHeight } from '../../www/builder.js';
 
 
@@ -171,6 +171,23 @@ for (const engine of engines()) {
         const cells = l.split(',').map(Number);
         assert.ok(cells.some(c => Math.abs(c - forces[i]) <= 1e-9 * forces[i]), `${name}: row ${i + 1} ${l} lacks F_b ${forces[i]}`);
       }
+      assert.deepEqual(await page.errors(), []);
+    });
+
+    t('a batch against its limits: the verdict in words, each tablet marked in the table', async open => {
+      // Seed 7: one tablet of ten breaks below 180 N (tests/e2e/batchspec.test.mjs, Chromium in depth).
+      const page = await open('?preset=mcc-typical&shape=cylinder&test=diametral&batch=10&seed=7&lo=180&hi=250');
+      await batchPanel(page);
+      await page.evaluate(() => window.tabletSim.batch.testAll());
+      await page.waitForFunction(() => window.tabletSim.batch.tested === 10 && document.getElementById('batch-verdict')?.textContent, null, 30000);
+      const b = (await getState(page)).outputs.batch;
+      const below = b.forces_n.filter(f => f < 180).length;
+      assert.equal(below, 1);
+      assert.equal(b.meets, false);
+      assert.match(await page.evaluate(() => document.getElementById('batch-verdict').textContent), /Does not meet the specification: 1 of 10 tablets are outside the limits \(1 below, 0 above\)\./);
+      const marked = await page.evaluate(() => [...document.querySelectorAll('#batch-table tbody tr')].map(tr => [tr.classList.contains('batch-outside'), tr.cells[3]?.textContent]));
+      assert.deepEqual(marked, b.forces_n.map(f => (f < 180 ? [true, 'below the limit'] : [false, 'within'])));
+      writeFileSync(join(ARTIFACTS, `engine-${engine.name}-batchspec.png`), await page.elementScreenshot('#batch'));
       assert.deepEqual(await page.errors(), []);
     });
 
