@@ -123,3 +123,53 @@ test('in German the panel reads German, its texts fetched when it opens; the Eng
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the printed report: what was tested, when and how, the results and verdict, and nothing else of the page', async () => {
+  const { page, errors, context } = await open(env, `${BATCH}&lo=180&hi=250`);
+  // A link's batch is shown whole when the page opens: it can be reported at once.
+  assert.equal(await page.$eval('#batch-print', b => b.disabled), false);
+  await testAll(page);
+  await page.evaluate(() => { window.print = () => { window.__printed = (window.__printed || 0) + 1; }; });
+  await page.click('#batch-print');
+  assert.equal(await page.evaluate(() => window.__printed), 1);
+  await page.emulateMedia({ media: 'print' });
+  const shown = sel => page.$eval(sel, e => e.getClientRects().length > 0);
+  assert.equal(await shown('#batch-report-head'), true);
+  assert.equal(await shown('#batch-table'), true);
+  assert.equal(await shown('#batch-verdict'), true);
+  for (const gone of ['#view', '#controls', '#batch-run', '#batch-status']) {
+    assert.equal(await page.$$eval(gone, es => es.some(e => e.getClientRects().length > 0)), false, `${gone} is not printed`);
+  }
+  const head = await page.$eval('#batch-report-head', e => e.innerText);
+  const p = (await getState(page)).params;
+  assert.match(head, /^Breaking-force test report\n/);
+  assert.match(head, /Tested [A-Z][a-z]+ \d{1,2}, 20\d\d/);
+  assert.match(head, /MCC tablet \(typical\): 10 tablets, seed 7\./);
+  assert.match(head, new RegExp(`Size: diameter ${2 * p.r} mm, thickness ${p.h} mm`));
+  assert.match(head, /quasi-static/);
+  const link = head.match(/This test again: (\S+)/)[1];
+  assert.match(link, /seed=7/);
+  assert.match(link, /lo=180/);
+  await page.screenshot({ path: join(ARTIFACTS, 'batchspec-report.png'), fullPage: true });
+  const pdf = await page.pdf({ format: 'A4' });
+  const pages = (pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) || []).length;
+  assert.ok(pages >= 1 && pages <= 2, `${pages} pages`);
+  (await import('node:fs')).writeFileSync(join(ARTIFACTS, 'batchspec-report.pdf'), pdf);
+  // After printing, the page is the page again.
+  await page.emulateMedia({ media: 'screen' });
+  await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+  assert.equal(await page.evaluate(() => document.body.classList.contains('printing-batch') || document.querySelectorAll('.print-path').length > 0), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a report of a tablet whose size is hidden leaves the size out, and a page without links its link', async () => {
+  const { page, context } = await open(env, `${BATCH}&hide=r`);
+  await testAll(page);
+  await page.evaluate(() => { window.print = () => {}; });
+  await page.click('#batch-print');
+  const head = await page.$eval('#batch-report-head', e => e.textContent);
+  assert.doesNotMatch(head, /Size:|thickness/);
+  assert.doesNotMatch(head, /This test again/, 'a page that hides values has no link of its own');
+  await context.close();
+});

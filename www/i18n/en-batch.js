@@ -47,4 +47,11 @@ export const EN_BATCH = {
   'ui.batch_standing_below': 'below the limit',
   'ui.batch_standing_above': 'above the limit',
   'ui.batch_chart_limits': 'Dotted lines: the limits; dashed blue: the nominal value; a ringed point: a tablet outside the limits.',
+  'ui.batch_print': 'Print report',
+  'ui.batch_report_title': 'Breaking-force test report',
+  'ui.batch_report_when': 'Tested {when}.',
+  'ui.batch_report_sample': '{material}: {n} tablets, seed {seed}.',
+  'ui.batch_report_size': 'Size: diameter {d}, thickness {h}, the same for every tablet (set, not measured).',
+  'ui.batch_report_method': 'Method: each tablet on its edge between flat platens, loaded across the diameter to the break (Ph. Eur. 2.9.8, USP <1217>); quasi-static laws, with no platen speed or force rate. Forces in N, tensile strength in MPa.',
+  'ui.batch_report_link': 'This test again: {url}',
 };

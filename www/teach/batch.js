@@ -14,7 +14,7 @@ import uPlot from '../vendor/uPlot.esm.js';
 import { $, el, setText, setProp } from '../dom.js';
 import { formatNumber, formatValue as fmt } from '../format.js';
 import { COLOR } from '../palette.js';
-import { t as translate, textOf } from '../i18n.js';
+import { t as translate, textOf, language } from '../i18n.js';
 import { tickValues } from '../charts.js';
 
 /** The panel's English sentences (www/i18n/en-batch.js): given by an English page, or where the
@@ -72,6 +72,14 @@ const TEXT = {
   get standingColumn() { return t('ui.batch_standing_column'); },
   standing: id => t(`ui.batch_standing_${id}`),
   get chartLimits() { return t('ui.batch_chart_limits'); },
+  // The printed report (issue 33 §5).
+  get print() { return t('ui.batch_print'); },
+  get reportTitle() { return t('ui.batch_report_title'); },
+  reportWhen: when => t('ui.batch_report_when', { when }),
+  reportSample: (material, n, seed) => t('ui.batch_report_sample', { material, n: String(n), seed: String(seed) }),
+  reportSize: (d, h) => t('ui.batch_report_size', { d, h }),
+  get reportMethod() { return t('ui.batch_report_method'); },
+  reportLink: url => t('ui.batch_report_link', { url }),
 };
 
 /** Ph. Eur. 2.9.8's count: the verdict says when a batch has fewer (USP <1217>: at least 6). */
@@ -167,9 +175,12 @@ function buildPanel(box, cols, n) {
   const all = el('button', { type: 'button', id: 'batch-all' }, TEXT.testAll);
   const keep = el('button', { type: 'button', id: 'batch-keep', disabled: '' }, TEXT.keep);
   const clear = el('button', { type: 'button', id: 'batch-clear-kept', hidden: '' }, TEXT.clearKept);
+  const print = el('button', { type: 'button', id: 'batch-print', disabled: '' }, TEXT.print);
+  // What a printed report says above the results; shown in print only (www/teach.css).
+  const report = el('div', { class: 'batch-report-head', id: 'batch-report-head' });
   const status = el('p', { class: 'play-status', id: 'batch-status', role: 'status' });
   const row = el('div', { class: 'play-row' });
-  row.append(button, all, keep, clear);
+  row.append(button, all, keep, clear, print);
   const current = buildColumn('batch', cols);
   const kept = buildColumn('batch-kept', cols);
   kept.box.hidden = true;
@@ -177,8 +188,8 @@ function buildPanel(box, cols, n) {
   const results = el('div', { id: 'batch-results', class: 'batch-results' });
   results.append(current.box, kept.box);
   box.setAttribute('aria-labelledby', title.id);
-  box.replaceChildren(title, standard, row, status, results);
-  return { button, all, keep, clear, status, results, current, kept };
+  box.replaceChildren(report, title, standard, row, status, results);
+  return { button, all, keep, clear, print, report, status, results, current, kept };
 }
 
 /** Returns { show(state), stop(), reset() } and publishes tabletSim.batch. */
@@ -477,6 +488,30 @@ export function createBatch(app) {
     setText(ui.button, label());
     ui.button.setAttribute('aria-pressed', running && !reducedMotion.matches ? 'true' : 'false');
     setProp(ui.keep, 'disabled', !finished());
+    setProp(ui.print, 'disabled', !finished());
+  }
+
+  // The report: what was tested, when and how, above the panel's results, and nothing else of
+  // the page on paper (print-path marks the panel's ancestors for the print stylesheet). No
+  // hidden value: the size goes where the link hides it, the link where links are off.
+  function printReport() {
+    const { params: p, ui: u } = app.getState();
+    const mm = v => fmt(v, 'mm');
+    const when = new Intl.DateTimeFormat(language(), { dateStyle: 'long', timeStyle: 'short' }).format(new Date());
+    const lines = [TEXT.reportWhen(when), TEXT.reportSample(textOf(u.pin), p.batch, p.seed)];
+    if (!app.hidden.params.some(k => k === 'r' || k === 'h')) lines.push(TEXT.reportSize(mm(2 * p.r), mm(p.h)));
+    lines.push(TEXT.reportMethod);
+    if (!app.guard.links_off) lines.push(TEXT.reportLink(location.href));
+    ui.report.replaceChildren(el('h2', {}, TEXT.reportTitle), ...lines.map(line => el('p', {}, line)));
+    const path = [];
+    for (let e = box.parentElement; e && e !== document.body; e = e.parentElement) path.push(e);
+    path.forEach(e => e.classList.add('print-path'));
+    document.body.classList.add('printing-batch');
+    window.addEventListener('afterprint', () => {
+      document.body.classList.remove('printing-batch');
+      path.forEach(e => e.classList.remove('print-path'));
+    }, { once: true });
+    window.print();
   }
 
   function show(state) {
@@ -506,6 +541,7 @@ export function createBatch(app) {
   ui.all.addEventListener('click', testAll);
   ui.keep.addEventListener('click', keep);
   ui.clear.addEventListener('click', clearKept);
+  ui.print.addEventListener('click', printReport);
   reducedMotion.addEventListener?.('change', update);
   // Anything else that changes the state (the slider, a preset) stops the run.
   window.addEventListener('tablet-sim:change', () => { if (!driving && running && !reducedMotion.matches) stop(); });
