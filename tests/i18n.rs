@@ -300,7 +300,8 @@ fn shell_ids() -> BTreeSet<String> {
     let en = std::fs::read_to_string(format!("{root}/www/i18n/en.js")).unwrap()
         + &std::fs::read_to_string(format!("{root}/www/i18n/en-notices.js")).unwrap()
         + &std::fs::read_to_string(format!("{root}/www/i18n/en-stress.js")).unwrap()
-        + &std::fs::read_to_string(format!("{root}/www/i18n/en-batch.js")).unwrap();
+        + &std::fs::read_to_string(format!("{root}/www/i18n/en-batch.js")).unwrap()
+        + &std::fs::read_to_string(format!("{root}/www/i18n/en-explain.js")).unwrap();
     for line in en.lines() {
         let line = line.trim_start();
         if let Some(rest) = line.strip_prefix('\'') {
@@ -309,7 +310,8 @@ fn shell_ids() -> BTreeSet<String> {
             }
         }
     }
-    // The static page, and the explanation's prose that loads with it (www/teach/explainbody.js).
+    // The static page, and the explanation's structure (www/teach/explainbody.js: its words are
+    // in en-explain.js above).
     let html = std::fs::read_to_string(format!("{root}/index.html")).unwrap()
         + &std::fs::read_to_string(format!("{root}/www/teach/explainbody.js")).unwrap();
     for attr in [

@@ -4,7 +4,8 @@
 // static page's text (elements marked data-i18n in index.html, whose English is their own text).
 //
 // English is stated once: the Rust tables (src/i18n.rs, `english()`), the shell's own
-// sentences (www/i18n/en.js, www/i18n/en-notices.js) and index.html. A language is one JSON file with every id of the
+// sentences (www/i18n/en.js, www/i18n/en-notices.js; the later panels' en-batch.js, en-stress.js,
+// en-explain.js) and index.html. A language is one JSON file with every id of the
 // three (tests/e2e/i18n.test.mjs and tests/i18n.rs fail on a missing one). The URL, the scripting
 // API and the message API stay canonical: English ids, dot decimals.
 import { EN_NOTICES } from './i18n/en-notices.js';
@@ -203,12 +204,14 @@ function domEnglish(root = document) {
   return out;
 }
 
-/** Puts the static page into the page's language (nothing to do in English). */
-export function translateDom(root = document) {
-  if (current.lang === 'en') return;
+/** Puts the static page into the page's language (nothing to do in English), or a part whose
+ * words are not in its markup (the explanation's structure) into the page's language with
+ * `english` ({ id: template }) where the catalogue has no text. */
+export function translateDom(root = document, english = null) {
+  if (current.lang === 'en' && !english) return;
   if (root === document && !domEnglishCache) domEnglishCache = domEnglish();
   for (const e of root.querySelectorAll('[data-i18n]')) {
-    const text = current.texts[e.dataset.i18n];
+    const text = current.texts[e.dataset.i18n] ?? english?.[e.dataset.i18n];
     if (typeof text === 'string') applyTemplate(e, text);
   }
   for (const a of ATTRS) {
@@ -219,14 +222,12 @@ export function translateDom(root = document) {
   }
 }
 
-/** The shell's English: its sentences, the static page and the explanation's prose (loaded
- * with it), a promise of { id: template } (the core's are
- * src/i18n.rs `english()`, checked against each language natively by tests/i18n.rs). */
+/** The shell's English: its sentences, the static page and the explanation's prose, a promise
+ * of { id: template } (the core's are src/i18n.rs `english()`, checked against each language
+ * natively by tests/i18n.rs). */
 export async function shellEnglish() {
-  const [{ EXPLAIN_BODY }, { EN }] = await Promise.all([import('./teach/explainbody.js'), import('./i18n/en.js')]);
-  const template = document.createElement('template');
-  template.innerHTML = EXPLAIN_BODY;
-  return { ...EN, ...domEnglish(), ...domEnglish(template.content) };
+  const [{ EN_EXPLAIN }, { EN }] = await Promise.all([import('./i18n/en-explain.js'), import('./i18n/en.js')]);
+  return { ...EN, ...domEnglish(), ...EN_EXPLAIN };
 }
 
 /** A typed number as the core reads it: the language's decimal comma becomes a dot ('1,5' →

@@ -256,6 +256,48 @@ test('no language lacks an id of the shell English has (its sentences, the stati
   await context.close();
 });
 
+// The explanation's words live apart from its structure (issue 35: a German session carries no
+// English prose), so the two must fit: every marked element has its English, whose {1}, {2}, …
+// are exactly the element's children, and every English text has its element.
+test('the explanation\'s structure and its English fit: each marked element has a text naming each of its children once, each text an element; an English page shows it, a German one loads no English prose', async () => {
+  const { page, errors, context } = await open(env, `${Q}&explain=1`);
+  const misfits = await page.evaluate(async () => {
+    const [{ EXPLAIN_BODY }, { EN_EXPLAIN }] = await Promise.all([import('./www/teach/explainbody.js'), import('./www/i18n/en-explain.js')]);
+    const template = document.createElement('template');
+    template.innerHTML = EXPLAIN_BODY;
+    const out = [];
+    const marked = [...template.content.querySelectorAll('[data-i18n]')];
+    for (const e of marked) {
+      const text = EN_EXPLAIN[e.dataset.i18n];
+      if (typeof text !== 'string' || !text.trim()) { out.push(`${e.dataset.i18n}: no English`); continue; }
+      const named = [...text.matchAll(/\{(\d+)\}/g)].map(m => Number(m[1])).sort((a, b) => a - b);
+      const children = [...e.children].map((_, i) => i + 1);
+      if (JSON.stringify(named) !== JSON.stringify(children)) out.push(`${e.dataset.i18n}: names {${named}} of ${children.length} children`);
+      if ([...e.childNodes].some(c => c.nodeType === 3 && c.textContent.trim())) out.push(`${e.dataset.i18n}: words in the structure`);
+    }
+    const ids = new Set(marked.map(e => e.dataset.i18n));
+    for (const id of Object.keys(EN_EXPLAIN)) if (!ids.has(id)) out.push(`${id}: no element`);
+    return { out, count: marked.length };
+  });
+  assert.ok(misfits.count > 40, `${misfits.count} marked elements`);
+  assert.deepEqual(misfits.out, []);
+  await page.waitForFunction(() => document.getElementById('explain-body')?.dataset.loaded === '1');
+  assert.equal(await text(page, '[data-topic="hertz"] h3'), 'Elastic contact (Hertz)');
+  assert.match(await text(page, '[data-i18n="explain.hertz.p1"]'), /^Below the yield force the sphere deforms elastically: .* modulus E\* = E\/\(1 − γ²\):$/);
+  assert.deepEqual(errors, []);
+  await context.close();
+
+  const german = await env.browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const requested = [];
+  german.on('request', r => requested.push(new URL(r.url()).pathname));
+  const de = await open(env, `${Q}&explain=1&lang=de`, { context: german });
+  await de.page.waitForFunction(() => document.getElementById('explain-body')?.dataset.loaded === '1');
+  assert.equal(await text(de.page, '[data-topic="hertz"] h3'), 'Elastischer Kontakt (Hertz)');
+  assert.deepEqual(requested.filter(p => /en-explain/.test(p)), [], 'no English prose in a German session');
+  assert.deepEqual(de.errors, []);
+  await german.close();
+});
+
 for (const lang of ['en', ...LANGS]) {
   test(`axe-core finds no violations in ${lang} (explanation open, help open)`, async () => {
     const { page, errors, context } = await open(env, `${Q}&explain=1&lang=${lang}`);

@@ -56,8 +56,8 @@ for (const lang of LANGS) test(`${lang}: at most ${BUDGETS.first_frame_held_gzip
   // The charts' library came with it (its licence header is kept beside its code).
   const bundles = files.filter(f => f.endsWith('.bundle.js')).map(f => readFileSync(join(ROOT, f.slice(1)), 'utf8'));
   assert.ok(bundles.some(t => t.includes('uPlot') && /@license|MIT/.test(t)), 'uPlot (with its licence) is in the loaded bundles');
-  // What a user opens later stays out of the first load: the batch, the builder, the explanation's body, the exporters.
-  for (const lazy of ['batch', 'builder', 'explainbody', 'export']) {
+  // What a user opens later stays out of the first load: the batch, the builder, the explanation's body and its English, the exporters.
+  for (const lazy of ['batch', 'builder', 'explainbody', 'en-explain', 'export']) {
     assert.ok(!files.some(f => f.startsWith(`/www/${lazy}-`)), `${lazy} is loaded only when opened (${files.join(', ')})`);
   }
   // Languages load on demand: English needs no catalogue, another language only its own.

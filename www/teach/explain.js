@@ -2,7 +2,7 @@
 // sphere laws, the cylinder, the breaking-force test, tensile strength, Pitt's fit, the line
 // contact, the PDE), with the current values in them. Open with the link's explain=1.
 import { $, setText, setHidden } from '../dom.js';
-import { t, errorText, textOf, translateDom, loadExplainTexts } from '../i18n.js';
+import { t, errorText, textOf, translateDom, loadExplainTexts, language } from '../i18n.js';
 
 /** Which sections (data-topic) a state shows: the state's ui.topics. Pure. */
 export const topicsFor = state => new Set(state.ui.topics);
@@ -19,12 +19,18 @@ export function createExplain(app) {
   const body = $('explain-body');
   let last = null;
   let loading = null;
-  // The prose's texts in another language come with it (www/i18n/<lang>.explain.json); failing,
-  // the prose stays English and the panel says why.
-  const load = () => (loading ||= Promise.all([import('./explainbody.js'), loadExplainTexts()]).then(([{ EXPLAIN_BODY }, textsError]) => {
+  // The prose's words come apart from its structure: English (www/i18n/en-explain.js) for an
+  // English page, another language's with it (www/i18n/<lang>.explain.json); failing, the prose
+  // is English and the panel says why.
+  const texts = async () => {
+    const failed = await loadExplainTexts();
+    const { EN_EXPLAIN } = language() === 'en' || failed ? await import('../i18n/en-explain.js') : {};
+    return { english: EN_EXPLAIN || {}, failed };
+  };
+  const load = () => (loading ||= Promise.all([import('./explainbody.js'), texts()]).then(([{ EXPLAIN_BODY }, { english, failed: textsError }]) => {
     const template = document.createElement('template');
     template.innerHTML = EXPLAIN_BODY;
-    translateDom(template.content);
+    translateDom(template.content, english);
     body.replaceChildren(template.content);
     if (textsError) body.prepend(Object.assign(document.createElement('p'), { className: 'help', textContent: t('ui.explain_texts_failed', { error: textsError }) }));
     body.dataset.loaded = '1';
