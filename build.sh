@@ -147,8 +147,12 @@ bindgen_opt() {
     # Exactly the features Rust's wasm32 target emits (not --all-features: that lets it use
     # proposals browsers do not ship). A failing wasm-opt is not fatal: the unoptimised module works, only larger.
     # --converge repeats the passes while they still shrink the module (−0.5 KB gzipped on the
-    # page's, about 15 s more).
-    "$opt" -Oz --converge --strip-debug --strip-producers \
+    # page's, about 15 s more). --low-memory-unused lets it fold a small constant added to an
+    # address into the access's offset (−5.1 KB raw, −1.6 KB gzipped): it assumes no access
+    # below 1 KB, which holds in Rust's wasm32 layout, where the 1 MB stack comes first and
+    # grows down from 1 048 576 towards 0 (data after it), so only a stack within 1 KB of its
+    # overflow reaches there.
+    "$opt" -Oz --converge --low-memory-unused --strip-debug --strip-producers \
       --enable-bulk-memory --enable-reference-types --enable-nontrapping-float-to-int \
       --enable-sign-ext --enable-mutable-globals --enable-multivalue \
       "$out/${name}_bg.wasm" -o "$out/${name}_bg.opt.wasm" &&
