@@ -468,6 +468,8 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
     let verdict = batch
         .verdict(&spec)
         .filter(|_| !hide.output("batch_within"));
+    // The Weibull plot's fit of the shown strengths (issue 33 §7).
+    let fit = crate::contact::WeibullFit::of(&batch.tensile_mpa).filter(|_| !hide.output(STRENGTH));
     for (output, key, value, unit) in [
         (
             "batch_mean_n",
@@ -496,6 +498,19 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
             "rsd_breaking_force",
             Some(batch.rsd_pct),
             "%",
+        ),
+        // A hidden parameter takes its estimate along.
+        (
+            key::M,
+            "weibull_modulus_fit",
+            fit.as_ref().map(|f| f.modulus),
+            "",
+        ),
+        (
+            key::TS,
+            "weibull_scale_fit",
+            fit.as_ref().map(|f| f.scale_mpa),
+            "MPa",
         ),
         (key::NOM, "nominal_breaking_force", spec.nominal_n, "N"),
         (key::LO, "lower_limit", spec.lower_n, "N"),

@@ -82,6 +82,10 @@ pub struct Batch {
     pub tensile_mean_mpa: f64,
     /// Sample standard deviation (n − 1), 0 for one tablet.
     pub tensile_sd_mpa: f64,
+    /// The Weibull scale σ_0 and modulus m the strengths were drawn from, which the plot's fit
+    /// estimates ([`WeibullFit`]).
+    pub scale_mpa: f64,
+    pub modulus: f64,
 }
 
 /// Mean and sample standard deviation (n − 1; 0 for one value) of `v`, not empty.
@@ -198,6 +202,8 @@ impl Batch {
             tensile_sd_mpa,
             forces_n,
             tensile_mpa,
+            scale_mpa,
+            modulus,
         })
     }
 

@@ -2,6 +2,7 @@
 //! output under its API key with the warnings, the readouts and the spoken sentence in the
 //! catalogue's language, the share-link query, the notices and the cache keys.
 
+use crate::contact::WeibullFit;
 use crate::params::key;
 use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
@@ -334,16 +335,27 @@ impl Serialize for BatchView<'_> {
                 &[]
             }
         }
-        use crate::params::key::{HI, LO, NOM};
+        use crate::params::key::{HI, LO, M, NOM, TS};
         let verdict = b.verdict(spec).filter(|_| of_forces("batch_within"));
         let standings: Vec<&str> = if verdict.is_some() {
             b.standings(spec).iter().map(|s| s.id()).collect()
         } else {
             Vec::new()
         };
-        let mut map = serializer.serialize_struct("batch", 16)?;
+        // The Weibull plot (issue 33 §7) of the shown strengths: x = ln σ and y = ln ln(1/(1 − P))
+        // per tablet in rising order (empty where the strengths are hidden or too few), the
+        // fitted modulus and scale, and the ones the batch was drawn from. A parameter the link
+        // hides takes its estimate too (an exercise may ask for m read off the plot), not the
+        // points.
+        let fit = WeibullFit::of(column(tensile, &b.tensile_mpa));
+        let (ln_strength, ln_ln) = fit
+            .as_ref()
+            .map_or((&[][..], &[][..]), |f| (&f.ln_strength[..], &f.ln_ln[..]));
+        let mut map = serializer.serialize_struct("batch", 23)?;
         map.serialize_field("forces_n", column(forces, &b.forces_n))?;
         map.serialize_field("tensile_mpa", column(tensile, &b.tensile_mpa))?;
+        map.serialize_field("weibull_ln_strength", ln_strength)?;
+        map.serialize_field("weibull_ln_ln", ln_ln)?;
         // Each figure with whether it is shown: a hidden one is `null`.
         for (name, shown, value) in [
             ("mean_n", of_forces("batch_mean_n"), Some(b.mean_n)),
@@ -358,6 +370,18 @@ impl Serialize for BatchView<'_> {
             ("lower_n", !hide.param(LO), spec.lower_n),
             ("upper_n", !hide.param(HI), spec.upper_n),
             ("within", true, verdict.map(|v| v.within as f64)),
+            (
+                "weibull_modulus",
+                !hide.param(M),
+                fit.as_ref().map(|f| f.modulus),
+            ),
+            (
+                "weibull_scale_mpa",
+                !hide.param(TS),
+                fit.as_ref().map(|f| f.scale_mpa),
+            ),
+            ("set_modulus", !hide.param(M), Some(b.modulus)),
+            ("set_scale_mpa", !hide.param(TS), Some(b.scale_mpa)),
         ] {
             map.serialize_field(name, &Out::maybe(value.filter(|_| shown)))?;
         }

@@ -23,7 +23,8 @@ export const BUDGETS = {
   // another language's catalogue (11.5 KB) arrives before the first frame. Until the wasm pays
   // it back, the line is held where it stands: no language may load more before its first frame
   // than on that day (tests/e2e/size.test.mjs asserts these and reports the 250 KB as a todo).
-  first_frame_held_gzip: { en: 261 * 1024, de: 271 * 1024, es: 271 * 1024, fr: 271 * 1024 },
+  // Lowered as the bytes came back (2026-12-25, wasm-opt --low-memory-unused).
+  first_frame_held_gzip: { en: 260 * 1024, de: 270 * 1024, es: 270 * 1024, fr: 270 * 1024 },
   // The page's own wasm (its build, not the bench's, which adds the timing exports), raw.
   wasm_raw: 540 * 1024,
   // The page's own work per displayed frame of a drag (dropped frames stay a GPU figure).

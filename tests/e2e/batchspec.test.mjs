@@ -173,3 +173,47 @@ test('a report of a tablet whose size is hidden leaves the size out, and a page 
   assert.doesNotMatch(head, /This test again/, 'a page that hides values has no link of its own');
   await context.close();
 });
+
+// The Weibull plot (issue 33 §7): the fit the page says is the one of the strengths it shows,
+// recomputed here (sorted, Benard's ranks, least squares); shown once the whole batch is tested;
+// with m hidden (an exercise: read m off the plot), the points stay and no m is said.
+const fitOf = strengths => {
+  const x = [...strengths].sort((a, b) => a - b).map(Math.log);
+  const n = x.length;
+  const y = x.map((_, i) => Math.log(-Math.log(1 - (i + 1 - 0.3) / (n + 0.4))));
+  const xm = x.reduce((a, v) => a + v, 0) / n;
+  const ym = y.reduce((a, v) => a + v, 0) / n;
+  const m = x.reduce((a, v, i) => a + (v - xm) * (y[i] - ym), 0) / x.reduce((a, v) => a + (v - xm) ** 2, 0);
+  return { m, scale: Math.exp(xm - ym / m) };
+};
+// The page's number rule: significant digits, no trailing zeros.
+const sig = (v, digits) => String(Number(v.toPrecision(digits)));
+const tensileCells = page => page.$$eval('#batch-table tbody tr:not([data-untested])', trs => trs.map(tr => Number(tr.cells[2].dataset.value)));
+
+test('the Weibull plot of a tested batch: its fitted m and σ_0 are the shown strengths\', beside the m and σ_0 set; not before the batch is done', async () => {
+  const { page, errors, context } = await open(env, '?preset=mcc-typical&shape=cylinder&test=diametral&seed=7&m=8');
+  await page.waitForSelector('#batch-run');
+  assert.equal(await page.$eval('#batch-column .batch-weibull', e => e.hidden), true, 'no plot before a batch');
+  await testAll(page);
+  await page.waitForFunction(() => document.getElementById('batch-weibull-fit')?.textContent);
+  const strengths = await tensileCells(page);
+  assert.equal(strengths.length, 10);
+  const { m, scale } = fitOf(strengths);
+  const text = await page.$eval('#batch-weibull-fit', e => e.textContent);
+  assert.match(text, new RegExp(`Weibull modulus m = ${sig(m, 3)} \\(the batch was drawn with m = 8\\)`));
+  const ts = (await getState(page)).params.ts;
+  assert.match(text, new RegExp(`Scale σ_0 = ${sig(scale, 4)} MPa: 63 % of such tablets break below it \\(drawn with ${ts} MPa\\)`));
+  assert.equal(await page.$eval('#batch-weibull', e => e.getAttribute('role') === 'img' && e.querySelectorAll('canvas').length), 1);
+  await page.locator('#batch-column .batch-weibull').screenshot({ path: join(ARTIFACTS, 'batchspec-weibull.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+
+  const hidden = await open(env, `${BATCH}&m=8&hide=m`);
+  await hidden.page.waitForFunction(() => document.getElementById('batch-weibull-fit')?.textContent);
+  const said = await hidden.page.$eval('#batch-weibull-fit', e => e.textContent);
+  assert.doesNotMatch(said, /m = \d/, said);
+  assert.match(said, /The Weibull modulus m is the slope of a line through the points\./);
+  assert.equal((await getState(hidden.page)).outputs.batch.weibull_ln_ln.length, 10);
+  assert.deepEqual(hidden.errors, []);
+  await hidden.context.close();
+});

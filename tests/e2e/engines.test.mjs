@@ -187,6 +187,9 @@ for (const engine of engines()) {
       assert.match(await page.evaluate(() => document.getElementById('batch-verdict').textContent), /Does not meet the specification: 1 of 10 tablets are outside the limits \(1 below, 0 above\)\./);
       const marked = await page.evaluate(() => [...document.querySelectorAll('#batch-table tbody tr')].map(tr => [tr.classList.contains('batch-outside'), tr.cells[3]?.textContent]));
       assert.deepEqual(marked, b.forces_n.map(f => (f < 180 ? [true, 'below the limit'] : [false, 'within'])));
+      // Its Weibull plot (issue 33 §7) drawn, and its fit said.
+      assert.match(await page.evaluate(() => document.getElementById('batch-weibull-fit').textContent), /^Fitted to these 10 tablets: Weibull modulus m = \d/);
+      assert.equal(await page.evaluate(() => document.querySelectorAll('#batch-weibull canvas').length), 1);
       writeFileSync(join(ARTIFACTS, `engine-${engine.name}-batchspec.png`), await page.elementScreenshot('#batch'));
       assert.deepEqual(await page.errors(), []);
     });

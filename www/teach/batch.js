@@ -72,6 +72,13 @@ const TEXT = {
   get standingColumn() { return t('ui.batch_standing_column'); },
   standing: id => t(`ui.batch_standing_${id}`),
   get chartLimits() { return t('ui.batch_chart_limits'); },
+  // The Weibull plot (issue 33 §7).
+  get weibull() { return t('ui.batch_weibull'); },
+  weibullX: unit => t('ui.batch_weibull_x', { unit }),
+  weibullModulus: (n, fit, set) => t('ui.batch_weibull_modulus', { n: String(n), fit, set }),
+  weibullScale: (fit, set) => t('ui.batch_weibull_scale', { fit, set }),
+  get weibullRough() { return t('ui.batch_weibull_rough'); },
+  get weibullSlope() { return t('ui.batch_weibull_slope'); },
   // The printed report (issue 33 §5).
   get print() { return t('ui.batch_print'); },
   get reportTitle() { return t('ui.batch_report_title'); },
@@ -89,6 +96,9 @@ const PHARMACOPOEIA_COUNT = 10;
  * 4.7 s (issue 23 asks for at most ~6 s; it took 22 s with 1.6 s and 0.5 s). */
 const RAMP_SECONDS = 0.35;
 const HOLD_SECONDS = 0.12;
+
+/** The Weibull plot's figures of `batch` (the core's, issue 33 §7). Pure. */
+const weibullOf = b => ({ ln_strength: b.weibull_ln_strength, ln_ln: b.weibull_ln_ln, modulus: b.weibull_modulus, scale_mpa: b.weibull_scale_mpa, set_modulus: b.set_modulus, set_scale_mpa: b.set_scale_mpa });
 
 /** Tablets in `batch` (its columns may be null: hidden by the link). Pure. */
 export const batchSize = batch => (batch ? batch.count ?? batch.forces_n?.length ?? 0 : 0);
@@ -161,9 +171,14 @@ function buildColumn(id, cols) {
   const chartCaption = el('figcaption', {}, TEXT.chart);
   const plot = el('div', { id: `${id}-chart`, role: 'img', 'aria-label': TEXT.chart });
   chart.append(chartCaption, plot);
+  // The Weibull plot of the strengths (issue 33 §7), once the whole batch is tested.
+  const weibull = el('figure', { class: 'batch-chart batch-weibull', hidden: '' });
+  const weibullPlot = el('div', { id: `${id}-weibull`, role: 'img', 'aria-label': TEXT.weibull });
+  const weibullFit = el('p', { class: 'batch-weibull-fit', id: `${id}-weibull-fit` });
+  weibull.append(el('figcaption', {}, TEXT.weibull), weibullPlot, weibullFit);
   const box = el('div', { class: 'batch-column', id: `${id}-column` });
-  box.append(table, summary, verdict, chart);
-  return { box, caption, head, tbody, summary, verdict, plot, figure: chart, chartCaption, chart: null, chartKey: '' };
+  box.append(table, summary, verdict, chart, weibull);
+  return { box, caption, head, tbody, summary, verdict, plot, figure: chart, chartCaption, chart: null, chartKey: '', weibull, weibullPlot, weibullFit, weibullChart: null, weibullKey: '' };
 }
 
 // The panel's elements, made once into #batch (index.html holds the empty section); `n` the
@@ -394,6 +409,43 @@ export function createBatch(app) {
     // Its mark beside the words: the border says meets or fails at a glance.
     col.verdict.dataset.meets = complete && typeof batch.meets === 'boolean' ? String(batch.meets) : '';
     drawChart(col, rows.length, batch);
+    drawWeibull(col, complete && batch.weibull_ln_strength?.length ? weibullOf(batch) : null, rows.length);
+  }
+
+  // The Weibull plot: each tablet's point, the fitted line and its m and σ_0 beside the ones the
+  // batch was drawn from. A parameter the link hides takes its estimate and the line with it:
+  // the points stay, for the slope to be read off.
+  function drawWeibull(col, w, n) {
+    setProp(col.weibull, 'hidden', !w);
+    if (!w) { col.weibullChart?.destroy(); col.weibullChart = null; col.weibullKey = ''; return; }
+    const fitted = typeof w.modulus === 'number' && typeof w.scale_mpa === 'number';
+    const mpa = v => fmt(v, tensile.unit);
+    const lines = [];
+    if (typeof w.modulus === 'number') lines.push(TEXT.weibullModulus(n, formatNumber(w.modulus, 3), formatNumber(w.set_modulus, 3)));
+    if (typeof w.scale_mpa === 'number') lines.push(TEXT.weibullScale(mpa(w.scale_mpa), mpa(w.set_scale_mpa)));
+    lines.push(typeof w.modulus === 'number' ? TEXT.weibullRough : TEXT.weibullSlope);
+    setText(col.weibullFit, lines.join(' '));
+    const xs = w.ln_strength;
+    const line = fitted ? xs.map(x => w.modulus * (x - Math.log(w.scale_mpa))) : xs.map(() => null);
+    const data = [xs, w.ln_ln, line];
+    const key = JSON.stringify([data, app.charts?.contrast]);
+    if (key === col.weibullKey && col.weibullChart) return;
+    col.weibullKey = key;
+    col.weibullChart?.destroy();
+    const pad = (lo, hi) => { const d = Math.max(1e-3, 0.1 * (hi - lo)); return [lo - d, hi + d]; };
+    col.weibullChart = new uPlot({
+      width: Math.max(220, col.weibullPlot.clientWidth || 320), height: 200,
+      scales: { x: { time: false, range: pad(xs[0], xs[xs.length - 1]) }, y: { range: pad(Math.min(...w.ln_ln, ...line.filter(Number.isFinite)), Math.max(...w.ln_ln, ...line.filter(Number.isFinite))) } },
+      legend: { show: false },
+      cursor: { show: false },
+      axes: [
+        { label: TEXT.weibullX(tensile.unit), size: 36, labelSize: 16, values: tickValues },
+        { label: 'ln ln(1/(1 − P))', size: 56, labelSize: 16, values: tickValues },
+      ],
+      series: [{},
+        { stroke: COLOR.point, paths: () => null, points: { show: true, size: 9, fill: COLOR.point } },
+        { stroke: COLOR.yield, width: 2, points: { show: false } }],
+    }, data, col.weibullPlot);
   }
 
   function showResults(state) {
