@@ -131,6 +131,8 @@ fn the_page_gets_the_plot_of_the_batch_it_shows() {
         .sum::<f64>()
         / x.iter().map(|a| (a - xm).powi(2)).sum::<f64>();
     let scale = (xm - ym / m).exp();
+    assert_eq!(numbers(&b["weibull_ln_strength"]).len(), 10);
+    assert_eq!(numbers(&b["weibull_ln_ln"]).len(), 10);
     for (got, want) in numbers(&b["weibull_ln_strength"]).iter().zip(&x) {
         assert!((got - want).abs() < 1e-12);
     }

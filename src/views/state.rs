@@ -351,7 +351,7 @@ impl Serialize for BatchView<'_> {
         let (ln_strength, ln_ln) = fit
             .as_ref()
             .map_or((&[][..], &[][..]), |f| (&f.ln_strength[..], &f.ln_ln[..]));
-        let mut map = serializer.serialize_struct("batch", 23)?;
+        let mut map = serializer.serialize_struct("batch", 22)?;
         map.serialize_field("forces_n", column(forces, &b.forces_n))?;
         map.serialize_field("tensile_mpa", column(tensile, &b.tensile_mpa))?;
         map.serialize_field("weibull_ln_strength", ln_strength)?;

@@ -91,6 +91,11 @@ for (const engine of engines()) {
       await click(page, '#batch-keep');
       assert.equal(await shown(page, '#batch-kept-table'), true);
       assert.equal(await shown(page, '#batch-clear-kept'), true);
+      // The charts of the narrowed current column are redrawn to its width (the same batch
+      // kept beside it gives the strip chart the same axis: its width alone must redraw it).
+      const overflow = await page.evaluate(() => [...document.querySelectorAll('#batch-column canvas')]
+        .map(c => c.getBoundingClientRect().width - document.getElementById('batch-column').clientWidth).filter(d => d > 1));
+      assert.deepEqual(overflow, [], 'a chart wider than its column');
       await page.evaluate(() => { const s = document.getElementById('param-preset'); s.value = 'dcp-typical'; s.dispatchEvent(new Event('change')); });
       assert.equal((await getState(page)).params.preset, 'dcp-typical');
       await page.evaluate(() => document.getElementById('batch-run').click());

@@ -194,7 +194,13 @@ test('the Weibull plot of a tested batch: its fitted m and σ_0 are the shown st
   const { page, errors, context } = await open(env, '?preset=mcc-typical&shape=cylinder&test=diametral&seed=7&m=8');
   await page.waitForSelector('#batch-run');
   assert.equal(await page.$eval('#batch-column .batch-weibull', e => e.hidden), true, 'no plot before a batch');
-  await testAll(page);
+  // Crushed in turn: no plot while tablets are still to come.
+  await page.evaluate(() => { window.__run = window.tabletSim.batch.run(); });
+  await page.waitForFunction(() => window.tabletSim.batch.tested >= 2 && window.tabletSim.batch.tested < 10, null, { timeout: 30000 });
+  assert.equal(await page.$eval('#batch-column .batch-weibull', e => e.hidden), true, 'no plot before the last tablet');
+  await page.evaluate(() => window.__run);
+  await page.waitForFunction(() => window.tabletSim.batch.tested === 10);
+  await shown(page);
   await page.waitForFunction(() => document.getElementById('batch-weibull-fit')?.textContent);
   const strengths = await tensileCells(page);
   assert.equal(strengths.length, 10);
@@ -202,7 +208,7 @@ test('the Weibull plot of a tested batch: its fitted m and σ_0 are the shown st
   const text = await page.$eval('#batch-weibull-fit', e => e.textContent);
   assert.match(text, new RegExp(`Weibull modulus m = ${sig(m, 3)} \\(the batch was drawn with m = 8\\)`));
   const ts = (await getState(page)).params.ts;
-  assert.match(text, new RegExp(`Scale σ_0 = ${sig(scale, 4)} MPa: 63 % of such tablets break below it \\(drawn with ${ts} MPa\\)`));
+  assert.match(text, new RegExp(`Scale parameter σ_0 = ${sig(scale, 4)} MPa: 63 % of such tablets break below it \\(drawn with ${ts} MPa\\)`));
   assert.equal(await page.$eval('#batch-weibull', e => e.getAttribute('role') === 'img' && e.querySelectorAll('canvas').length), 1);
   await page.locator('#batch-column .batch-weibull').screenshot({ path: join(ARTIFACTS, 'batchspec-weibull.png') });
   assert.deepEqual(errors, []);

@@ -17,8 +17,10 @@ const dis = join(root, 'node_modules/.bin/wasm-dis');
 for (const wasm of modules) {
   test(`${wasm.slice(root.length + 1)}: the stack comes first and no data lies in the low 1 KB`, { skip: (!existsSync(wasm) || !existsSync(dis)) && 'not built' }, () => {
     const wat = execFileSync(dis, [wasm], { maxBuffer: 1 << 28, encoding: 'utf8' });
-    // wasm-ld's first global is __stack_pointer: mutable, its start the top of the stack.
-    const stack = Number(wat.match(/^ \(global \$\S+ \(mut i32\) \(i32\.const (\d+)\)\)/m)?.[1]);
+    // __stack_pointer is a mutable i32 global whose start is the stack's top; the others
+    // (wasm-bindgen's externref stack: 1024) start lower. The highest start, then, is at least
+    // the stack's top, whatever order the globals come in.
+    const stack = Math.max(...[...wat.matchAll(/^ \(global \$\S+ \(mut i32\) \(i32\.const (\d+)\)\)/gm)].map(m => Number(m[1])));
     const data = [...wat.matchAll(/^ \(data \$\S+ \(i32\.const (\d+)\)/gm)].map(m => Number(m[1]));
     assert.ok(stack >= 64 * 1024, `the stack starts at ${stack}`);
     assert.ok(data.length > 0, 'data segments found');

@@ -50,7 +50,7 @@ export const EN_BATCH = {
   'ui.batch_weibull': 'Weibull plot of the tensile strengths: ln ln(1/(1 − P)) against ln σ_t, P the median rank (i − 0.3)/(n + 0.4) of the i-th weakest tablet; the line is the least-squares fit, its slope the Weibull modulus m.',
   'ui.batch_weibull_x': 'ln σ_t (σ_t in {unit})',
   'ui.batch_weibull_modulus': 'Fitted to these {n} tablets: Weibull modulus m = {fit} (the batch was drawn with m = {set}).',
-  'ui.batch_weibull_scale': 'Scale σ_0 = {fit}: 63 % of such tablets break below it (drawn with {set}).',
+  'ui.batch_weibull_scale': 'Scale parameter σ_0 = {fit}: 63 % of such tablets break below it (drawn with {set}).',
   'ui.batch_weibull_rough': 'A few tablets tell m only roughly: another seed, the same material, gives another fit.',
   'ui.batch_weibull_slope': 'The Weibull modulus m is the slope of a line through the points.',
   'ui.batch_print': 'Print report',

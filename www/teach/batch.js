@@ -428,13 +428,15 @@ export function createBatch(app) {
     const xs = w.ln_strength;
     const line = fitted ? xs.map(x => w.modulus * (x - Math.log(w.scale_mpa))) : xs.map(() => null);
     const data = [xs, w.ln_ln, line];
-    const key = JSON.stringify([data, app.charts?.contrast]);
+    // Its width too: keeping or clearing a batch halves or widens the column.
+    const width = Math.max(220, col.weibullPlot.clientWidth || 320);
+    const key = JSON.stringify([data, width, app.charts?.contrast]);
     if (key === col.weibullKey && col.weibullChart) return;
     col.weibullKey = key;
     col.weibullChart?.destroy();
     const pad = (lo, hi) => { const d = Math.max(1e-3, 0.1 * (hi - lo)); return [lo - d, hi + d]; };
     col.weibullChart = new uPlot({
-      width: Math.max(220, col.weibullPlot.clientWidth || 320), height: 200,
+      width, height: 200,
       scales: { x: { time: false, range: pad(xs[0], xs[xs.length - 1]) }, y: { range: pad(Math.min(...w.ln_ln, ...line.filter(Number.isFinite)), Math.max(...w.ln_ln, ...line.filter(Number.isFinite))) } },
       legend: { show: false },
       cursor: { show: false },
@@ -470,7 +472,9 @@ export function createBatch(app) {
   function drawChart(col, count, batch) {
     if (hidden.force) return;
     const range = forceRange();
-    const key = JSON.stringify([batch.forces_n, range, app.charts?.contrast]);
+    // Its width too: keeping or clearing a batch halves or widens the column.
+    const w = Math.max(220, col.plot.clientWidth || 320);
+    const key = JSON.stringify([batch.forces_n, range, w, app.charts?.contrast]);
     const n = batchSize(batch);
     const xs = batch.forces_n.map((_, i) => i + 1);
     const ys = xs.map((x, i) => (i < count ? batch.forces_n[i] : null));
@@ -484,7 +488,6 @@ export function createBatch(app) {
     if (key === col.chartKey && col.chart) { col.chart.setData(data); return; }
     col.chartKey = key;
     col.chart?.destroy();
-    const w = Math.max(220, col.plot.clientWidth || 320);
     col.chart = new uPlot({
       width: w, height: 200,
       scales: { x: { time: false, range: [0.5, n + 0.5] }, y: { range } },
