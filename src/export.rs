@@ -455,6 +455,14 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
         }
     }
     st.line(&mut s, &tablet);
+    // How each lay (Ph. Eur. 2.9.8 asks it recorded): an elongated tablet across its width, the
+    // one orientation with a law; a round one across a diameter.
+    let orientation = if params.shape.is_elongated() {
+        crate::contact::Orientation::AcrossWidth.id()
+    } else {
+        "diameter"
+    };
+    st.line(&mut s, &["# orientation".into(), orientation.into()]);
     if !hide.param(key::SEED) {
         st.line(&mut s, &["# seed".into(), params.seed.to_string()]);
     }

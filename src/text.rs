@@ -425,6 +425,8 @@ notice_codes! {
         "L = {given} is below 1.7 × the width D = {width}: Pitt & Heasley's (2013) tensile strength holds from L/D = 1.7, and no published form is known for shorter elongated tablets; used {used}";
     AxialNotForElongated => "axial_not_for_elongated",
         "test = axial is not offered for a {shape} tablet: no exact or published law covers its axial contact (Hertz's elliptical contact, Johnson 1985, ch. 4, is not built); it is tested across its short axis";
+    LengthwiseNoLaw => "lengthwise_no_law",
+        "orient = length is not offered: the lab has no formula for the stress that breaks a {shape} tablet loaded end to end (Pitt & Heasley's, 2013, is for the load across its width), so it could not say at what force the tablet breaks; it is tested across its width";
     KeepMalformed => "keep_malformed",
         "keep = \"{given}\" is not a valid kept batch ({key} is not valid there); no batch is kept";
     KeepNoBatch => "keep_no_batch",

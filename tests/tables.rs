@@ -52,12 +52,16 @@ fn every_field_changed() -> Params {
     }
 }
 
+/// Rows with one legal value, which write no field: `orient`, whose other choice is offered
+/// only to be refused with a notice (tests/orientation.rs).
+const ONE_VALUE: &[&str] = &["orient"];
+
 #[test]
 fn every_field_round_trips_through_the_query_with_no_notice() {
     let p = every_field_changed();
     let d = Params::default();
     for s in PARAMS {
-        if s.key != "shape" {
+        if s.key != "shape" && !ONE_VALUE.contains(&s.key) {
             assert_ne!(s.get(&p), s.get(&d), "{}: pick a non-default value", s.key);
         }
     }
@@ -98,7 +102,7 @@ fn every_row_writes_what_it_reads() {
 fn each_row_that_changes_the_curves_changes_their_key_and_no_other_does() {
     let base = Params::default();
     let changed = every_field_changed();
-    for s in PARAMS {
+    for s in PARAMS.iter().filter(|s| !ONE_VALUE.contains(&s.key)) {
         let mut p = base.clone();
         s.set(&mut p, s.get(&changed));
         if s.key == "shape" {

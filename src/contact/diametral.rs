@@ -115,6 +115,36 @@ impl LoadTest {
     }
 }
 
+/// How an elongated tablet (capsule, oval) lies between the platens of the breaking test
+/// (issue 33 §6). Ph. Eur. 2.9.8 asks every tablet in the same orientation and that it be
+/// recorded; for oblong tablets USP <1217> (SOTAX's reading) asks the most reproducible one.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Orientation {
+    /// On its edge, its length along the platens, loaded across its width D (the short
+    /// axis): the one Pitt & Heasley's (2013) tensile-strength formula covers.
+    #[default]
+    AcrossWidth,
+    /// Loaded end to end, along its length L. The lab has no formula of the stress that breaks
+    /// a tablet so loaded (Pitt & Heasley's is across the width), so it offers this orientation
+    /// only to refuse it, saying why: a tester offers it, and a student should learn why not.
+    AlongLength,
+}
+
+impl Orientation {
+    pub const ALL: [Orientation; 2] = [Orientation::AcrossWidth, Orientation::AlongLength];
+
+    pub fn id(self) -> &'static str {
+        match self {
+            Orientation::AcrossWidth => "width",
+            Orientation::AlongLength => "length",
+        }
+    }
+
+    pub fn from_id(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|o| o.id() == id)
+    }
+}
+
 /// Geometry of a round tablet in the diametral test.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tablet {

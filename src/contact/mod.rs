@@ -40,7 +40,7 @@ mod validity;
 pub use ahmat::{CylinderLaw, CylinderMaterial, CylinderState, AHMAT_FIT_FACTOR};
 pub use antonyuk::YieldConvention;
 pub use diametral::{
-    LoadTest, Tablet, ELONGATED_MIN_ASPECT, ELONGATED_STRESS_FACTOR, PITT_BAND_RANGE,
+    LoadTest, Orientation, Tablet, ELONGATED_MIN_ASPECT, ELONGATED_STRESS_FACTOR, PITT_BAND_RANGE,
     PITT_THICKNESS_RANGE, WIDE_CONTACT_LIMIT,
 };
 pub use error::ContactError;

@@ -1,7 +1,7 @@
 //! Cross-field rules: values that are valid alone but not together are moved, with a notice.
 
 use super::key;
-use crate::contact::{LoadTest, Shape, Tablet, ELONGATED_MIN_ASPECT};
+use crate::contact::{LoadTest, Orientation, Shape, Tablet, ELONGATED_MIN_ASPECT};
 use crate::text::{round_sig, Arg, NoticeCode};
 
 use super::{Notice, Params};
@@ -172,17 +172,32 @@ pub(super) fn keep_limits_ordered(params: &mut Params, notices: &mut Vec<Notice>
     params.spec_upper_n = lower;
 }
 
+/// What a link asked of an elongated tablet's test, as given: `test=` and `orient=`.
+#[derive(Clone, Copy, Default)]
+pub(super) struct Asked<'a> {
+    pub test: Option<&'a str>,
+    pub orient: Option<&'a str>,
+}
+
 /// An elongated tablet (capsule, oval) is at least [`ELONGATED_MIN_ASPECT`] times as long as it
 /// is wide: Pitt & Heasley's (2013) formula holds from there, and no published form is known
 /// for shorter ones. A shorter `L` is raised to 1.7·D (3 digits, rounded up), with a notice.
 /// And it is tested across its short axis only ([`Shape::has_axial_law`]): the test becomes
-/// the diametral one, with a notice when `test=axial` was asked for (`asked`).
-pub(super) fn keep_elongated(params: &mut Params, asked: Option<&str>, notices: &mut Vec<Notice>) {
+/// the diametral one, with a notice when `test=axial` was asked for (`asked.test`); across
+/// its width, with a notice when `orient=length` was asked for (`asked.orient`).
+pub(super) fn keep_elongated(params: &mut Params, asked: Asked, notices: &mut Vec<Notice>) {
     if !params.shape.is_elongated() {
         return;
     }
+    if asked.orient.and_then(Orientation::from_id) == Some(Orientation::AlongLength) {
+        notices.push(Notice::new(
+            key::ORIENT,
+            NoticeCode::LengthwiseNoLaw,
+            vec![("shape", Arg::text(params.shape.id()))],
+        ));
+    }
     if !params.shape.has_axial_law() && params.test != LoadTest::Diametral {
-        if asked == Some(LoadTest::Axial.id()) {
+        if asked.test == Some(LoadTest::Axial.id()) {
             notices.push(Notice::new(
                 key::TEST,
                 NoticeCode::AxialNotForElongated,

@@ -16,6 +16,7 @@ pub const L: &str = "L";
 pub const TS: &str = "ts";
 pub const F: &str = "F";
 pub const TEST: &str = "test";
+pub const ORIENT: &str = "orient";
 pub const YIELD: &str = "yield";
 pub const LAW: &str = "law";
 pub const MODES: &str = "modes";
@@ -35,7 +36,7 @@ pub const LO: &str = "lo";
 pub const HI: &str = "hi";
 
 /// Every key, in the table's order.
-pub const ALL: [&str; 29] = [
-    SHAPE, PRESET, E, NU, SY, R, H, BAND, L, TS, F, TEST, YIELD, LAW, MODES, RES, FRIC, CUT, AZ,
-    EL, ZOOM, UNLOAD, BATCH, M, SEED, TABLET, NOM, LO, HI,
+pub const ALL: [&str; 30] = [
+    SHAPE, PRESET, E, NU, SY, R, H, BAND, L, TS, F, TEST, ORIENT, YIELD, LAW, MODES, RES, FRIC,
+    CUT, AZ, EL, ZOOM, UNLOAD, BATCH, M, SEED, TABLET, NOM, LO, HI,
 ];

@@ -8,7 +8,7 @@ use crate::contact::{preset, Shape, PRESETS};
 use crate::text::{read_typed_number, Arg, NoticeCode, Typed};
 
 use super::constraints::{
-    keep_band_inside, keep_elongated, keep_limits_ordered, keep_tablet_in_batch,
+    keep_band_inside, keep_elongated, keep_limits_ordered, keep_tablet_in_batch, Asked,
 };
 use super::limits::{default_force_n, force_limit_n};
 use super::presets::default_preset_for;
@@ -145,7 +145,11 @@ pub fn parse(pairs: &[(String, String)]) -> (Params, Vec<Notice>) {
             parse_value(s, text, None, &mut params, &mut notices);
         }
     }
-    keep_elongated(&mut params, values.get(key::TEST).copied(), &mut notices);
+    let asked = Asked {
+        test: values.get(key::TEST).copied(),
+        orient: values.get(key::ORIENT).copied(),
+    };
+    keep_elongated(&mut params, asked, &mut notices);
     keep_band_inside(&mut params, &mut notices);
     keep_tablet_in_batch(&mut params, &mut notices);
     keep_limits_ordered(&mut params, &mut notices);

@@ -3,8 +3,8 @@
 //! accessor on [`Params`].
 
 use crate::contact::{
-    preset, LoadTest, Shape, SphereModel, YieldConvention, DEFAULT_CYLINDER_HEIGHT_MM, MAX_BATCH,
-    TABLE1_TENSILE_STRENGTH_MPA,
+    preset, LoadTest, Orientation, Shape, SphereModel, YieldConvention, DEFAULT_CYLINDER_HEIGHT_MM,
+    MAX_BATCH, TABLE1_TENSILE_STRENGTH_MPA,
 };
 
 use super::key;
@@ -38,6 +38,10 @@ const CONVENTIONS: &[(&str, &str)] = &[
 const TESTS: &[(&str, &str)] = &[
     ("axial", "Axial (along the axis)"),
     ("diametral", "Diametral (breaking force)"),
+];
+const ORIENTATIONS: &[(&str, &str)] = &[
+    ("width", "Across its width (short axis)"),
+    ("length", "Along its length (end to end)"),
 ];
 const LAWS: &[(&str, &str)] = &[
     ("antonyuk", "Antonyuk (the paper, Eq. 3)"),
@@ -321,6 +325,25 @@ pub const PARAMS: &[Spec] = &[
                     }
                 },
             ),
+        )
+    },
+    Spec {
+        group: Group::Load,
+        help: "How a capsule or oval tablet lies between the platens: on its edge, its length \
+               along them, loaded across its width D (Pitt & Heasley's formula), or end to end \
+               along its length, for which the lab has no formula of the breaking stress",
+        shapes: ELONGATED,
+        tests: DIAMETRAL,
+        effect: Effect::State,
+        omit: Some(Value::Choice("width")),
+        ..row(
+            key::ORIENT,
+            "Orientation",
+            "",
+            Kind::Choice(ORIENTATIONS),
+            // One orientation has a law, so the parameters hold none: `orient=length` is read
+            // only to be refused (constraints.rs `keep_elongated`).
+            Access::Choice(|_| Orientation::AcrossWidth.id(), |_, _| {}),
         )
     },
     Spec {

@@ -58,6 +58,9 @@ export const EN_BATCH = {
   'ui.batch_report_when': 'Tested {when}.',
   'ui.batch_report_sample': '{material}: {n} tablets, seed {seed}.',
   'ui.batch_report_size': 'Size: diameter {d}, thickness {h}, the same for every tablet (set, not measured).',
-  'ui.batch_report_method': 'Method: each tablet on its edge between flat platens, loaded across the diameter to the break (Ph. Eur. 2.9.8, USP <1217>); quasi-static laws, with no platen speed or force rate. Forces in N, tensile strength in MPa.',
+  'ui.batch_report_size_long': 'Size: width {d}, length {l}, thickness {h}, the same for every tablet (set, not measured).',
+  'ui.batch_report_method': 'Method: each tablet on its edge between flat platens, loaded to the break (Ph. Eur. 2.9.8, USP <1217>); quasi-static laws, with no platen speed or force rate. Forces in N, tensile strength in MPa.',
+  'ui.batch_report_orientation': 'Orientation: {orientation}; every tablet the same way (Ph. Eur. 2.9.8).',
+  'ui.batch_report_diameter': 'Across a diameter',
   'ui.batch_report_link': 'This test again: {url}',
 };

@@ -85,7 +85,10 @@ const TEXT = {
   reportWhen: when => t('ui.batch_report_when', { when }),
   reportSample: (material, n, seed) => t('ui.batch_report_sample', { material, n: String(n), seed: String(seed) }),
   reportSize: (d, h) => t('ui.batch_report_size', { d, h }),
+  reportSizeLong: (d, l, h) => t('ui.batch_report_size_long', { d, l, h }),
   get reportMethod() { return t('ui.batch_report_method'); },
+  reportOrientation: orientation => t('ui.batch_report_orientation', { orientation }),
+  get reportDiameter() { return t('ui.batch_report_diameter'); },
   reportLink: url => t('ui.batch_report_link', { url }),
 };
 
@@ -554,8 +557,15 @@ export function createBatch(app) {
     const mm = v => fmt(v, 'mm');
     const when = new Intl.DateTimeFormat(language(), { dateStyle: 'long', timeStyle: 'short' }).format(new Date());
     const lines = [TEXT.reportWhen(when), TEXT.reportSample(textOf(u.pin), p.batch, p.seed)];
-    if (!app.hidden.params.some(k => k === 'r' || k === 'h')) lines.push(TEXT.reportSize(mm(2 * p.r), mm(p.h)));
-    lines.push(TEXT.reportMethod);
+    // An elongated tablet's size has its length; its orientation is the core's one choice with a
+    // law (the orient row's), a round tablet's across a diameter (Ph. Eur. 2.9.8 asks both).
+    const orient = app.schema.params.find(s => s.key === 'orient');
+    const elongated = orient.shapes.includes(p.shape);
+    const size = elongated ? ['r', 'h', 'L'] : ['r', 'h'];
+    if (!app.hidden.params.some(k => size.includes(k))) {
+      lines.push(elongated ? TEXT.reportSizeLong(mm(2 * p.r), mm(p.L), mm(p.h)) : TEXT.reportSize(mm(2 * p.r), mm(p.h)));
+    }
+    lines.push(TEXT.reportMethod, TEXT.reportOrientation(elongated ? orient.choices.find(c => c.id === p.orient).label : TEXT.reportDiameter));
     if (!app.guard.links_off) lines.push(TEXT.reportLink(location.href));
     ui.report.replaceChildren(el('h2', {}, TEXT.reportTitle), ...lines.map(line => el('p', {}, line)));
     const path = [];
