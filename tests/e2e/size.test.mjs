@@ -80,7 +80,7 @@ for (const lang of LANGS) test(`${lang}: at most ${BUDGETS.first_frame_held_gzip
 
 // Issue 35's budget itself, not met yet (tests/bench/bytes.mjs says why): reported, not failing
 // the suite, until the wasm pays it back; the held line above fails on any growth.
-for (const lang of LANGS) test(`${lang}: at most ${BUDGETS.first_frame_gzip / 1024} KB gzipped before the first frame (issue 35's budget)`, { todo: 'over budget: the wasm is 232.7 KB gzipped (tests/bench/bytes.mjs)' }, async () => {
+for (const lang of LANGS) test(`${lang}: at most ${BUDGETS.first_frame_gzip / 1024} KB gzipped before the first frame (issue 35's budget)`, { todo: 'over budget: the wasm is 233.1 KB gzipped (tests/bench/bytes.mjs)' }, async () => {
   const { b } = await measure(lang);
   assert.ok(b.first_frame_gzip <= BUDGETS.first_frame_gzip,
     `${lang}: ${kb(b.first_frame_gzip)} gzipped before the first frame, over its budget of ${kb(BUDGETS.first_frame_gzip)} by ${kb(b.first_frame_gzip - BUDGETS.first_frame_gzip)}:\n${list(b.files.filter(f => f.early))}`);
