@@ -412,19 +412,27 @@ pub fn batch_to_csv(params: &Params, batch: &Batch) -> String {
 pub fn kept_batch_to_csv(text: &str, style: CsvStyle, hide: &Hide) -> Option<String> {
     let params = parse_keep(text).ok()?;
     let batch = batch_of(&params)?;
-    Some(batch_to_csv_hiding(&params, &batch, style, hide))
+    // A kept batch is recomputed from its link, which holds no batch number.
+    Some(batch_to_csv_hiding(&params, &batch, style, hide, ""))
 }
 
 /// The batch of the breaking-force test as CSV: the share-link query, the format, the material and the
 /// summary (mean, minimum, maximum, SD and RSD of the breaking force, tensile strength mean and
 /// SD), the specification and its verdict as `#` lines, then a row per tablet.
 pub fn batch_to_csv_styled(params: &Params, batch: &Batch, style: CsvStyle) -> String {
-    batch_to_csv_hiding(params, batch, style, &NOTHING_HIDDEN)
+    batch_to_csv_hiding(params, batch, style, &NOTHING_HIDDEN, "")
 }
 
 /// [`batch_to_csv_styled`] without what `hide` hides: its parameters' query pairs; with the
-/// breaking force (or the tensile strength) hidden, its summary lines and its column.
-pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide: &Hide) -> String {
+/// breaking force (or the tensile strength) hidden, its summary lines and its column. `lot`:
+/// the batch number (`# lot`, none where empty).
+pub fn batch_to_csv_hiding(
+    params: &Params,
+    batch: &Batch,
+    style: CsvStyle,
+    hide: &Hide,
+    lot: &str,
+) -> String {
     // Each quantity of the batch under the output it is a value of: hidden with it.
     const FORCE: &str = "breaking_force_n";
     const STRENGTH: &str = "tensile_stress_mpa";
@@ -435,6 +443,9 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
         "# Tablet Crushing Lab batch export (breaking-force test)"
     );
     st.query_and_format(&mut s, params, hide);
+    if !lot.is_empty() {
+        st.line(&mut s, &["# lot".into(), st.field(lot)]);
+    }
     // Which material the batch is (two batches kept side by side are told apart by it).
     let mut material = crate::views::applies::material(params, &ENGLISH);
     hide.mask_material(&mut material);
@@ -455,13 +466,7 @@ pub fn batch_to_csv_hiding(params: &Params, batch: &Batch, style: CsvStyle, hide
         }
     }
     st.line(&mut s, &tablet);
-    // How each lay (Ph. Eur. 2.9.8 asks it recorded): an elongated tablet across its width, the
-    // one orientation with a law; a round one across a diameter.
-    let orientation = if params.shape.is_elongated() {
-        crate::contact::Orientation::AcrossWidth.id()
-    } else {
-        "diameter"
-    };
+    let orientation = crate::contact::Orientation::recorded(params.shape);
     st.line(&mut s, &["# orientation".into(), orientation.into()]);
     if !hide.param(key::SEED) {
         st.line(&mut s, &["# seed".into(), params.seed.to_string()]);

@@ -355,7 +355,7 @@ fn the_batch_in_wasm_is_the_native_batch_bit_for_bit() {
     assert_eq!(num(&c, &["breaking_force_n"]), f_b);
     let force = js_sys::Float64Array::from(get(&c, &["force_n"])).to_vec();
     assert_eq!(force.last().copied(), Some(f_b));
-    let csv = lab.export_batch_csv(None).unwrap();
+    let csv = lab.export_batch_csv(None, None).unwrap();
     assert_eq!(csv.lines().filter(|l| !l.starts_with('#')).count(), 51);
     assert!(Lab::new(None, "").export_batch_csv(None).is_none());
 }

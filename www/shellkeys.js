@@ -42,7 +42,7 @@ export function toggle(text) {
 const commaList = text => (text || '').split(',').map(s => s.trim()).filter(Boolean).slice(0, 64).map(s => s.slice(0, 40));
 
 /** The shell keys of a link's query: `{ embed, explain, contrast, pin, keep, origin, show, lock, hide,
- * lang, screen, adv, stress }`; `screen` and `stress` are the link's text or null;
+ * lang, screen, adv, stress, lot }`; `screen`, `stress` and `lot` are the link's text or null;
  * `contrast` is null when the link does not say (the system preference decides); `origin`,
  * `show`, `lock` and `hide` are lists, null when the link does not say; `lang` is the link's text or null. */
 export function parseShellKeys(search) {
@@ -58,6 +58,7 @@ export function parseShellKeys(search) {
     screen: q.get('screen'),
     adv: toggle(q.get('adv')) === true,
     stress: q.get('stress'),
+    lot: q.get('lot'),
     ...Object.fromEntries(AUTHOR_KEYS.map(k => [k, q.has(k) ? commaList(q.get(k)) : null])),
   };
 }
@@ -72,6 +73,8 @@ export class ShellKeys {
     this.listeners = [];
     // A language the link chose stays in the page's links (www/main.js drops an invalid one).
     if (this.initial.lang !== null) this.values.set('lang', this.initial.lang);
+    // The batch number stays in the links as given until the batch panel reads it (www/teach/lot.js).
+    if (this.initial.lot) this.values.set('lot', this.initial.lot);
   }
 
   /** Sets `key` (explain, pin, contrast, lang, screen, adv, keep) to `value`; null, undefined or '' removes it. */

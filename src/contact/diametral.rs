@@ -143,6 +143,17 @@ impl Orientation {
     pub fn from_id(id: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|o| o.id() == id)
     }
+
+    /// How a tablet of `shape` lies in the breaking test, as a report records it (Ph. Eur.
+    /// 2.9.8 asks it): an elongated one across its width, the one orientation with a law; a
+    /// round one across a diameter (`diameter`).
+    pub fn recorded(shape: super::Shape) -> &'static str {
+        if shape.is_elongated() {
+            Orientation::AcrossWidth.id()
+        } else {
+            "diameter"
+        }
+    }
 }
 
 /// Geometry of a round tablet in the diametral test.

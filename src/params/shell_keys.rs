@@ -63,6 +63,11 @@ pub const SHELL_KEYS: &[ShellKey] = &[
                field's first",
     },
     ShellKey {
+        key: "lot",
+        help: "the batch (lot) number the breaking test's report and batch CSV print (the batch \
+               panel's field says what it keeps: www/teach/lot.js)",
+    },
+    ShellKey {
         key: KEEP_KEY,
         help: "a kept batch, shown beside the current one: the share-link query that makes it \
                (material, size, test, ts, m, seed, batch)",

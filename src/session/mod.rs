@@ -538,15 +538,22 @@ impl Session {
         self.export_batch_csv_styled(export::CsvStyle::default())
     }
 
-    /// The batch CSV in a locale's style (as [`Self::export_csv_styled`]).
-    pub fn export_batch_csv_styled(&self, style: export::CsvStyle) -> Option<String> {
+    /// The batch CSV with its batch (lot) number, `# lot` (the page's field, www/teach/lot.js:
+    /// a shell key, not simulation state), as [`Self::export_batch_csv_styled`].
+    pub fn export_batch_csv_of_lot(&self, style: export::CsvStyle, lot: &str) -> Option<String> {
         let batch = self.state.batch.as_ref()?;
         Some(export::batch_to_csv_hiding(
             &self.params,
             batch,
             style,
             &self.guard.hide,
+            lot,
         ))
+    }
+
+    /// The batch CSV in a locale's style (as [`Self::export_csv_styled`]).
+    pub fn export_batch_csv_styled(&self, style: export::CsvStyle) -> Option<String> {
+        self.export_batch_csv_of_lot(style, "")
     }
 
     /// Computes the new params; on a refusal keeps the last good state and adds a notice.

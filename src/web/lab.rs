@@ -389,11 +389,17 @@ impl Lab {
     }
 
     /// The batch of the breaking-force test as CSV (one row per tablet, the summary in the
-    /// header); `null` without a batch. `decimal_comma`: as [`Lab::export_csv`].
+    /// header); `null` without a batch. `decimal_comma`: as [`Lab::export_csv`]; `lot`: the
+    /// batch number as the page keeps it (www/teach/lot.js), none when absent or empty.
     #[wasm_bindgen(js_name = exportBatchCsv)]
-    pub fn export_batch_csv(&self, decimal_comma: Option<bool>) -> Option<String> {
+    pub fn export_batch_csv(
+        &self,
+        decimal_comma: Option<bool>,
+        lot: Option<String>,
+    ) -> Option<String> {
         let style = crate::export::CsvStyle::for_decimal_comma(decimal_comma.unwrap_or(false));
-        self.session.export_batch_csv_styled(style)
+        self.session
+            .export_batch_csv_of_lot(style, lot.as_deref().unwrap_or(""))
     }
 
     /// A kept batch (the text of the link's `keep=`, or a state's query to keep it; issue 23):

@@ -6,6 +6,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
+import { readFileSync } from 'node:fs';
 import { start, open, getState, notices, shown, href as pageHref, ARTIFACTS } from './harness.mjs';
 
 const CAPSULE = '?shape=capsule&preset=mcc-typical&r=4&h=4&band=3&L=16&test=diametral&batch=6&seed=5';
@@ -75,6 +76,48 @@ test('in German the refusal is German', async () => {
   const list = (await notices(page)).filter(n => n.key === 'orient');
   assert.equal(list.length, 1, JSON.stringify(list));
   assert.match(list[0].text, /orient = length wird nicht angeboten/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// The batch (lot) number (issue 33 §5): from the link or the panel's field, as the core keeps it,
+// in the field, the link and the printed report; what it cannot hold is said at the field.
+test('the batch number: a link\'s cleaned with a notice, the field\'s kept in the link and printed on the report', async () => {
+  const { page, errors, context } = await open(env, `${CAPSULE}&lot=%3DL%2F7`);
+  const list = (await notices(page)).filter(n => n.key === 'lot');
+  assert.equal(list.length, 1, JSON.stringify(list));
+  assert.match(list[0].text, /used "L\/7"/);
+  const field = page.locator('#batch-lot');
+  assert.equal(await field.inputValue(), 'L/7');
+  assert.match(await pageHref(page), /[?&]lot=L%2F7(&|$)/);
+  await field.fill('<b>Charge 12');
+  await field.press('Enter');
+  await page.waitForFunction(() => document.getElementById('batch-lot-note').classList.contains('refused'));
+  assert.equal(await field.inputValue(), 'bCharge 12');
+  assert.match(await page.$eval('#batch-lot-note', e => e.textContent), /a batch number keeps the letters A–Z and a–z, digits, spaces and -_.\/#:\(\)\+/);
+  assert.match(await pageHref(page), /[?&]lot=bCharge(%20|\+)12(&|$)/);
+  // A plain one clears the note.
+  await field.fill('L-2026/118');
+  await field.press('Enter');
+  await page.waitForFunction(() => !document.getElementById('batch-lot-note').classList.contains('refused'));
+  assert.equal(await page.$eval('#batch-lot-note', e => e.textContent), '');
+  // The batch CSV says it, under the link's query; the tablets' rows are as before.
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('[data-export="batch-csv"]')]);
+  const csv = readFileSync(await dl.path(), 'utf8');
+  assert.match(csv, /\n# lot,L-2026\/118\n# material,/);
+  assert.match(csv, /\n# orientation,width\n/);
+  await page.evaluate(() => { window.print = () => {}; });
+  await page.click('#batch-print');
+  await page.emulateMedia({ media: 'print' });
+  const head = await page.$eval('#batch-report-head', e => e.innerText);
+  assert.match(head, /^Breaking-force test report\n+Batch number: L-2026\/118\.\n/);
+  assert.equal(await page.$eval('.batch-lot', e => e.getClientRects().length), 0, 'the field is not printed');
+  await page.emulateMedia({ media: 'screen' });
+  await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+  await page.locator('#batch').screenshot({ path: join(ARTIFACTS, 'orientation-lot.png') });
+  // Reset: back to the link's.
+  await page.click('#reset-button');
+  await page.waitForFunction(() => document.getElementById('batch-lot').value === 'L/7');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -4,12 +4,12 @@ import assert from 'node:assert/strict';
 import { parseShellKeys, ShellKeys } from '../../www/shellkeys.js';
 
 test('parsing: toggles read as the core reads them (1, true, on, yes); contrast has three states; pin is a query', () => {
-  assert.deepEqual(parseShellKeys(''), { embed: false, explain: false, contrast: null, pin: null, keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false, stress: null });
+  assert.deepEqual(parseShellKeys(''), { embed: false, explain: false, contrast: null, pin: null, keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false, stress: null, lot: null });
   assert.deepEqual(parseShellKeys('?embed=1&explain=1&contrast=1&pin=preset%3Dmcc%26F%3D5'),
-    { embed: true, explain: true, contrast: true, pin: 'preset=mcc&F=5', keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false, stress: null });
+    { embed: true, explain: true, contrast: true, pin: 'preset=mcc&F=5', keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false, stress: null, lot: null });
   // What a link plainly means (issue 31: embed=true was read as off without a word).
   assert.deepEqual(parseShellKeys('?embed=true&explain=yes&contrast=0&pin='),
-    { embed: true, explain: true, contrast: false, pin: null, keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false, stress: null });
+    { embed: true, explain: true, contrast: false, pin: null, keep: null, origin: null, show: null, lock: null, hide: null, lang: null, screen: null, adv: false, stress: null, lot: null });
   assert.equal(parseShellKeys('contrast=2').contrast, null, 'any other value is as none (the core says so): the system decides');
   assert.equal(parseShellKeys('embed=maybe').embed, false);
   assert.equal(parseShellKeys('screen=lab&adv=1').screen, 'lab');

@@ -16,6 +16,8 @@ import { formatNumber, formatValue as fmt } from '../format.js';
 import { COLOR } from '../palette.js';
 import { t as translate, textOf, language } from '../i18n.js';
 import { tickValues } from '../charts.js';
+import { readLot, lotArgs } from './lot.js';
+import { showNotices } from '../notices.js';
 
 /** The panel's English sentences (www/i18n/en-batch.js): given by an English page, or where the
  * language's did not come (www/teach.js lazyBatch); another language's page does not load them. */
@@ -83,6 +85,9 @@ const TEXT = {
   get print() { return t('ui.batch_print'); },
   get reportTitle() { return t('ui.batch_report_title'); },
   reportWhen: when => t('ui.batch_report_when', { when }),
+  get lot() { return t('ui.batch_lot'); },
+  lotCleaned: args => t('ui.batch_lot_cleaned', args),
+  reportLot: lot => t('ui.batch_report_lot', { lot }),
   reportSample: (material, n, seed) => t('ui.batch_report_sample', { material, n: String(n), seed: String(seed) }),
   reportSize: (d, h) => t('ui.batch_report_size', { d, h }),
   reportSizeLong: (d, l, h) => t('ui.batch_report_size_long', { d, l, h }),
@@ -197,6 +202,12 @@ function buildPanel(box, cols, n) {
   // What a printed report says above the results; shown in print only (www/teach.css).
   const report = el('div', { class: 'batch-report-head', id: 'batch-report-head' });
   const status = el('p', { class: 'play-status', id: 'batch-status', role: 'status' });
+  // The batch (lot) number the report and the CSV print; what was not kept is said under it
+  // (www/teach/lot.js).
+  const lot = el('input', { type: 'text', id: 'batch-lot', autocomplete: 'off', spellcheck: 'false', 'aria-describedby': 'batch-lot-note' });
+  const lotNote = el('span', { class: 'understood', id: 'batch-lot-note', role: 'status' });
+  const lotRow = el('div', { class: 'batch-lot' });
+  lotRow.append(el('label', { for: lot.id }, TEXT.lot), lot, lotNote);
   const row = el('div', { class: 'play-row' });
   row.append(button, all, keep, clear, print);
   const current = buildColumn('batch', cols);
@@ -206,8 +217,8 @@ function buildPanel(box, cols, n) {
   const results = el('div', { id: 'batch-results', class: 'batch-results' });
   results.append(current.box, kept.box);
   box.setAttribute('aria-labelledby', title.id);
-  box.replaceChildren(report, title, standard, row, status, results);
-  return { button, all, keep, clear, print, report, status, results, current, kept };
+  box.replaceChildren(report, title, standard, lotRow, row, status, results);
+  return { button, all, keep, clear, print, report, lot, lotNote, status, results, current, kept };
 }
 
 /** Returns { show(state), stop(), reset() } and publishes tabletSim.batch. */
@@ -557,6 +568,7 @@ export function createBatch(app) {
     const mm = v => fmt(v, 'mm');
     const when = new Intl.DateTimeFormat(language(), { dateStyle: 'long', timeStyle: 'short' }).format(new Date());
     const lines = [TEXT.reportWhen(when), TEXT.reportSample(textOf(u.pin), p.batch, p.seed)];
+    if (app.lot) lines.unshift(TEXT.reportLot(app.lot));
     // An elongated tablet's size has its length; its orientation is the core's one choice with a
     // law (the orient row's), a round tablet's across a diameter (Ph. Eur. 2.9.8 asks both).
     const orient = app.schema.params.find(s => s.key === 'orient');
@@ -607,6 +619,25 @@ export function createBatch(app) {
   ui.keep.addEventListener('click', keep);
   ui.clear.addEventListener('click', clearKept);
   ui.print.addEventListener('click', printReport);
+  // The batch number as kept (www/teach/lot.js), in the field, the link, the report and the CSV
+  // (app.lot, www/teach/export.js); what was not kept is said at the field.
+  const setLot = given => {
+    const { lot, cleaned } = readLot(given);
+    app.lot = lot;
+    ui.lot.value = lot;
+    app.keys.set('lot', lot || null);
+    const notice = cleaned ? { key: 'lot', message: TEXT.lotCleaned(lotArgs(given, lot)) } : null;
+    setText(ui.lotNote, notice ? notice.message : '');
+    ui.lotNote.classList.toggle('refused', Boolean(notice));
+    return notice;
+  };
+  ui.lot.addEventListener('change', () => setLot(ui.lot.value));
+  // A link's, said with the link's other notices too (the panel comes after they were shown).
+  const linkLot = setLot(app.keys.initial.lot ?? '');
+  if (linkLot) {
+    app.addLinkNotices([linkLot]);
+    showNotices(app.getState().notices);
+  }
   reducedMotion.addEventListener?.('change', update);
   // Anything else that changes the state (the slider, a preset) stops the run.
   window.addEventListener('tablet-sim:change', () => { if (!driving && running && !reducedMotion.matches) stop(); });
@@ -632,6 +663,7 @@ export function createBatch(app) {
       app.kept = kept;
       app.keys.set('keep', kept?.query ?? null);
       showKept();
+      setLot(app.keys.initial.lot ?? '');
     },
   };
 }

@@ -61,7 +61,7 @@ export async function runExport(app, kind) {
     // Where the page's language writes a decimal comma: ';' between fields and decimal commas.
     csv: ['.csv', 'text/csv', () => lab.exportCsv(decimalMark() === ',')],
     // The core's batch CSV (null without a batch: nothing is downloaded, a notice says why).
-    'batch-csv': ['.csv', 'text/csv', () => lab.exportBatchCsv(decimalMark() === ','), () => lab.fileStem('batch')],
+    'batch-csv': ['.csv', 'text/csv', () => lab.exportBatchCsv(decimalMark() === ',', app.lot || null), () => lab.fileStem('batch')],
     // The kept batch (keep=), recomputed by the core from its parameters; its material named.
     'kept-batch-csv': ['.csv', 'text/csv', () => lab.exportKeptBatchCsv(app.keys.get('keep') ?? '', decimalMark() === ','), () => lab.fileStem('kept', app.keys.get('keep') ?? '')],
     obj: ['-solid.obj', 'model/obj', () => lab.exportObj()],
