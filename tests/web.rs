@@ -357,7 +357,14 @@ fn the_batch_in_wasm_is_the_native_batch_bit_for_bit() {
     assert_eq!(force.last().copied(), Some(f_b));
     let csv = lab.export_batch_csv(None, None).unwrap();
     assert_eq!(csv.lines().filter(|l| !l.starts_with('#')).count(), 51);
-    assert!(Lab::new(None, "").export_batch_csv(None).is_none());
+    assert!(!csv.contains("# lot"));
+    // The page's batch number (www/teach/lot.js) under the query; the rows the same.
+    let with_lot = lab
+        .export_batch_csv(None, Some("L-2026/118".into()))
+        .unwrap();
+    assert!(with_lot.contains("\n# lot,L-2026/118\n"), "{with_lot}");
+    assert_eq!(with_lot.replace("# lot,L-2026/118\n", ""), csv);
+    assert!(Lab::new(None, "").export_batch_csv(None, None).is_none());
 }
 
 /// The RGB of the canvas's centre pixel, read right after a frame (the buffer is still there).
