@@ -202,14 +202,14 @@ function buildPanel(box, cols, n) {
   // What a printed report says above the results; shown in print only (www/teach.css).
   const report = el('div', { class: 'batch-report-head', id: 'batch-report-head' });
   const status = el('p', { class: 'play-status', id: 'batch-status', role: 'status' });
-  // The batch (lot) number the report and the CSV print; what was not kept is said under it
-  // (www/teach/lot.js).
+  // The batch (lot) number the report and the CSV print, beside Print report (above the buttons
+  // it would push them down the page); what was not kept is said under it (www/teach/lot.js).
   const lot = el('input', { type: 'text', id: 'batch-lot', autocomplete: 'off', spellcheck: 'false', 'aria-describedby': 'batch-lot-note' });
   const lotNote = el('span', { class: 'understood', id: 'batch-lot-note', role: 'status' });
   const lotRow = el('div', { class: 'batch-lot' });
   lotRow.append(el('label', { for: lot.id }, TEXT.lot), lot, lotNote);
   const row = el('div', { class: 'play-row' });
-  row.append(button, all, keep, clear, print);
+  row.append(button, all, keep, clear, print, lotRow);
   const current = buildColumn('batch', cols);
   const kept = buildColumn('batch-kept', cols);
   kept.box.hidden = true;
@@ -217,7 +217,7 @@ function buildPanel(box, cols, n) {
   const results = el('div', { id: 'batch-results', class: 'batch-results' });
   results.append(current.box, kept.box);
   box.setAttribute('aria-labelledby', title.id);
-  box.replaceChildren(report, title, standard, lotRow, row, status, results);
+  box.replaceChildren(report, title, standard, row, status, results);
   return { button, all, keep, clear, print, report, lot, lotNote, status, results, current, kept };
 }
 
